@@ -1,0 +1,150 @@
+"""The ``campus-mod`` command line.
+
+Every subcommand exits 0 on success and 2 on bad input, with one line on stderr that names
+the file, the field and what was expected (:class:`sumo_net.errors.InputError`).
+Handlers are imported lazily so that ``campus-mod --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from sumo_net.errors import InputError
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    return v
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}")
+    return v
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from campus_scenario.run import run_command
+
+    return run_command(args)
+
+
+def _cmd_estimate(args: argparse.Namespace) -> int:
+    from observer.cli import run_estimate
+
+    return run_estimate(args)
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    from campus_scenario.experiments import experiment_command
+
+    return experiment_command(args)
+
+
+def _cmd_net_info(args: argparse.Namespace) -> int:
+    from sumo_net.info import net_info_command
+
+    return net_info_command(args)
+
+
+def _cmd_net_build(args: argparse.Namespace) -> int:
+    from sumo_net.build import build_network
+    from sumo_net.network import load_network
+
+    out = build_network(args.sources, args.output)
+    net = load_network(out)
+    print(f"wrote {out}: {len(net.nodes)} nodes, {len(net.links)} directed links, "
+          f"{len(net.buildings)} buildings")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``campus-mod`` (all subcommands)."""
+    p = argparse.ArgumentParser(
+        prog="campus-mod",
+        description="Pedestrian arrival-rate estimation from campus shuttle sensors "
+        "(SUMO co-simulation of the moving-observer method).",
+    )
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    r = sub.add_parser("run", help="simulate a scenario and estimate every link's arrival rate",
+                       description="Simulate a campus scenario headless with libsumo and write "
+                       "estimates.csv (moving observer, stationary counter, ground truth).")
+    r.add_argument("scenario", nargs="?", help="scenario TOML (default: the shipped campus study)")
+    r.add_argument("--net", help="SUMO .net.xml to use instead of the scenario's map")
+    r.add_argument("--duration", type=_positive_float, metavar="S", help="simulated seconds")
+    r.add_argument("--seed", type=int, help="root random seed")
+    r.add_argument("--perception", choices=["oracle", "fusion"], help="perception pipeline")
+    r.add_argument("--vehicles", type=_positive_int, metavar="K", help="number of shuttles")
+    r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    r.set_defaults(handler=_cmd_run)
+
+    e = sub.add_parser("estimate", help="estimate arrival rates from logged tracks and poses",
+                       description="Run the moving-observer estimator on logged pedestrian "
+                       "tracks and shuttle poses (CSV or Parquet, map frame).")
+    e.add_argument("--net", required=True, metavar="FILE.net.xml", help="SUMO network")
+    e.add_argument("--tracks", required=True, metavar="TRACKS",
+                   help="time_s, track_id, x_m, y_m [, vx_mps, vy_mps]")
+    e.add_argument("--poses", required=True, metavar="POSES",
+                   help="time_s, vehicle_id, x_m, y_m, yaw_rad")
+    e.add_argument("--range-m", type=_positive_float, default=20.0, help="sensing range (m)")
+    e.add_argument("--fov-deg", type=_positive_float, default=160.0,
+                   help="sensing field of view (deg)")
+    e.add_argument("--confidence", type=float, default=0.9, help="confidence level (0-1)")
+    e.add_argument("--out", default="out", metavar="DIR", help="output directory")
+    e.add_argument("--quiet", action="store_true", help="no progress output")
+    e.set_defaults(handler=_cmd_estimate)
+
+    x = sub.add_parser("experiment", help="run one of the paper's Monte Carlo studies",
+                       description="Monte Carlo studies of the paper (section V), in parallel "
+                       "processes or on a Dask cluster; rerunning resumes.")
+    x.add_argument("name", choices=["network", "visits", "rates", "roc", "profile"])
+    x.add_argument("--runs", type=_positive_int, help="Monte Carlo runs")
+    x.add_argument("--workers", type=_positive_int, help="local worker processes")
+    x.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler address")
+    x.add_argument("--quick", action="store_true", help="CI-sized runs and durations")
+    x.add_argument("--out", metavar="DIR", help="output directory")
+    x.set_defaults(handler=_cmd_experiment)
+
+    n = sub.add_parser("net", help="inspect or build SUMO networks")
+    nsub = n.add_subparsers(dest="net_command", required=True, metavar="ACTION")
+    ni = nsub.add_parser("info", help="nodes, links, connectivity and warnings of a network")
+    ni.add_argument("net", metavar="FILE.net.xml")
+    ni.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
+    ni.add_argument("--json", action="store_true", help="machine-readable output")
+    ni.set_defaults(handler=_cmd_net_info)
+    nb = nsub.add_parser("build", help="plain-XML map sources -> .net.xml (netconvert)")
+    nb.add_argument("sources", nargs="+", metavar="SOURCES",
+                    help="a directory of *.nod.xml/*.edg.xml[/*.poly.xml] or the files")
+    nb.add_argument("-o", "--output", required=True, metavar="FILE.net.xml")
+    nb.set_defaults(handler=_cmd_net_build)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``campus-mod`` console script."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.handler(args) or 0)
+    except InputError as exc:
+        print(f"campus-mod: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("campus-mod: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
