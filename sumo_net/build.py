@@ -39,7 +39,9 @@ def sumo_binary(name: str) -> Path:
     try:
         import sumo
     except ImportError:  # pragma: no cover - a broken install
-        raise InputError("the eclipse-sumo package is not installed (pip install eclipse-sumo)")
+        raise InputError(
+            "the eclipse-sumo package is not installed (pip install eclipse-sumo)"
+        ) from None
     exe = Path(sumo.SUMO_HOME) / "bin" / name
     if os.name == "nt":  # pragma: no cover
         exe = exe.with_suffix(".exe")
@@ -174,6 +176,7 @@ def write_plain(net: str | Path, prefix: str | Path) -> list[Path]:
         The files written.
     """
     prefix = Path(prefix)
+    prefix.parent.mkdir(parents=True, exist_ok=True)
     res = subprocess.run(
         [str(sumo_binary("netconvert")), "-s", str(net), "--plain-output-prefix", str(prefix),
          "--offset.disable-normalization", "--no-warnings"],

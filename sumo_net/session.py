@@ -1,0 +1,388 @@
+"""The libsumo session adapter: the ONLY module of the project that imports libsumo.
+
+libsumo runs one simulation per process and silently replaces a running one when ``start`` is
+called again, so :class:`SumoSession` is a context manager that refuses a second live session
+in the same process. Every read happens through it and returns numpy arrays; each getter is
+read at most once per step (cached until the next :meth:`SumoSession.step`).
+
+Positions are SUMO's network x/y (m). Yaw is radians counter-clockwise from +x; SUMO's angle is
+degrees clockwise from north, so ``yaw = radians(90 - angle)``. A vehicle's position is its
+front bumper.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+from sumo_net.build import sumo_binary
+from sumo_net.errors import InputError
+
+_LIVE: SumoSession | None = None
+
+
+class SumoError(InputError):
+    """SUMO refused to start or failed while running; the message is SUMO's own."""
+
+
+def _libsumo() -> ModuleType:
+    import libsumo
+
+    return libsumo
+
+
+def angle_to_yaw(angle_deg: np.ndarray | float) -> np.ndarray | float:
+    """SUMO angle (deg, clockwise from north) -> yaw (rad, counter-clockwise from +x)."""
+    return np.radians(90.0 - np.asarray(angle_deg, dtype=float))
+
+
+def yaw_to_angle(yaw_rad: np.ndarray | float) -> np.ndarray | float:
+    """Yaw (rad, counter-clockwise from +x) -> SUMO angle (deg, clockwise from north)."""
+    return np.mod(90.0 - np.degrees(np.asarray(yaw_rad, dtype=float)), 360.0)
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """Everything the controller reads from one SUMO step.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulation time after the step (s).
+    person_ids : ndarray of str, shape (n,)
+        Persons walking now (departed, not arrived).
+    person_xy : ndarray, shape (n, 2)
+        Positions (m).
+    person_speed : ndarray, shape (n,)
+        Speeds (m/s).
+    person_road : ndarray of str, shape (n,)
+        Road ids; ``":..."`` on walkingareas and crossings.
+    person_lanepos : ndarray, shape (n,)
+        Position along the current lane (m).
+    vehicle_ids : ndarray of str, shape (k,)
+    vehicle_pose : ndarray, shape (k, 3)
+        x (m), y (m), yaw (rad) of each vehicle's front bumper.
+    """
+
+    t_s: float
+    person_ids: np.ndarray
+    person_xy: np.ndarray
+    person_speed: np.ndarray
+    person_road: np.ndarray
+    person_lanepos: np.ndarray
+    vehicle_ids: np.ndarray
+    vehicle_pose: np.ndarray
+
+
+class SumoSession:
+    """A headless libsumo simulation as a context manager.
+
+    Parameters
+    ----------
+    net : str or Path
+        The ``.net.xml``.
+    routes : sequence of str or Path
+        Route files (persons, vehicle types, flows).
+    additional : sequence of str or Path
+        Additional files (detectors, polygons).
+    step_s : float
+        Step length (s).
+    seed : int
+        SUMO's random seed (draw it from the run's numpy Generator).
+    options : sequence of str
+        Further SUMO options, e.g. ``("--pedestrian.striping.dawdling", "0")``.
+
+    Examples
+    --------
+    >>> with SumoSession("campus.net.xml", routes=["demand.rou.xml"]) as s:  # doctest: +SKIP
+    ...     while s.time_s < 60:
+    ...         s.step()
+    ...         snap = s.snapshot()
+    """
+
+    def __init__(
+        self,
+        net: str | Path,
+        routes: Sequence[str | Path] = (),
+        additional: Sequence[str | Path] = (),
+        step_s: float = 0.1,
+        seed: int = 42,
+        options: Sequence[str] = (),
+    ) -> None:
+        self.net = Path(net)
+        self.routes = [Path(r) for r in routes]
+        self.additional = [Path(a) for a in additional]
+        self.step_s = float(step_s)
+        self.seed = int(seed)
+        self.options = list(options)
+        self._ls: ModuleType | None = None
+        self._cache: dict[str, Any] = {}
+        self._contexts: dict[str, float] = {}
+        self.time_s = 0.0
+
+    # -- lifecycle ------------------------------------------------------------------------
+    def command(self) -> list[str]:
+        """The SUMO command line this session starts."""
+        cmd = [str(sumo_binary("sumo")), "-n", str(self.net)]
+        if self.routes:
+            cmd += ["-r", ",".join(str(r) for r in self.routes)]
+        if self.additional:
+            cmd += ["-a", ",".join(str(a) for a in self.additional)]
+        cmd += [
+            "--step-length", repr(self.step_s), "--seed", str(self.seed),
+            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+            *self.options,
+        ]
+        return cmd
+
+    def __enter__(self) -> SumoSession:
+        global _LIVE
+        if _LIVE is not None:
+            raise RuntimeError(
+                "a SUMO session is already running in this process (libsumo allows one; "
+                "close it first or use another process)"
+            )
+        for f in (self.net, *self.routes, *self.additional):
+            if not f.is_file():
+                raise InputError(f"{f}: no such file (needed to start SUMO)")
+        ls = _libsumo()
+        try:
+            ls.start(self.command())
+        except Exception as exc:  # libsumo.TraCIException / FatalTraCIError carry SUMO's text
+            raise SumoError(f"{self.net}: SUMO failed to start: {_sumo_message(exc)}") from None
+        self._ls = ls
+        _LIVE = self
+        self.time_s = float(ls.simulation.getTime())
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """End the simulation (idempotent). Output files are complete after this."""
+        global _LIVE
+        if self._ls is not None:
+            try:
+                self._ls.close()
+            finally:
+                self._ls = None
+                if _LIVE is self:
+                    _LIVE = None
+
+    @property
+    def sumo(self) -> ModuleType:
+        """The libsumo module, for what this adapter does not wrap (keep such use rare)."""
+        if self._ls is None:
+            raise RuntimeError("the SUMO session is not running")
+        return self._ls
+
+    # -- stepping -------------------------------------------------------------------------
+    def step(self) -> float:
+        """Advance one step; returns the new simulation time (s)."""
+        ls = self.sumo
+        try:
+            ls.simulationStep()
+        except Exception as exc:
+            raise SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
+                            f"{_sumo_message(exc)}") from None
+        self._cache.clear()
+        self.time_s = float(ls.simulation.getTime())
+        return self.time_s
+
+    def _cached(self, key: str, fn: Any) -> Any:
+        if key not in self._cache:
+            self._cache[key] = fn()
+        return self._cache[key]
+
+    # -- persons ----------------------------------------------------------------------------
+    def person_ids(self) -> np.ndarray:
+        """Ids of walking persons, shape (n,), str."""
+        return self._cached("pid", lambda: np.array(self.sumo.person.getIDList(), dtype=object))
+
+    def departed_person_ids(self) -> np.ndarray:
+        """Persons that departed in the last step, shape (m,)."""
+        return self._cached(
+            "dep", lambda: np.array(self.sumo.simulation.getDepartedPersonIDList(), dtype=object)
+        )
+
+    def arrived_person_ids(self) -> np.ndarray:
+        """Persons that arrived in the last step, shape (m,)."""
+        return self._cached(
+            "arr", lambda: np.array(self.sumo.simulation.getArrivedPersonIDList(), dtype=object)
+        )
+
+    def person_roads(self) -> np.ndarray:
+        """Road id of every walking person (order of :meth:`person_ids`), shape (n,)."""
+        get = self.sumo.person.getRoadID
+        return self._cached("proad",
+                            lambda: np.array([get(p) for p in self.person_ids()], dtype=object))
+
+    def person_xy(self) -> np.ndarray:
+        """Positions of every walking person, shape (n, 2), m."""
+        get = self.sumo.person.getPosition
+        return self._cached("pxy", lambda: np.array([get(p) for p in self.person_ids()],
+                                                    dtype=float).reshape(-1, 2))
+
+    def person_speed(self) -> np.ndarray:
+        """Speeds of every walking person, shape (n,), m/s."""
+        get = self.sumo.person.getSpeed
+        return self._cached("pv", lambda: np.array([get(p) for p in self.person_ids()],
+                                                   dtype=float))
+
+    def person_lanepos(self) -> np.ndarray:
+        """Lane positions of every walking person, shape (n,), m."""
+        get = self.sumo.person.getLanePosition
+        return self._cached("plp", lambda: np.array([get(p) for p in self.person_ids()],
+                                                    dtype=float))
+
+    def person_values(self, ids: Sequence[str], what: str) -> np.ndarray:
+        """One variable for selected persons.
+
+        Parameters
+        ----------
+        ids : sequence of str
+        what : {"xy", "speed", "lanepos", "angle", "road"}
+        """
+        p = self.sumo.person
+        if what == "xy":
+            return np.array([p.getPosition(i) for i in ids], dtype=float).reshape(-1, 2)
+        getter = {"speed": p.getSpeed, "lanepos": p.getLanePosition, "angle": p.getAngle,
+                  "road": p.getRoadID}[what]
+        dtype = object if what == "road" else float
+        return np.array([getter(i) for i in ids], dtype=dtype)
+
+    # -- vehicles -------------------------------------------------------------------------
+    def vehicle_ids(self) -> np.ndarray:
+        """Ids of running vehicles, shape (k,)."""
+        return self._cached("vid", lambda: np.array(self.sumo.vehicle.getIDList(), dtype=object))
+
+    def vehicle_poses(self) -> np.ndarray:
+        """Front-bumper poses x, y (m), yaw (rad) of running vehicles, shape (k, 3)."""
+
+        def read() -> np.ndarray:
+            v = self.sumo.vehicle
+            ids = self.vehicle_ids()
+            out = np.empty((len(ids), 3))
+            for i, vid in enumerate(ids):
+                out[i, :2] = v.getPosition(vid)
+                out[i, 2] = math.radians(90.0 - v.getAngle(vid))
+            return out
+
+        return self._cached("vpose", read)
+
+    def vehicle_road(self, vid: str) -> str:
+        """Road id of a vehicle (``":..."`` inside junctions)."""
+        return self.sumo.vehicle.getRoadID(vid)
+
+    def vehicle_speed(self, vid: str) -> float:
+        """Current speed of a vehicle (m/s)."""
+        return float(self.sumo.vehicle.getSpeed(vid))
+
+    def add_vehicle(self, vid: str, edges: Sequence[str], type_id: str = "DEFAULT_VEHTYPE",
+                    depart_pos: float = 0.0, speed_mps: float | None = None) -> None:
+        """Insert a vehicle now on a route, optionally held at a constant speed.
+
+        Parameters
+        ----------
+        vid : str
+        edges : sequence of str
+            Initial route (SUMO edge ids).
+        type_id : str
+            A vType defined in the route files.
+        depart_pos : float
+            Position on the first edge (m).
+        speed_mps : float, optional
+            If given, ``setSpeed`` holds this speed (SUMO keeps it safe around persons).
+        """
+        ls = self.sumo
+        rid = f"route_{vid}"
+        try:
+            ls.route.add(rid, list(edges))
+            ls.vehicle.add(vid, rid, typeID=type_id, depart="now", departPos=str(depart_pos),
+                           departSpeed="0")
+            if speed_mps is not None:
+                ls.vehicle.setSpeed(vid, float(speed_mps))
+        except Exception as exc:
+            raise SumoError(f"{self.net}: cannot add vehicle {vid!r} on {list(edges)}: "
+                            f"{_sumo_message(exc)}") from None
+
+    def set_route(self, vid: str, edges: Sequence[str]) -> None:
+        """Replace a vehicle's route; it must begin with the vehicle's current edge."""
+        try:
+            self.sumo.vehicle.setRoute(vid, list(edges))
+        except Exception as exc:
+            raise SumoError(f"{self.net}: cannot route {vid!r} along {list(edges)}: "
+                            f"{_sumo_message(exc)}") from None
+
+    def set_speed(self, vid: str, speed_mps: float) -> None:
+        """Hold a vehicle at a speed (m/s); -1 gives control back to SUMO."""
+        self.sumo.vehicle.setSpeed(vid, float(speed_mps))
+
+    # -- context subscriptions (cheap candidate lists around a vehicle) -------------------
+    def subscribe_persons_near(self, vid: str, radius_m: float) -> None:
+        """Subscribe to persons within ``radius_m`` of vehicle ``vid`` (position, speed, angle)."""
+        c = self.sumo.constants
+        self.sumo.vehicle.subscribeContext(
+            vid, c.CMD_GET_PERSON_VARIABLE, float(radius_m),
+            [c.VAR_POSITION, c.VAR_SPEED, c.VAR_ANGLE],
+        )
+        self._contexts[vid] = float(radius_m)
+
+    def persons_near(self, vid: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Persons near a subscribed vehicle after this step.
+
+        Returns
+        -------
+        ids : ndarray of str, shape (m,)
+        xy : ndarray, shape (m, 2)
+            Positions (m).
+        vxy : ndarray, shape (m, 2)
+            Velocities (m/s) from speed and heading.
+        """
+
+        def read() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            c = self.sumo.constants
+            res = self.sumo.vehicle.getContextSubscriptionResults(vid) or {}
+            ids = np.array(sorted(res), dtype=object)
+            if len(ids) == 0:
+                return ids, np.empty((0, 2)), np.empty((0, 2))
+            xy = np.array([res[i][c.VAR_POSITION] for i in ids], dtype=float)
+            sp = np.array([res[i][c.VAR_SPEED] for i in ids], dtype=float)
+            yaw = np.radians(90.0 - np.array([res[i][c.VAR_ANGLE] for i in ids], dtype=float))
+            return ids, xy, np.column_stack([sp * np.cos(yaw), sp * np.sin(yaw)])
+
+        return self._cached(f"ctx:{vid}", read)
+
+    # -- detectors ----------------------------------------------------------------------------
+    def loop_interval_count(self, det_id: str) -> int:
+        """Persons/vehicles an E1 detector counted in its current interval."""
+        return int(self.sumo.inductionloop.getIntervalVehicleNumber(det_id))
+
+    # -- whole snapshot -------------------------------------------------------------------------
+    def snapshot(self) -> Snapshot:
+        """Every person and vehicle now (reads each getter once per step)."""
+        return Snapshot(
+            t_s=self.time_s,
+            person_ids=self.person_ids(),
+            person_xy=self.person_xy(),
+            person_speed=self.person_speed(),
+            person_road=self.person_roads(),
+            person_lanepos=self.person_lanepos(),
+            vehicle_ids=self.vehicle_ids(),
+            vehicle_pose=self.vehicle_poses(),
+        )
+
+    def min_expected_persons(self) -> int:
+        """Persons still to depart or walking (0 when all demand is done)."""
+        return int(self.sumo.simulation.getMinExpectedNumber())
+
+
+def _sumo_message(exc: BaseException) -> str:
+    text = str(exc).strip() or type(exc).__name__
+    return " ".join(text.split())

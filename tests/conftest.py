@@ -1,0 +1,36 @@
+"""Shared fixtures: paths of the shipped maps."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data"
+MINI_NET = DATA / "mini" / "mini.net.xml"
+CAMPUS_NET = ROOT / "sumo_net" / "maps" / "campus" / "campus.net.xml"
+
+
+@pytest.fixture(scope="session")
+def mini_net_path() -> Path:
+    return MINI_NET
+
+
+@pytest.fixture(scope="session")
+def campus_net_path() -> Path:
+    return CAMPUS_NET
+
+
+@pytest.fixture(scope="session")
+def mini_net():
+    from sumo_net.network import load_network
+
+    return load_network(MINI_NET)
+
+
+@pytest.fixture(scope="session")
+def campus_net():
+    from sumo_net.network import load_network
+
+    return load_network(CAMPUS_NET)

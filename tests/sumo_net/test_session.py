@@ -1,0 +1,98 @@
+"""The libsumo adapter: a real simulation on the mini map."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sumolib
+from shapely.geometry import LineString, Point
+
+from sumo_net.session import SumoError, SumoSession, angle_to_yaw, yaw_to_angle
+
+pytestmark = pytest.mark.sumo
+
+ROUTES = """<routes>
+<vType id="ped" vClass="pedestrian" desiredMaxSpeed="1.5"/>
+<vType id="shuttle" vClass="passenger" length="3.0" maxSpeed="5"/>
+<personFlow id="f" type="ped" begin="0" end="120" period="exp(0.2)">
+  <walk edges="1to2 2to3"/>
+</personFlow>
+</routes>
+"""
+
+
+@pytest.fixture
+def routes(tmp_path):
+    p = tmp_path / "r.rou.xml"
+    p.write_text(ROUTES)
+    return p
+
+
+def test_snapshots_see_walkers_on_their_lanes(mini_net_path, routes):
+    net = sumolib.net.readNet(str(mini_net_path))
+    seen = 0
+    with SumoSession(mini_net_path, routes=[routes], step_s=0.1, seed=3,
+                     options=["--pedestrian.striping.dawdling", "0"]) as s:
+        s.add_vehicle("gem", ["1to2", "2to3", "3to4", "4to1"], type_id="shuttle", speed_mps=3.5)
+        for _ in range(600):
+            s.step()
+            snap = s.snapshot()
+            assert snap.person_xy.shape == (len(snap.person_ids), 2)
+            assert snap.vehicle_pose.shape == (len(snap.vehicle_ids), 3)
+            for pid, xy, road, pos in zip(snap.person_ids, snap.person_xy, snap.person_road,
+                                          snap.person_lanepos, strict=True):
+                if road.startswith(":"):
+                    continue  # walkingarea / crossing
+                lane = net.getEdge(road).getLane(0)
+                assert lane.allows("pedestrian"), pid
+                d = LineString(lane.getShape()).distance(Point(xy))
+                assert d <= lane.getWidth() / 2 + 0.05, (pid, road, d)
+                assert -0.01 <= pos <= lane.getLength() + 0.01
+                seen += 1
+        assert s.time_s == pytest.approx(60.0)
+        assert list(s.vehicle_ids()) == ["gem"]
+        _x, _y, _yaw = s.vehicle_poses()[0]
+        # the shuttle drives east on 1to2 (or has turned on to the next edge)
+        assert s.vehicle_speed("gem") == pytest.approx(3.5, abs=0.6)
+    assert seen > 100
+
+
+def test_context_subscription_returns_nearby_persons(mini_net_path, routes):
+    with SumoSession(mini_net_path, routes=[routes], seed=1) as s:
+        s.add_vehicle("gem", ["1to2"], type_id="shuttle", speed_mps=0.0)
+        s.step()
+        s.subscribe_persons_near("gem", 40.0)
+        for _ in range(300):
+            s.step()
+        ids, _xy, vxy = s.persons_near("gem")
+        pose = s.vehicle_poses()[0]
+        allxy = s.person_xy()
+        near = np.hypot(*(allxy - pose[:2]).T) <= 40.0
+        assert set(ids) == set(s.person_ids()[near])
+        assert np.all(np.hypot(*vxy.T) < 3.0)
+
+
+def test_second_session_refused(mini_net_path, routes):
+    with SumoSession(mini_net_path, routes=[routes]):
+        with pytest.raises(RuntimeError, match="already running"):
+            SumoSession(mini_net_path, routes=[routes]).__enter__()
+    # after close a new one may start
+    with SumoSession(mini_net_path, routes=[routes]) as s:
+        s.step()
+
+
+def test_sumo_error_message_surfaces(mini_net_path, tmp_path):
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text('<routes><person id="p" depart="0"><walk edges="nope"/></person></routes>')
+    with pytest.raises(SumoError, match="nope"):
+        with SumoSession(mini_net_path, routes=[bad]):
+            pass
+    # the failed start left no live session behind
+    with SumoSession(mini_net_path) as s:
+        s.step()
+
+
+def test_angle_conventions():
+    assert angle_to_yaw(0.0) == pytest.approx(np.pi / 2)  # north
+    assert angle_to_yaw(90.0) == pytest.approx(0.0)  # east
+    assert yaw_to_angle(np.pi) == pytest.approx(270.0)  # west
