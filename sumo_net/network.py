@@ -52,6 +52,9 @@ class Link:
         SUMO edge ids of ``ped_lanes``.
     drive_edge : str or None
         SUMO edge the shuttle drives along FROM -> TO, or None if it cannot drive this link.
+    lane_forward : tuple of bool
+        For each of ``ped_lanes``: True when its edge runs FROM -> TO (walkers of this link
+        walk it forward), False when it runs TO -> FROM (they walk it backward).
     """
 
     id: str
@@ -62,6 +65,7 @@ class Link:
     ped_lanes: tuple[str, ...] = ()
     ped_edges: tuple[str, ...] = ()
     drive_edge: str | None = None
+    lane_forward: tuple[bool, ...] = ()
 
     @property
     def drivable(self) -> bool:
@@ -101,6 +105,8 @@ class PedestrianNetwork:
         every drivable link leaving ``TO`` except the U-turn, which is allowed only at a dead end.
     source : Path, optional
         File the network was read from.
+    lane_lengths_m : mapping of str to float, optional
+        SUMO pedestrian lane id -> lane length (m).
     warnings : sequence of str, optional
         Problems found while reading (shown by ``campus-mod net info``).
     """
@@ -113,6 +119,7 @@ class PedestrianNetwork:
         drive_successors: Mapping[str, tuple[str, ...]] | None = None,
         source: Path | None = None,
         warnings: Sequence[str] = (),
+        lane_lengths_m: Mapping[str, float] | None = None,
     ) -> None:
         self.nodes: dict[str, tuple[float, float]] = {
             k: (float(v[0]), float(v[1])) for k, v in nodes.items()
@@ -128,6 +135,8 @@ class PedestrianNetwork:
         self.buildings: tuple[Polygon, ...] = tuple(buildings)
         self.source = source
         self.warnings: list[str] = list(warnings)
+        #: SUMO pedestrian lane id -> SUMO's lane length (m); empty for synthetic networks.
+        self.lane_lengths_m: dict[str, float] = dict(lane_lengths_m or {})
         self.graph = nx.DiGraph()
         for n, xy in self.nodes.items():
             self.graph.add_node(n, xy=xy)
@@ -398,27 +407,33 @@ def load_network(
 
     used: set[str] = set()
     links: list[Link] = []
+    lane_len: dict[str, float] = {}
     for (a, b), members in groups.items():
         shapes: list[np.ndarray] = []
         lanes: list[str] = []
+        for _e, ped in members:
+            for ln in ped:
+                lane_len[ln.getID()] = float(ln.getLength())
         edges: list[str] = []
+        fwd: list[bool] = []
         for e, ped in members:
             edges.append(e.getID())
             for ln in ped:
                 pts = np.asarray(ln.getShape(), dtype=float)[:, :2]
-                if e.getFromNode().getID() != a:
+                fwd.append(e.getFromNode().getID() == a)
+                if not fwd[-1]:
                     pts = pts[::-1]
                 shapes.append(pts)
                 lanes.append(ln.getID())
         centre = _centre_line(shapes)
         geom = LineString(centre)
         used.update((a, b))
-        for f, t, g in ((a, b, geom), (b, a, geom.reverse())):
+        for f, t, g, forward in ((a, b, geom, fwd), (b, a, geom.reverse(), [not x for x in fwd])):
             links.append(
                 Link(
                     id=link_id(f, t), from_node=f, to_node=t, geometry=g,
                     length_m=float(g.length), ped_lanes=tuple(lanes), ped_edges=tuple(edges),
-                    drive_edge=drive.get((f, t)),
+                    drive_edge=drive.get((f, t)), lane_forward=tuple(forward),
                 )
             )
     links.sort(key=lambda lk: _natural_key(lk.id))
@@ -449,7 +464,7 @@ def load_network(
         buildings = read_buildings(Path(poly_path))
 
     pn = PedestrianNetwork(nodes, links, buildings=buildings, drive_successors=successors,
-                           source=net_path, warnings=warnings)
+                           source=net_path, warnings=warnings, lane_lengths_m=lane_len)
     for n in pn.isolated_nodes():
         pn.warnings.append(f"junction {n} is isolated (no pedestrian path)")
     for lk in links:

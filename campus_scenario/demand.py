@@ -1,0 +1,164 @@
+"""Pedestrian demand: route rates -> link rates (paper eq. 2) and SUMO personFlows.
+
+Pedestrians of a route arrive as a Poisson process (SUMO ``personFlow`` with
+``period="exp(rate)"``) at the origin of the route's first link and walk its links in order.
+Each link's arrivals are then the superposition of the routes through it, a Poisson process
+with rate ``lambda_l = sum_r lambda_r I(l in r)`` (eq. 2): that is the ground truth a run
+reports. A piecewise-constant time profile multiplies every route rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from xml.sax.saxutils import quoteattr
+
+import networkx as nx
+import numpy as np
+
+from campus_scenario.config import DemandConfig, RouteDemand, WalkerConfig
+from sumo_net.errors import InputError
+from sumo_net.network import PedestrianNetwork
+
+
+@dataclass(frozen=True)
+class Route:
+    """A resolved route: consecutive links and its base Poisson rate (1/s)."""
+
+    links: tuple[str, ...]
+    rate_per_s: float
+
+
+def resolve_routes(net: PedestrianNetwork, demand: DemandConfig) -> list[Route]:
+    """Turn the demand config into validated routes on ``net``.
+
+    Uniform demand gives one one-link route per link (every link at ``rate_per_min``).
+    Origin-destination pairs become the minimum-length route (networkx Dijkstra on link
+    lengths). Every route is checked against the network before SUMO starts.
+
+    Raises
+    ------
+    InputError
+        Unknown links, non-consecutive links, unknown or unreachable origin/destination.
+    """
+    if not demand.routes:
+        ids = list(demand.links) or net.link_ids
+        for lid in ids:
+            if lid not in net.links:
+                raise InputError(f"demand.links: unknown link {lid!r} (links look like "
+                                 f"{net.link_ids[0]!r})")
+        return [Route((lid,), demand.rate_per_min / 60.0) for lid in ids]
+    return [_resolve(net, r, i) for i, r in enumerate(demand.routes)]
+
+
+def _resolve(net: PedestrianNetwork, r: RouteDemand, i: int) -> Route:
+    where = f"demand.routes[{i}]"
+    if r.links:
+        for lid in r.links:
+            if lid not in net.links:
+                raise InputError(f"{where}.links: unknown link {lid!r}")
+        for a, b in zip(r.links, r.links[1:], strict=False):
+            if net.link(a).to_node != net.link(b).from_node:
+                raise InputError(f"{where}.links: {a} does not lead to {b} (not consecutive)")
+        return Route(tuple(r.links), r.rate_per_min / 60.0)
+    for key, node in (("origin", r.origin), ("destination", r.destination)):
+        if node not in net.nodes:
+            raise InputError(f"{where}.{key}: unknown junction {node!r}")
+    if r.origin == r.destination:
+        raise InputError(f"{where}: origin and destination are the same junction {r.origin!r}")
+    try:
+        nodes = nx.shortest_path(net.graph, r.origin, r.destination, weight="length_m")
+    except nx.NetworkXNoPath:
+        raise InputError(
+            f"{where}: destination {r.destination!r} is unreachable from origin {r.origin!r}"
+        ) from None
+    return Route(tuple(f"{a}->{b}" for a, b in zip(nodes, nodes[1:], strict=False)),
+                 r.rate_per_min / 60.0)
+
+
+def link_rates(net: PedestrianNetwork, routes: list[Route]) -> np.ndarray:
+    """Base link arrival rates by superposition (paper eq. 2), shape (L,), 1/s."""
+    index = {lid: i for i, lid in enumerate(net.link_ids)}
+    lam = np.zeros(len(index))
+    for r in routes:
+        for lid in r.links:
+            lam[index[lid]] += r.rate_per_s
+    return lam
+
+
+def profile_pieces(demand: DemandConfig, duration_s: float) -> list[tuple[float, float, float]]:
+    """``(begin_s, end_s, factor)`` of the time profile clipped to the run."""
+    pieces = demand.profile or ()
+    if not pieces:
+        return [(0.0, duration_s, 1.0)]
+    out = []
+    for k, p in enumerate(pieces):
+        end = pieces[k + 1].start_s if k + 1 < len(pieces) else duration_s
+        end = min(end, duration_s)
+        if end > p.start_s:
+            out.append((p.start_s, end, p.factor))
+    return out
+
+
+def mean_factor(demand: DemandConfig, duration_s: float) -> float:
+    """Time average of the profile factor over the run."""
+    return sum((e - b) * f for b, e, f in profile_pieces(demand, duration_s)) / duration_s
+
+
+def walk_edges(net: PedestrianNetwork, route: Route) -> tuple[list[str], bool, bool]:
+    """SUMO edges a route walks, and whether its first/last edge is walked backward.
+
+    Each link is walked on a pedestrian lane whose edge runs FROM->TO when there is one (on a
+    road pair: the sidewalk on the right of the shuttle's lane), else backward along a
+    footpath that runs TO->FROM.
+    """
+    edges: list[str] = []
+    backward: list[bool] = []
+    for lid in route.links:
+        lk = net.link(lid)
+        k = lk.lane_forward.index(True) if True in lk.lane_forward else 0
+        edges.append(lk.ped_lanes[k].rsplit("_", 1)[0])
+        backward.append(not lk.lane_forward[k])
+    return edges, backward[0], backward[-1]
+
+
+def write_routes_file(
+    path, net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
+    walkers: WalkerConfig, duration_s: float, shuttle_length_m: float,
+    shuttle_speed_mps: float, lane_lengths: dict[str, float],
+) -> None:
+    """Write the SUMO route file: vTypes of walkers and shuttle, and one personFlow per
+    route and profile piece.
+
+    Walking speed: ``desiredMaxSpeed = mean`` with ``speedFactor = normc(1, sd/mean,
+    min/mean, max/mean)``, i.e. a normal distribution truncated to [min, max] m/s.
+    """
+    w = walkers
+    m = w.speed_mean_mps
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        "<!-- generated by campus-mod: Poisson pedestrians (personFlow period=exp(rate)) -->",
+        "<routes>",
+        f'    <vType id="walker" vClass="pedestrian" desiredMaxSpeed="{m:.6g}" '
+        f'speedFactor="normc(1,{w.speed_sd_mps / m:.6g},{w.speed_min_mps / m:.6g},'
+        f'{w.speed_max_mps / m:.6g})" maxSpeed="{w.speed_max_mps * 1.01:.6g}"/>',
+        f'    <vType id="gem" vClass="passenger" length="{shuttle_length_m:.6g}" '
+        f'maxSpeed="{max(shuttle_speed_mps, 1.0):.6g}" accel="1.5" decel="3" sigma="0" '
+        'guiShape="passenger/hatchback" color="0,120,255"/>',
+    ]
+    flows = []
+    for ri, r in enumerate(routes):
+        edges, back_first, back_last = walk_edges(net, r)
+        depart = lane_lengths[edges[0]] if back_first else 0.0
+        arrive = 0.0 if back_last else lane_lengths[edges[-1]]
+        for pi, (b, e, f) in enumerate(profile_pieces(demand, duration_s)):
+            flows.append((b, ri, pi, edges, depart, arrive, r.rate_per_s * f, e))
+    for b, ri, pi, edges, depart, arrive, rate, e in sorted(flows, key=lambda x: x[:3]):
+        fid = f"r{ri}p{pi}"
+        lines.append(
+            f'    <personFlow id={quoteattr(fid)} type="walker" begin="{b:.6g}" '
+            f'end="{e:.6g}" period="exp({rate:.10g})" departPos="{depart:.4f}">'
+        )
+        lines.append(f'        <walk edges="{" ".join(edges)}" arrivalPos="{arrive:.4f}"/>')
+        lines.append("    </personFlow>")
+    lines.append("</routes>")
+    path.write_text("\n".join(lines) + "\n")

@@ -1,0 +1,62 @@
+"""Shuttle policies: which drivable link to take at the end of a link.
+
+A policy is anything with ``choose(vehicle, link, options, rng) -> link`` and
+``visited(vehicle, link)``; the loop calls ``visited`` when a shuttle enters a link and
+``choose`` right after, so an active-sensing policy (one that reads the estimates so far) can be
+added without touching the loop.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from sumo_net.network import PedestrianNetwork
+
+
+class ShuttlePolicy(Protocol):
+    """Chooses each shuttle's next link."""
+
+    def visited(self, vehicle: str, link: str) -> None:
+        """Shuttle ``vehicle`` has entered ``link``."""
+
+    def choose(self, vehicle: str, link: str, options: tuple[str, ...],
+               rng: np.random.Generator) -> str:
+        """The next link among ``options`` (drivable links leaving ``link``'s end)."""
+
+
+class LeastVisited:
+    """The paper's policy: take the connecting link visited least so far (fleet-wide counts).
+
+    Ties are broken uniformly by the run's generator. A U-turn onto the reverse link is taken
+    only when it is the only option (SUMO builds turnarounds at most junctions).
+
+    Parameters
+    ----------
+    net : PedestrianNetwork
+    """
+
+    def __init__(self, net: PedestrianNetwork) -> None:
+        self.net = net
+        self.visits: dict[str, int] = dict.fromkeys(net.drive_successors, 0)
+
+    def visited(self, vehicle: str, link: str) -> None:
+        self.visits[link] = self.visits.get(link, 0) + 1
+
+    def choose(self, vehicle: str, link: str, options: tuple[str, ...],
+               rng: np.random.Generator) -> str:
+        if not options:
+            raise ValueError(f"the shuttle has no drivable link after {link}")
+        rev = self.net.link(link).reverse_id
+        cand = [o for o in options if o != rev] or list(options)
+        counts = np.array([self.visits.get(o, 0) for o in cand])
+        best = [o for o, c in zip(cand, counts, strict=True) if c == counts.min()]
+        return best[int(rng.integers(len(best)))] if len(best) > 1 else best[0]
+
+
+def make_policy(name: str, net: PedestrianNetwork) -> ShuttlePolicy:
+    """The policy called ``name`` in the scenario config."""
+    if name == "least_visited":
+        return LeastVisited(net)
+    raise ValueError(f"unknown shuttle policy {name!r}")

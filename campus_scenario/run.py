@@ -1,0 +1,255 @@
+"""``campus-mod run``: simulate a scenario and estimate every link three ways.
+
+Outputs in ``--out DIR`` (see DESIGN.md):
+
+- ``estimates.csv``: every link x {moving_observer, stationary_counter, ground_truth};
+- ``truth.csv``: every link-entry event (person, link, time, speed) and whether the walker
+  passed the link's stationary counter (the counting rule of :mod:`campus_scenario.counters`);
+- ``tracks.csv``, ``poses.csv``: the perception output and shuttle poses, in the format
+  ``campus-mod estimate`` reads (re-estimating them reproduces the moving_observer rows);
+- ``observations.csv``, ``profile.csv``: accepted windows and the sliding-window profile;
+- ``counters.csv``: stationary-counter counts per link and minute;
+- ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``;
+- ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` for sumo-gui / ``sumo -c``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import time
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import (
+    PerceptionConfig,
+    ScenarioConfig,
+    ShuttleConfig,
+    load_scenario,
+    replace,
+)
+from campus_scenario.cosim import SimulationResult, simulate
+from campus_scenario.outputs import Progress, method_rows, write_csv, write_json
+from observer.estimate import EstimateResult, estimate_from_logs
+from observer.logs import read_table
+from sumo_net.errors import InputError
+from sumo_net.network import load_network
+
+
+@dataclass
+class RunOutput:
+    """A finished run: the simulation, the observer's result and the combined table."""
+
+    sim: SimulationResult
+    observer: EstimateResult
+    estimates: pd.DataFrame
+    summary: dict[str, Any]
+
+
+def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioConfig:
+    """Command-line options over the scenario file."""
+    if getattr(args, "net", None):
+        cfg = replace(cfg, map=str(Path(args.net).resolve()))
+    if getattr(args, "duration", None) is not None:
+        cfg = replace(cfg, duration_s=float(args.duration))
+    if getattr(args, "seed", None) is not None:
+        cfg = replace(cfg, seed=int(args.seed))
+    if getattr(args, "perception", None):
+        cfg = replace(cfg, perception=replace(cfg.perception, mode=args.perception))
+    if getattr(args, "vehicles", None):
+        cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
+                                           start_links=()))
+    return cfg
+
+
+def _versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for pkg in ("campus-mod", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy",
+                "pandas", "shapely", "networkx"):
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:  # pragma: no cover
+            out[pkg] = "not installed"
+    return out
+
+
+def make_perception(cfg: ScenarioConfig, net, rng: np.random.Generator):
+    """The configured perception pipeline (``oracle`` or ``fusion``)."""
+    if cfg.perception.mode == "oracle":
+        return None  # simulate() builds the oracle
+    try:
+        from campus_scenario.fusion_bridge import make_fusion_perception
+    except ImportError:
+        raise InputError("perception.mode = 'fusion' is not available in this build") from None
+    return make_fusion_perception(cfg, net, rng)
+
+
+def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
+                 figures: bool | None = None) -> RunOutput:
+    """Simulate, estimate and write every output of one run into ``out``.
+
+    Parameters
+    ----------
+    cfg : ScenarioConfig
+    base : Path
+        Directory relative map paths refer to.
+    out : Path
+        Output directory (created).
+    quiet : bool
+        No progress bar.
+    figures : bool, optional
+        Override ``cfg.output.figures``.
+    """
+    net = load_network(cfg.map_path(base))
+    rng = np.random.default_rng(cfg.seed)
+    sim_rng, perc_rng = rng.spawn(2)
+    perception = make_perception(cfg, net, perc_rng)
+    out.mkdir(parents=True, exist_ok=True)
+    bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
+    t0 = time.perf_counter()
+    try:
+        sim = simulate(cfg, net, out / "sumo", sim_rng, perception=perception, progress=bar)
+    finally:
+        bar.close()
+    t_sim = time.perf_counter() - t0
+
+    # the logs the observer estimates from are the files, exactly as `estimate` reads them
+    write_csv(sim.tracks, out / "tracks.csv", float_format=None)
+    write_csv(sim.poses, out / "poses.csv", float_format=None)
+    t1 = time.perf_counter()
+    tracks = read_table(out / "tracks.csv")
+    poses = read_table(out / "poses.csv")
+    if len(poses) == 0:
+        raise InputError(f"{out / 'poses.csv'}: the run ended before any shuttle pose")
+    obs = estimate_from_logs(net, tracks, poses, cfg.observer,
+                             tracks_name=str(out / "tracks.csv"),
+                             poses_name=str(out / "poses.csv"))
+    t_est = time.perf_counter() - t1
+
+    links = list(net.links.values())
+    T = sim.sim_time_s
+    truth_counts = (sim.truth.groupby("link").size().reindex(net.link_ids, fill_value=0)
+                    .to_numpy())
+    counter = method_rows(links, "stationary_counter", sim.counter_count,
+                          np.full(len(links), T), cfg.observer.confidence)
+    truth_rows = method_rows(links, "ground_truth", truth_counts, np.full(len(links), T),
+                             cfg.observer.confidence, rate_per_s=sim.link_rate_per_s)
+    est = pd.concat([obs.estimates, counter, truth_rows], ignore_index=True)
+    write_csv(est, out / "estimates.csv")
+    truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
+    write_csv(truth, out / "truth.csv")
+    write_csv(obs.observations, out / "observations.csv")
+    write_csv(obs.profile, out / "profile.csv")
+    per = pd.DataFrame(sim.counter_per_period, columns=[
+        f"{k * sim.counter_period_s:g}" for k in range(sim.counter_per_period.shape[1])])
+    per.insert(0, "link", net.link_ids)
+    write_csv(per, out / "counters.csv")
+
+    summary = _summary(cfg, sim, obs, est, t_sim, t_est)
+    if figures if figures is not None else cfg.output.figures:
+        from campus_scenario.figures import plot_link_rates, plot_rate_map
+
+        plot_link_rates(est, out / "rates.png",
+                        title=f"{cfg.name}: {T / 60:.0f} min, seed {cfg.seed}")
+        plot_rate_map(net, est, out / "map.png", poses=sim.poses)
+    write_json(summary, out / "summary.json")
+    return RunOutput(sim, obs, est, summary)
+
+
+def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: float
+             ) -> dict[str, dict[str, float]]:
+    """Per method: links estimated, mean estimate / truth, RMSE, CI coverage and width."""
+    out: dict[str, dict[str, float]] = {}
+    for method in ("moving_observer", "stationary_counter"):
+        g = est[est["method"] == method]
+        r = g["rate_per_min"].to_numpy(float)
+        lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
+        ok = np.isfinite(r)
+        tr = truth_rate_per_min[ok]
+        out[method] = {
+            "links_estimated": int(ok.sum()),
+            "mean_rate_per_min": float(np.mean(r[ok])) if ok.any() else float("nan"),
+            "mean_ratio_to_truth": float(np.mean(r[ok] / tr)) if ok.any() else float("nan"),
+            "rmse_per_min": float(np.sqrt(np.mean((r[ok] - tr) ** 2))) if ok.any()
+            else float("nan"),
+            f"ci{round(confidence * 100)}_coverage": float(np.mean((lo[ok] <= tr)
+                                                                   & (tr <= hi[ok])))
+            if ok.any() else float("nan"),
+            "mean_ci_width_per_min": float(np.mean(hi[ok] - lo[ok])) if ok.any()
+            else float("nan"),
+            "total_count": int(g["count"].sum()),
+            "total_exposure_s": float(g["exposure_s"].sum()),
+        }
+    return out
+
+
+def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est):
+    truth = sim.link_rate_per_s * 60.0
+    return {
+        "scenario": cfg.to_dict(),
+        "seed": cfg.seed,
+        "sumo_seed": sim.sumo_seed,
+        "network": str(sim.net.source),
+        "links": len(sim.net.links),
+        "completed": sim.completed,
+        "simulated_s": sim.sim_time_s,
+        "requested_s": cfg.duration_s,
+        "versions": _versions(),
+        "metrics": headline(est, truth, cfg.observer.confidence),
+        "walkers_entered": len(sim.truth),
+        "persons_counted": int(sim.counter_count.sum()),
+        "track_rows": len(sim.tracks),
+        "observations": len(obs.observations),
+        "candidate_windows": obs.candidates,
+        "pooled_speed_mps": obs.pooled_speed_mps,
+        "link_visits": sim.visits,
+        "observer_notes": obs.notes,
+        "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3)},
+    }
+
+
+def format_table(summary: dict[str, Any]) -> str:
+    """Headline numbers as a small text table (stdout)."""
+    m = summary["metrics"]
+    keys = [("links_estimated", "links estimated", "{:.0f}"),
+            ("mean_ratio_to_truth", "mean estimate / truth", "{:.3f}"),
+            ("rmse_per_min", "RMSE (ped/min)", "{:.3f}"),
+            (next(k for k in m["moving_observer"] if k.endswith("_coverage")),
+             "CI coverage of truth", "{:.2f}"),
+            ("mean_ci_width_per_min", "mean CI width (ped/min)", "{:.3f}"),
+            ("total_count", "pedestrians counted", "{:.0f}"),
+            ("total_exposure_s", "exposure (s, all links)", "{:.0f}")]
+    lines = [f"{'':26s}{'moving observer':>17s}{'stationary':>12s}"]
+    for k, label, fmt in keys:
+        a, b = m["moving_observer"][k], m["stationary_counter"][k]
+        lines.append(f"{label:26s}{fmt.format(a):>17s}{fmt.format(b):>12s}")
+    state = "complete" if summary["completed"] else "INCOMPLETE (interrupted)"
+    lines.append(f"simulated {summary['simulated_s']:.0f} s ({state}); "
+                 f"{summary['walkers_entered']} link entries; "
+                 f"{summary['observations']} observation windows")
+    return "\n".join(lines)
+
+
+def run_command(args: argparse.Namespace) -> int:
+    """Handler of ``campus-mod run``."""
+    cfg, base = load_scenario(args.scenario)
+    cfg = apply_overrides(cfg, args)
+    out = Path(args.out)
+    res = run_scenario(cfg, base, out, quiet=args.quiet)
+    if not args.quiet:
+        print(format_table(res.summary))
+        print(f"outputs in {out}/")
+    if not res.sim.completed:
+        print("campus-mod: interrupted; wrote what exists (summary.json: completed = false)",
+              file=sys.stderr)
+        return 130
+    return 0
+
+
+__all__ = ["PerceptionConfig", "RunOutput", "ShuttleConfig", "run_command", "run_scenario"]
