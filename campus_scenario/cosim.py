@@ -86,6 +86,7 @@ class SimulationResult:
     visits: dict[str, int] = field(default_factory=dict)
     person_of_track: dict[int, str] = field(default_factory=dict)
     truth_polls: int = 0
+    walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
 
 
 def _edge_lane_lengths(net: PedestrianNetwork) -> dict[str, float]:
@@ -204,12 +205,14 @@ def simulate(
     trk_id: list[np.ndarray] = []
     trk_xy: list[np.ndarray] = []
     trk_v: list[np.ndarray] = []
-    n_steps = int(round(cfg.duration_s / cfg.step_s))
+    n_steps = round(cfg.duration_s / cfg.step_s)
     completed = True
     wall0 = time.perf_counter()
     end_positions: dict[str, tuple[int, float, bool]] = {}
+    tripinfo = workdir / "tripinfo.out.xml"
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
-                     seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{cfg.duration_s:g}"]) as s:
+                     seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{cfg.duration_s:g}",
+                                              "--tripinfo-output", str(tripinfo)]) as s:
         ls = s.sumo
         for vid, lid in zip(vids, starts, strict=True):
             first = net.link(lid)
@@ -219,7 +222,7 @@ def simulate(
                           speed_mps=cfg.shuttle.speed_mps)
         last_road = dict.fromkeys(vids, "")
         subscribed: set[str] = set()
-        report_every = max(1, int(round(10.0 / cfg.step_s)))
+        report_every = max(1, round(10.0 / cfg.step_s))
         try:
             for k in range(n_steps):
                 t = s.step()
@@ -263,14 +266,32 @@ def simulate(
     poses_df = _poses_frame(pose_rows, pose_vid)
     tracks_df = _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
     person_of_track = getattr(perception, "person_of_track", {})
+    walk_speeds = realised_walk_speeds(tripinfo)
     return SimulationResult(
         net=net, config=cfg, sumo_seed=sumo_seed, routes=routes, link_rate_per_s=lam,
         truth=truth_df, counter_count=counts, counter_per_period=per,
         counter_period_s=layout.period_s, truth_passed_counter=passed, tracks=tracks_df,
         poses=poses_df, completed=completed, sim_time_s=sim_time, wall_s=wall,
         visits=dict(getattr(policy, "visits", {})), person_of_track=person_of_track,
-        truth_polls=truth.polls,
+        truth_polls=truth.polls, walk_speeds_mps=walk_speeds,
     )
+
+
+def realised_walk_speeds(tripinfo: Path) -> np.ndarray:
+    """Walking speed each finished walk realised (route length / duration) from SUMO's
+    tripinfo output, shape (n,), m/s."""
+    import xml.etree.ElementTree as ET
+
+    out = []
+    if tripinfo.is_file():
+        for _ev, el in ET.iterparse(tripinfo):
+            if el.tag == "walk":
+                d = float(el.get("duration", "0"))
+                if d > 0:
+                    out.append(float(el.get("routeLength", "0")) / d)
+            elif el.tag == "personinfo":
+                el.clear()
+    return np.asarray(out)
 
 
 def _passed_counter(truth: TruthRecorder, df: pd.DataFrame,

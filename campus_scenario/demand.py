@@ -9,6 +9,7 @@ reports. A piecewise-constant time profile multiplies every route rate.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
@@ -71,7 +72,7 @@ def _resolve(net: PedestrianNetwork, r: RouteDemand, i: int) -> Route:
         raise InputError(
             f"{where}: destination {r.destination!r} is unreachable from origin {r.origin!r}"
         ) from None
-    return Route(tuple(f"{a}->{b}" for a, b in zip(nodes, nodes[1:], strict=False)),
+    return Route(tuple(f"{a}->{b}" for a, b in itertools.pairwise(nodes)),
                  r.rate_per_min / 60.0)
 
 

@@ -203,6 +203,11 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "versions": _versions(),
         "metrics": headline(est, truth, cfg.observer.confidence),
         "walkers_entered": len(sim.truth),
+        "walks_finished": len(sim.walk_speeds_mps),
+        "realised_walk_speed_mps": {
+            "mean": float(np.mean(sim.walk_speeds_mps)) if len(sim.walk_speeds_mps) else None,
+            "sd": float(np.std(sim.walk_speeds_mps)) if len(sim.walk_speeds_mps) else None,
+        },
         "persons_counted": int(sim.counter_count.sum()),
         "track_rows": len(sim.tracks),
         "observations": len(obs.observations),

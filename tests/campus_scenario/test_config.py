@@ -1,0 +1,141 @@
+"""Scenario TOML -> frozen dataclasses, and the errors bad files get."""
+
+from __future__ import annotations
+
+import pytest
+
+from campus_scenario.config import DEFAULT_SCENARIO, ScenarioConfig, load_scenario
+from campus_scenario.demand import link_rates, mean_factor, profile_pieces, resolve_routes
+from campus_scenario.policy import LeastVisited
+from sumo_net.errors import InputError
+
+
+def test_default_scenario_is_the_papers_study():
+    cfg, _ = load_scenario()
+    assert DEFAULT_SCENARIO.is_file()
+    assert cfg.duration_s == 3600 and cfg.demand.rate_per_min == 1.62
+    assert cfg.shuttle.count == 1 and cfg.shuttle.speed_mps == 3.5
+    assert cfg.shuttle.policy == "least_visited"
+    assert (cfg.observer.range_m, cfg.observer.fov_deg) == (20.0, 160.0)
+    assert cfg.walkers.speed_mean_mps == 1.5 and cfg.walkers.speed_sd_mps == 0.4
+    assert cfg.map_path().name == "campus.net.xml" and cfg.map_path().is_file()
+
+
+def _load(tmp_path, text):
+    p = tmp_path / "s.toml"
+    p.write_text(text)
+    return load_scenario(p)[0]
+
+
+@pytest.mark.parametrize("text, fragments", [
+    ("[scenario]\nduraton_s = 5\n", ["unknown key 'duraton_s'", "allowed: name, map, duration_s"]),
+    ("[demand]\nrate = 1\n", ["[demand]", "unknown key 'rate'", "rate_per_min"]),
+    ("[demand]\nrate_per_min = -1.0\n", ["rate_per_min must be > 0"]),
+    ("[demand]\nrate_per_min = 0\n", ["rate_per_min must be > 0"]),
+    ("[scenario]\nduration_s = 0\n", ["duration_s must be > 0"]),
+    ("[scenario]\nduration_s = -60\n", ["duration_s must be > 0"]),
+    ("[shuttle]\ncount = 0\n", ["count must be >= 1"]),
+    ("[shuttle]\npolicy = 'random'\n", ["policy", "least_visited"]),
+    ("[scenario]\nduration_s = 'long'\n", ["duration_s", "expected a number"]),
+    ("[[demand.routes]]\nrate_per_min = 1.0\n", ["either links"]),
+    ("[[demand.routes]]\norigin = '1'\ndestination = '2'\nrate_per_min = 0.0\n",
+     ["rate_per_min must be > 0"]),
+    ("[observer]\nfov = 3\n", ["[observer]", "unknown key 'fov'"]),
+    ("not toml ===", ["not valid TOML"]),
+])
+def test_bad_files_name_file_and_key(tmp_path, text, fragments):
+    with pytest.raises(InputError) as e:
+        _load(tmp_path, text)
+    msg = str(e.value)
+    assert msg.startswith(str(tmp_path / "s.toml"))
+    assert "\n" not in msg
+    for f in fragments:
+        assert f in msg
+
+
+def test_routes_superpose_into_link_rates(campus_net, tmp_path):
+    cfg = _load(tmp_path, """
+[[demand.routes]]
+origin = "20"
+destination = "26"
+rate_per_min = 2.0
+[[demand.routes]]
+links = ["20->22"]
+rate_per_min = 0.5
+""")
+    routes = resolve_routes(campus_net, cfg.demand)
+    assert routes[0].links[0].startswith("20->") and routes[0].links[-1].endswith("->26")
+    lam = link_rates(campus_net, routes) * 60
+    idx = campus_net.link_ids.index("20->22")
+    # eq. 2: a link's rate is the sum of the rates of the routes through it
+    expect = 0.5 + (2.0 if "20->22" in routes[0].links else 0.0)
+    assert lam[idx] == pytest.approx(expect)
+    assert lam.sum() == pytest.approx(2.0 * len(routes[0].links) + 0.5)
+
+
+def test_shortest_route_is_minimum_length(campus_net):
+    import networkx as nx
+
+    cfg = ScenarioConfig()
+    from campus_scenario.config import DemandConfig, RouteDemand
+
+    d = DemandConfig(routes=(RouteDemand(1.0, origin="1", destination="27"),))
+    (r,) = resolve_routes(campus_net, d)
+    length = sum(campus_net.link(lid).length_m for lid in r.links)
+    assert length == pytest.approx(
+        nx.shortest_path_length(campus_net.graph, "1", "27", weight="length_m"))
+    assert cfg.demand.rate_per_min == 1.62
+
+
+def test_unknown_and_unreachable_routes(mini_net):
+    from campus_scenario.config import DemandConfig, RouteDemand
+
+    with pytest.raises(InputError, match="unknown junction '99'"):
+        resolve_routes(mini_net, DemandConfig(routes=(RouteDemand(1, origin="1",
+                                                                  destination="99"),)))
+    with pytest.raises(InputError, match="does not lead to"):
+        resolve_routes(mini_net, DemandConfig(routes=(RouteDemand(1, links=("1->2", "3->4")),)))
+    with pytest.raises(InputError, match="unknown link"):
+        resolve_routes(mini_net, DemandConfig(links=("1->9",)))
+
+
+def test_unreachable_od_pair():
+    from campus_scenario.config import DemandConfig, RouteDemand
+    from sumo_net.network import PedestrianNetwork
+
+    net = PedestrianNetwork.from_polylines({"a": (0, 0), "b": (100, 0), "c": (0, 500),
+                                            "d": (100, 500)}, [("a", "b"), ("c", "d")])
+    with pytest.raises(InputError, match="'d' is unreachable from origin 'a'"):
+        resolve_routes(net, DemandConfig(routes=(RouteDemand(1, origin="a", destination="d"),)))
+
+
+def test_profile_pieces_and_mean():
+    from campus_scenario.config import DemandConfig, ProfilePiece
+
+    d = DemandConfig(profile=(ProfilePiece(0, 1.0), ProfilePiece(600, 3.0),
+                              ProfilePiece(1200, 1.0)))
+    assert profile_pieces(d, 1800) == [(0, 600, 1.0), (600, 1200, 3.0), (1200, 1800, 1.0)]
+    assert mean_factor(d, 1800) == pytest.approx(5 / 3)
+    assert profile_pieces(d, 900) == [(0, 600, 1.0), (600, 900, 3.0)]
+    with pytest.raises(InputError, match="start at start_s = 0"):
+        DemandConfig(profile=(ProfilePiece(10, 1.0),))
+
+
+def test_least_visited_policy(campus_net):
+    import numpy as np
+
+    pol = LeastVisited(campus_net)
+    rng = np.random.default_rng(0)
+    # a link with two onward options besides the U-turn
+    link, opts = next((lk, o) for lk, o in campus_net.drive_successors.items()
+                      if len([x for x in o if x != campus_net.link(lk).reverse_id]) == 2)
+    cand = [o for o in opts if o != campus_net.link(link).reverse_id]
+    assert all(pol.choose("v", link, opts, rng) in cand for _ in range(20))
+    pol.visited("v", cand[0])
+    assert all(pol.choose("v", link, opts, rng) == cand[1] for _ in range(10))
+    pol.visited("v", cand[1])
+    picks = [pol.choose("v", link, opts, rng) for _ in range(60)]
+    assert set(picks) == set(cand)  # ties broken by the generator
+    # the U-turn only when it is the only option
+    rev = campus_net.link(link).reverse_id
+    assert pol.choose("v", link, (rev,), rng) == rev

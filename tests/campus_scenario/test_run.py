@@ -1,0 +1,188 @@
+"""`campus-mod run` end to end on the default campus (real libsumo simulations)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+from campus_scenario.cli import main
+from campus_scenario.config import load_scenario, replace
+from campus_scenario.cosim import simulate
+
+pytestmark = pytest.mark.sumo
+
+OUTPUTS = ("estimates.csv", "truth.csv", "observations.csv", "tracks.csv", "poses.csv",
+           "profile.csv", "counters.csv", "summary.json", "rates.png", "map.png",
+           "sumo/scenario.sumocfg", "sumo/demand.rou.xml", "sumo/counters.add.xml")
+
+
+@pytest.fixture(scope="module")
+def run600(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("run") / "seed1"
+    assert main(["run", "--duration", "600", "--seed", "1", "--out", str(out), "--quiet"]) == 0
+    return out
+
+
+def test_run_writes_all_outputs(run600):
+    for name in OUTPUTS:
+        assert (run600 / name).is_file(), name
+    est = pd.read_csv(run600 / "estimates.csv")
+    assert len(est) == 74 * 3
+    assert (est.groupby("method").size() == 74).all()
+    assert set(est["method"]) == {"moving_observer", "stationary_counter", "ground_truth"}
+    gt = est[est["method"] == "ground_truth"]
+    assert np.allclose(gt["rate_per_min"], 1.62)
+    assert gt["lower_per_min"].isna().all()
+    import json
+
+    s = json.loads((run600 / "summary.json").read_text())
+    assert s["completed"] is True and s["seed"] == 1 and s["links"] == 74
+    assert s["scenario"]["duration_s"] == 600
+
+
+def test_counter_counts_equal_truth_entries_that_passed_it(run600):
+    """Rule: a walker that entered link l is counted by l's E1 counter iff it passed the
+    middle of its lane before the run ended."""
+    est = pd.read_csv(run600 / "estimates.csv")
+    truth = pd.read_csv(run600 / "truth.csv", dtype={"from_node": str, "to_node": str})
+    counter = est[est["method"] == "stationary_counter"].set_index("link")["count"]
+    passed = truth[truth["passed_counter"]].groupby("link").size()
+    passed = passed.reindex(counter.index, fill_value=0)
+    assert (passed == counter).all()
+    # and the rule is not vacuous: walkers still before the middle at the end are not counted
+    assert (~truth["passed_counter"]).sum() > 0
+    assert counter.sum() > 500
+
+
+def test_same_seed_same_bytes_different_seed_differs(run600, tmp_path):
+    again = tmp_path / "again"
+    assert main(["run", "--duration", "600", "--seed", "1", "--out", str(again),
+                 "--quiet"]) == 0
+    for name in ("estimates.csv", "truth.csv", "tracks.csv", "poses.csv", "observations.csv"):
+        assert (again / name).read_bytes() == (run600 / name).read_bytes(), name
+    other = tmp_path / "other"
+    assert main(["run", "--duration", "600", "--seed", "2", "--out", str(other),
+                 "--quiet"]) == 0
+    assert (other / "estimates.csv").read_bytes() != (run600 / "estimates.csv").read_bytes()
+
+
+def test_sumocfg_runs_in_plain_sumo(run600, tmp_path):
+    import shutil
+    import subprocess
+
+    from sumo_net.build import sumo_binary, sumo_env
+
+    work = tmp_path / "sumo"
+    shutil.copytree(run600 / "sumo", work)
+    r = subprocess.run([str(sumo_binary("sumo")), "-c", str(work / "scenario.sumocfg"),
+                        "--end", "60", "--no-step-log"], capture_output=True, text=True,
+                       env=sumo_env(), check=False)
+    assert r.returncode == 0, r.stderr
+
+
+@pytest.mark.slow
+def test_hour_of_ground_truth_is_poisson_with_configured_speeds(tmp_path):
+    cfg, base = load_scenario()
+    from sumo_net.network import load_network
+
+    net = load_network(cfg.map_path(base))
+    res = simulate(cfg, net, tmp_path / "sumo", np.random.default_rng(11))
+    counts = res.truth.groupby("link").size().reindex(net.link_ids, fill_value=0).to_numpy()
+    mu = 1.62 * 60.0  # expected entries per link in one hour
+    # dispersion: sum (N - mu)^2 / mu ~ chi2(L) for independent Poisson(mu) counts
+    d = float(np.sum((counts - mu) ** 2 / mu))
+    p = stats.chi2.sf(d, df=len(counts))
+    assert 0.001 < p < 0.999, (d, p)
+    # the total: Poisson(74 mu), inside +-3.3 sd
+    assert abs(counts.sum() - 74 * mu) < 3.3 * np.sqrt(74 * mu)
+    # realised walking speeds (SUMO tripinfo: route length / duration) match the configured
+    # truncated normal N(1.5, 0.4) on [0.75, 2.5]
+    w = cfg.walkers
+    a, b = ((w.speed_min_mps - w.speed_mean_mps) / w.speed_sd_mps,
+            (w.speed_max_mps - w.speed_mean_mps) / w.speed_sd_mps)
+    dist = stats.truncnorm(a, b, loc=w.speed_mean_mps, scale=w.speed_sd_mps)
+    v = res.walk_speeds_mps
+    assert len(v) > 6000
+    assert abs(v.mean() - dist.mean()) < 0.05
+    assert abs(v.mean() - w.speed_mean_mps) < 0.05
+    assert abs(v.std() - dist.std()) < 0.03
+
+
+def test_interrupt_keeps_what_exists(tmp_path):
+    cfg, base = load_scenario()
+    cfg = replace(cfg, duration_s=300.0)
+    from sumo_net.network import load_network
+
+    net = load_network(cfg.map_path(base))
+
+    def stop(t, total):
+        if t >= 100:
+            raise KeyboardInterrupt
+
+    res = simulate(cfg, net, tmp_path / "sumo", np.random.default_rng(1), progress=stop)
+    assert res.completed is False
+    assert 100 <= res.sim_time_s < 120
+    assert len(res.poses) > 0 and res.poses["time_s"].max() <= res.sim_time_s
+    assert len(res.truth) > 0
+
+
+def test_interrupted_run_writes_summary_marked_incomplete(tmp_path, monkeypatch):
+    import json
+
+    import campus_scenario.outputs as outputs
+
+    calls = {"n": 0}
+    real_call = outputs.Progress.__call__
+
+    def interrupting(self, done, total):
+        calls["n"] += 1
+        if done >= 60:
+            raise KeyboardInterrupt
+        return real_call(self, done, total)
+
+    monkeypatch.setattr(outputs.Progress, "__call__", interrupting)
+    out = tmp_path / "out"
+    assert main(["run", "--duration", "300", "--out", str(out), "--quiet"]) == 130
+    s = json.loads((out / "summary.json").read_text())
+    assert s["completed"] is False and s["simulated_s"] < 300
+    assert len(pd.read_csv(out / "estimates.csv")) == 74 * 3
+
+
+def _fails(capsys, argv, *fragments):
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    for f in fragments:
+        assert f in err, err
+
+
+def test_bad_scenarios_exit_2(capsys, tmp_path, mini_net_path):
+    p = tmp_path / "bad.toml"
+    p.write_text("[demand]\nrate_per_min = 1.0\nspeed = 3\n")
+    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "bad.toml", "'speed'",
+           "allowed:")
+    p.write_text("[scenario]\nduration_s = -5.0\n")
+    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "duration_s must be > 0")
+    p.write_text("[[demand.routes]]\norigin = '5'\ndestination = '99'\nrate_per_min = 1.0\n")
+    _fails(capsys, ["run", str(p), "--net", str(mini_net_path), "--out", str(tmp_path / "o")],
+           "unknown junction '99'")
+    _fails(capsys, ["run", str(tmp_path / "missing.toml")], "missing.toml", "no such file")
+    assert not (tmp_path / "o" / "estimates.csv").exists()
+
+
+def test_map_where_the_shuttle_drives_nowhere(capsys, tmp_path):
+    from sumo_net.build import build_network
+
+    (tmp_path / "f.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/>'
+        '<node id="c" x="100" y="100"/></nodes>')
+    (tmp_path / "f.edg.xml").write_text(
+        '<edges><edge id="ab" from="a" to="b" allow="pedestrian" width="3"/>'
+        '<edge id="bc" from="b" to="c" allow="pedestrian" width="3"/></edges>')
+    net = build_network([tmp_path], tmp_path / "net" / "f.net.xml")
+    _fails(capsys, ["run", "--net", str(net), "--duration", "60", "--out",
+                    str(tmp_path / "o")], "f.net.xml", "the shuttle can drive nowhere")
