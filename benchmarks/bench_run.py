@@ -28,7 +28,7 @@ from sumo_net.session import SumoSession
 def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) -> float:
     routes = resolve_routes(net, cfg.demand)
     net_copy, rou, add, _ = write_sumo_files(cfg, net, routes, workdir, seed)
-    n = int(round(cfg.duration_s / cfg.step_s))
+    n = round(cfg.duration_s / cfg.step_s)
     t0 = time.perf_counter()
     with SumoSession(net_copy, routes=[rou], additional=[add] if detectors else [],
                      step_s=cfg.step_s, seed=seed,
