@@ -152,6 +152,9 @@ def build_network(sources: Sequence[str | Path], out: str | Path) -> Path:
             from sumo_net.network import read_buildings
 
             read_buildings(src.polygons)  # validate before anything is written
+        # netconvert records its output path in the file's header: name the real one
+        text = tmp_net.read_text()
+        tmp_net.write_text(text.replace(str(tmp_net), out.name, 1))
         os.replace(tmp_net, out)
     if src.polygons is not None:
         poly_out = out.with_name(out.name.removesuffix(".net.xml") + ".poly.xml")

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T02:09:22.536836+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T02:19:49.475691+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -9,7 +9,7 @@
     </input>
 
     <output>
-        <output-file value="sumo_net/maps/campus/tmpxy3gfmmk/campus.net.xml"/>
+        <output-file value="campus.net.xml"/>
     </output>
 
     <processing>
