@@ -103,6 +103,15 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--fov-deg", type=_positive_float, default=160.0,
                    help="sensing field of view (deg)")
     e.add_argument("--confidence", type=float, default=0.9, help="confidence level (0-1)")
+    e.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
+    e.add_argument("--obs-rate-hz", type=_positive_float, default=2.0,
+                   help="observation instants per second (default 2)")
+    e.add_argument("--speed-average", choices=["pooled", "paper"], default="pooled",
+                   help="exposure rule: pooled (default, unbiased) or paper (harmonic mean of "
+                   "the window's speeds)")
+    e.add_argument("--occlusion", action="store_true",
+                   help="subtract what buildings hide from the sensing region")
+    e.add_argument("--no-figures", action="store_true", help="no estimates.png / profile.png")
     e.add_argument("--out", default="out", metavar="DIR", help="output directory")
     e.add_argument("--quiet", action="store_true", help="no progress output")
     e.set_defaults(handler=_cmd_estimate)

@@ -183,7 +183,11 @@ class ScenarioConfig:
         A shipped map name (``"campus"``) or a path to a ``.net.xml`` (relative paths are
         relative to the TOML file).
     duration_s, step_s : float
-        Simulated time and SUMO step (s).
+        Measured time and SUMO step (s).
+    warmup_s : float
+        Simulated time before the measurement starts (s): walkers fill the links to their
+        steady state, then the shuttles start and counters and ground truth count. A multiple
+        of 60 s (the counters' period).
     seed : int
         Root seed of the run's numpy Generator (SUMO's seed is drawn from it).
     """
@@ -193,6 +197,7 @@ class ScenarioConfig:
     duration_s: float = 3600.0
     step_s: float = 0.1
     seed: int = 1
+    warmup_s: float = 300.0
     demand: DemandConfig = field(default_factory=DemandConfig)
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
     shuttle: ShuttleConfig = field(default_factory=ShuttleConfig)
@@ -205,6 +210,8 @@ class ScenarioConfig:
             _fail("scenario", f"duration_s must be > 0, got {self.duration_s}")
         if not 0 < self.step_s <= 1:
             _fail("scenario", f"step_s must be in (0, 1], got {self.step_s}")
+        if self.warmup_s < 0 or self.warmup_s % 60 != 0:
+            _fail("scenario", f"warmup_s must be a multiple of 60 s, >= 0, got {self.warmup_s}")
 
     def map_path(self, base: Path | None = None) -> Path:
         """Path of the network file this scenario uses."""

@@ -23,6 +23,7 @@ import pandas as pd
 from campus_scenario.config import ScenarioConfig
 from campus_scenario.counters import CounterLayout, read_counts, write_counters
 from campus_scenario.demand import (
+    PERSON_LENGTH_M,
     Route,
     link_rates,
     mean_factor,
@@ -55,7 +56,8 @@ class SimulationResult:
     link_rate_per_s : ndarray, shape (L,)
         Configured (ground-truth) link rates, time-averaged over the run (1/s).
     truth : DataFrame
-        Link-entry events: person, link, from_node, to_node, t_s, speed_mps.
+        Link-entry events: person, link, from_node, to_node, t_s, speed_mps, in_window
+        (entries during the warm-up are kept: their walkers may pass a counter later).
     counter_count : ndarray of int, shape (L,)
         Stationary-counter counts per link.
     counter_per_period : ndarray of int, shape (L, P)
@@ -78,6 +80,7 @@ class SimulationResult:
     counter_per_period: np.ndarray
     counter_period_s: float
     truth_passed_counter: np.ndarray
+    warmup_s: float
     tracks: pd.DataFrame
     poses: pd.DataFrame
     completed: bool
@@ -87,6 +90,16 @@ class SimulationResult:
     person_of_track: dict[int, str] = field(default_factory=dict)
     truth_polls: int = 0
     walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    @property
+    def measured_s(self) -> float:
+        """Length of the measurement window (after the warm-up) that was simulated (s)."""
+        return max(0.0, self.sim_time_s - self.warmup_s)
+
+    def truth_counts(self) -> np.ndarray:
+        """Ground-truth link entries inside the measurement window, shape (L,)."""
+        d = self.truth[self.truth["in_window"]]
+        return d.groupby("link").size().reindex(self.net.link_ids, fill_value=0).to_numpy()
 
 
 def _edge_lane_lengths(net: PedestrianNetwork) -> dict[str, float]:
@@ -109,7 +122,7 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
     lane_len = _edge_lane_lengths(net)
     rou = workdir / "demand.rou.xml"
     write_routes_file(rou, net, routes, cfg.demand, cfg.walkers, cfg.duration_s,
-                      cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len)
+                      cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s)
     add = workdir / "counters.add.xml"
     layout = write_counters(add, net, net.lane_lengths_m, "counters.out.xml", COUNTER_PERIOD_S)
     opts = dict(zip(SUMO_OPTIONS[::2], SUMO_OPTIONS[1::2], strict=True))
@@ -125,7 +138,7 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
     </input>
     <time>
         <begin value="0"/>
-        <end value="{cfg.duration_s:g}"/>
+        <end value="{cfg.warmup_s + cfg.duration_s:g}"/>
         <step-length value="{cfg.step_s:g}"/>
     </time>
     <random_number>
@@ -194,7 +207,8 @@ def simulate(
     perception = perception or OraclePerception(cfg.observer)
     policy = make_policy(cfg.shuttle.policy, net)
     edge_link = {lk.drive_edge: lk.id for lk in net.drivable_links}
-    truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps)
+    truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
+                          PERSON_LENGTH_M)
     vids = [f"gem{k}" for k in range(cfg.shuttle.count)]
     radius = cfg.observer.range_m + max(abs(x) for x in cfg.observer.mount_offset_m) \
         + cfg.perception.candidate_margin_m
@@ -205,21 +219,29 @@ def simulate(
     trk_id: list[np.ndarray] = []
     trk_xy: list[np.ndarray] = []
     trk_v: list[np.ndarray] = []
-    n_steps = round(cfg.duration_s / cfg.step_s)
+    warm = round(cfg.warmup_s / cfg.step_s)
+    n_steps = warm + round(cfg.duration_s / cfg.step_s)
+    t_start = warm * cfg.step_s
+    t_end = n_steps * cfg.step_s
     completed = True
     wall0 = time.perf_counter()
-    end_positions: dict[str, tuple[int, float, bool]] = {}
+    at_start: dict[tuple[str, int], bool] = {}
+    at_end: dict[tuple[str, int], bool] = {}
     tripinfo = workdir / "tripinfo.out.xml"
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
-                     seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{cfg.duration_s:g}",
+                     seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
         ls = s.sumo
-        for vid, lid in zip(vids, starts, strict=True):
-            first = net.link(lid)
-            policy.visited(vid, lid)
-            nxt = policy.choose(vid, lid, net.drive_successors[lid], policy_rng)
-            s.add_vehicle(vid, [first.drive_edge, net.link(nxt).drive_edge], type_id="gem",
-                          speed_mps=cfg.shuttle.speed_mps)
+
+        def start_shuttles() -> None:
+            for vid, lid in zip(vids, starts, strict=True):
+                policy.visited(vid, lid)
+                nxt = policy.choose(vid, lid, net.drive_successors[lid], policy_rng)
+                s.add_vehicle(vid, [net.link(lid).drive_edge, net.link(nxt).drive_edge],
+                              type_id="gem", speed_mps=cfg.shuttle.speed_mps)
+
+        if warm == 0:
+            start_shuttles()
         last_road = dict.fromkeys(vids, "")
         subscribed: set[str] = set()
         report_every = max(1, round(10.0 / cfg.step_s))
@@ -227,6 +249,9 @@ def simulate(
             for k in range(n_steps):
                 t = s.step()
                 truth.step(s)
+                if k + 1 == warm:  # the measurement starts now
+                    at_start = truth.passed_middle(s)
+                    start_shuttles()
                 running = s.vehicle_ids()
                 poses = s.vehicle_poses()
                 for j, vid in enumerate(running):
@@ -253,16 +278,23 @@ def simulate(
                     pose_rows.append(np.column_stack([np.full(len(running), t), poses]))
                     pose_vid.append(running)
                 if progress is not None and (k + 1) % report_every == 0:
-                    progress(t, cfg.duration_s)
+                    progress(t, t_end)
         except KeyboardInterrupt:
             completed = False
         sim_time = s.time_s
-        end_positions = truth.positions_at_end(s)
+        at_end = truth.passed_middle(s)
     wall = time.perf_counter() - wall0
 
-    counts, per = read_counts(workdir / "counters.out.xml", layout, net, sim_time)
+    counts, per = read_counts(workdir / "counters.out.xml", layout, net, t_start,
+                              max(sim_time, t_start))
     truth_df = truth.entries_frame()
-    passed = _passed_counter(truth, truth_df, end_positions, layout, net)
+    truth_df["in_window"] = (truth_df["t_s"] >= t_start) & (truth_df["t_s"] < sim_time)
+    before = truth.passed_by(at_start, t_start) if warm else set()
+    after = truth.passed_by(at_end, sim_time)
+    index = {lid: i for i, lid in enumerate(net.link_ids)}
+    passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
+                       for p, lid in zip(truth_df["person"], truth_df["link"], strict=True)],
+                      dtype=bool)
     poses_df = _poses_frame(pose_rows, pose_vid)
     tracks_df = _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
     person_of_track = getattr(perception, "person_of_track", {})
@@ -270,7 +302,8 @@ def simulate(
     return SimulationResult(
         net=net, config=cfg, sumo_seed=sumo_seed, routes=routes, link_rate_per_s=lam,
         truth=truth_df, counter_count=counts, counter_per_period=per,
-        counter_period_s=layout.period_s, truth_passed_counter=passed, tracks=tracks_df,
+        counter_period_s=layout.period_s, truth_passed_counter=passed, warmup_s=t_start,
+        tracks=tracks_df,
         poses=poses_df, completed=completed, sim_time_s=sim_time, wall_s=wall,
         visits=dict(getattr(policy, "visits", {})), person_of_track=person_of_track,
         truth_polls=truth.polls, walk_speeds_mps=walk_speeds,
@@ -292,32 +325,6 @@ def realised_walk_speeds(tripinfo: Path) -> np.ndarray:
             elif el.tag == "personinfo":
                 el.clear()
     return np.asarray(out)
-
-
-def _passed_counter(truth: TruthRecorder, df: pd.DataFrame,
-                    end_positions: dict[str, tuple[int, float, bool]],
-                    layout: CounterLayout, net: PedestrianNetwork) -> np.ndarray:
-    """Counting rule: an entry is counted iff its walker passed the lane's middle by the end.
-
-    A walker that left the link (exit recorded) passed it; one still on the link at the end
-    passed it iff its lane position is beyond the middle in its walking direction.
-    """
-    exited = {(p, li) for p, li, _t in truth.exits}
-    ids = net.link_ids
-    index = {lid: i for i, lid in enumerate(ids)}
-    out = np.zeros(len(df), dtype=bool)
-    for r, (pid, lid) in enumerate(zip(df["person"], df["link"], strict=True)):
-        li = index[lid]
-        if (pid, li) in exited:
-            out[r] = True
-            continue
-        pos = end_positions.get(pid)
-        if pos is None or pos[0] != li:
-            continue
-        lk = net.link(lid)
-        mid = net.lane_lengths_m[lk.ped_lanes[0]] / 2.0 if lk.ped_lanes else lk.length_m / 2
-        out[r] = pos[1] > mid if pos[2] else pos[1] < mid
-    return out
 
 
 def _poses_frame(rows: list[np.ndarray], vid: list[np.ndarray]) -> pd.DataFrame:

@@ -8,7 +8,8 @@ the loop on lane ``B->A`` with walkBackward count exactly the walkers of link ``
 an XML file that is parsed after the run.
 
 Counting rule (what the tests check): a walker who entered link l is counted by l's counter
-iff it passed the middle of its lane before the run ended.
+iff it passed the middle of its lane during the measurement window (after the warm-up,
+before the run ended).
 """
 
 from __future__ import annotations
@@ -69,8 +70,8 @@ def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, f
 
 
 def read_counts(output: Path, layout: CounterLayout, net: PedestrianNetwork,
-                duration_s: float) -> tuple[np.ndarray, np.ndarray]:
-    """Per-link counts from the loops' output.
+                start_s: float, end_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per-link counts from the loops' output, over the periods in [start_s, end_s).
 
     Returns
     -------
@@ -79,7 +80,7 @@ def read_counts(output: Path, layout: CounterLayout, net: PedestrianNetwork,
     per_period : ndarray of int, shape (L, P)
         Counts per aggregation period (P = ceil(duration / period)).
     """
-    n_per = int(np.ceil(duration_s / layout.period_s - 1e-9))
+    n_per = max(1, int(np.ceil((end_s - start_s) / layout.period_s - 1e-9)))
     det_link = {d: i for i, lid in enumerate(net.link_ids) for d in layout.detectors[lid]}
     per = np.zeros((len(net.links), n_per), dtype=np.int64)
     if output.is_file():
@@ -89,7 +90,8 @@ def read_counts(output: Path, layout: CounterLayout, net: PedestrianNetwork,
             i = det_link.get(el.get("id", ""))
             if i is None:
                 continue
-            k = min(int(float(el.get("begin", "0")) // layout.period_s), n_per - 1)
-            per[i, k] += int(el.get("nVehContrib", "0"))
+            k = int((float(el.get("begin", "0")) - start_s + 1e-6) // layout.period_s)
+            if 0 <= k < n_per:
+                per[i, k] += int(el.get("nVehContrib", "0"))
             el.clear()
     return per.sum(axis=1), per

@@ -43,12 +43,15 @@ class TruthRecorder:
     desired_speed_mps : float
         The walkers' vType ``desiredMaxSpeed``; a walker's speed is this times its
         ``speedFactor`` (constant: the striping model runs without dawdling).
+    person_length_m : float
+        The walkers' vType length (m): an E1 loop counts a walker once its back has passed.
     """
 
     net: PedestrianNetwork
     lane_lengths: dict[str, float]
     step_s: float
     desired_speed_mps: float
+    person_length_m: float = 0.215
     entries: list[tuple[str, int, float, float]] = field(default_factory=list)
     exits: list[tuple[str, int, float]] = field(default_factory=list)
     polls: int = 0
@@ -126,14 +129,32 @@ class TruthRecorder:
     def _is_forward(self, road: str, link: int) -> bool:
         return self._edge_link.get((road, True)) == link
 
-    def positions_at_end(self, s: SumoSession) -> dict[str, tuple[int, float, bool]]:
-        """For walkers on a link now: (link index, lane position (m), walking forward)."""
-        out = {}
+    def passed_middle(self, s: SumoSession) -> dict[tuple[str, int], bool]:
+        """Now: for each walker believed on a link, has its back passed the middle of its lane?
+
+        The walker's road is read afresh: one that has already left its link (not yet polled)
+        has passed the middle.
+        """
+        out: dict[tuple[str, int], bool] = {}
+        p = s.sumo.person
         for pid, w in self._walkers.items():
-            if w.link >= 0:
-                out[pid] = (w.link, float(s.sumo.person.getLanePosition(pid)),
-                            self._is_forward(w.road, w.link))
+            if w.link < 0:
+                continue
+            if p.getRoadID(pid) != w.road:
+                out[(pid, w.link)] = True
+                continue
+            pos = float(p.getLanePosition(pid))
+            mid, b = self.lane_lengths[w.road] / 2.0, self.person_length_m
+            out[(pid, w.link)] = (pos - b >= mid if self._is_forward(w.road, w.link)
+                                  else pos + b <= mid)
         return out
+
+    def passed_by(self, snapshot: dict[tuple[str, int], bool], t_s: float) -> set[tuple[str, int]]:
+        """(walker, link) pairs that had passed their link's middle at ``t_s``, given the
+        :meth:`passed_middle` snapshot taken then."""
+        done = {(p, li) for p, li, t in self.exits if t <= t_s + 1e-9}
+        done.update(k for k, v in snapshot.items() if v)
+        return done
 
     def entries_frame(self) -> pd.DataFrame:
         """truth.csv rows: person, link, from_node, to_node, t_s, speed_mps (time order)."""

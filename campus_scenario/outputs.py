@@ -3,43 +3,24 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from observer.estimate import ESTIMATE_COLUMNS
+from observer.io import FLOAT_FORMAT, atomic_write
 from observer.poisson import poisson_rate_interval
 
-ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
-                    "lower_per_min", "upper_per_min", "count", "exposure_s", "observations")
-#: Fixed float format of the summary CSVs (tracks and poses keep full precision).
-FLOAT_FORMAT = "%.10g"
-
-
-def atomic_write(path: Path, write: Callable[[Path], None]) -> None:
-    """Write ``path`` through a temporary file in the same directory, then rename.
-
-    A crash or Ctrl-C never leaves a half-written ``path``.
-    """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+__all__ = ["FLOAT_FORMAT", "atomic_write"]
 
 
 def write_csv(df: pd.DataFrame, path: Path, float_format: str | None = FLOAT_FORMAT) -> None:
-    """Atomically write a DataFrame as CSV (``float_format=None``: full round-trip precision)."""
+    """Atomically write a DataFrame as CSV with the observer's fixed float format
+    (``float_format=None``: full round-trip precision, for logs)."""
     atomic_write(path, lambda p: df.to_csv(p, index=False, float_format=float_format,
                                            lineterminator="\n"))
 

@@ -133,9 +133,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     t_est = time.perf_counter() - t1
 
     links = list(net.links.values())
-    T = sim.sim_time_s
-    truth_counts = (sim.truth.groupby("link").size().reindex(net.link_ids, fill_value=0)
-                    .to_numpy())
+    T = sim.measured_s
+    truth_counts = sim.truth_counts()
     counter = method_rows(links, "stationary_counter", sim.counter_count,
                           np.full(len(links), T), cfg.observer.confidence)
     truth_rows = method_rows(links, "ground_truth", truth_counts, np.full(len(links), T),
@@ -198,11 +197,12 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "network": str(sim.net.source),
         "links": len(sim.net.links),
         "completed": sim.completed,
-        "simulated_s": sim.sim_time_s,
+        "simulated_s": sim.measured_s,
         "requested_s": cfg.duration_s,
+        "measurement_window_s": [sim.warmup_s, sim.sim_time_s],
         "versions": _versions(),
         "metrics": headline(est, truth, cfg.observer.confidence),
-        "walkers_entered": len(sim.truth),
+        "walkers_entered": int(sim.truth["in_window"].sum()),
         "walks_finished": len(sim.walk_speeds_mps),
         "realised_walk_speed_mps": {
             "mean": float(np.mean(sim.walk_speeds_mps)) if len(sim.walk_speeds_mps) else None,

@@ -70,6 +70,21 @@ def test_same_seed_same_bytes_different_seed_differs(run600, tmp_path):
     assert (other / "estimates.csv").read_bytes() != (run600 / "estimates.csv").read_bytes()
 
 
+def test_reestimating_the_logs_reproduces_the_run(run600, tmp_path, campus_net_path):
+    """`campus-mod estimate` on a run's tracks.csv and poses.csv gives its moving_observer
+    rows exactly (same bytes)."""
+    out = tmp_path / "est"
+    assert main(["estimate", "--net", str(campus_net_path), "--tracks",
+                 str(run600 / "tracks.csv"), "--poses", str(run600 / "poses.csv"),
+                 "--out", str(out), "--quiet", "--no-figures"]) == 0
+    run_lines = (run600 / "estimates.csv").read_text().splitlines()
+    est_lines = (out / "estimates.csv").read_text().splitlines()
+    assert est_lines[0] == run_lines[0]
+    mo = [ln for ln in run_lines[1:] if ",moving_observer," in ln]
+    assert len(mo) == 74 and est_lines[1:] == mo
+    assert (out / "observations.csv").read_bytes() == (run600 / "observations.csv").read_bytes()
+
+
 def test_sumocfg_runs_in_plain_sumo(run600, tmp_path):
     import shutil
     import subprocess
@@ -91,7 +106,8 @@ def test_hour_of_ground_truth_is_poisson_with_configured_speeds(tmp_path):
 
     net = load_network(cfg.map_path(base))
     res = simulate(cfg, net, tmp_path / "sumo", np.random.default_rng(11))
-    counts = res.truth.groupby("link").size().reindex(net.link_ids, fill_value=0).to_numpy()
+    counts = res.truth_counts()
+    assert res.measured_s == pytest.approx(3600.0)
     mu = 1.62 * 60.0  # expected entries per link in one hour
     # dispersion: sum (N - mu)^2 / mu ~ chi2(L) for independent Poisson(mu) counts
     d = float(np.sum((counts - mu) ** 2 / mu))
@@ -120,12 +136,12 @@ def test_interrupt_keeps_what_exists(tmp_path):
     net = load_network(cfg.map_path(base))
 
     def stop(t, total):
-        if t >= 100:
+        if t >= cfg.warmup_s + 100:
             raise KeyboardInterrupt
 
     res = simulate(cfg, net, tmp_path / "sumo", np.random.default_rng(1), progress=stop)
     assert res.completed is False
-    assert 100 <= res.sim_time_s < 120
+    assert 100 <= res.measured_s < 120
     assert len(res.poses) > 0 and res.poses["time_s"].max() <= res.sim_time_s
     assert len(res.truth) > 0
 
@@ -140,7 +156,7 @@ def test_interrupted_run_writes_summary_marked_incomplete(tmp_path, monkeypatch)
 
     def interrupting(self, done, total):
         calls["n"] += 1
-        if done >= 60:
+        if done >= 360:
             raise KeyboardInterrupt
         return real_call(self, done, total)
 
