@@ -45,7 +45,13 @@ def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "") -> None:
     ax.set_xticks(x, links, rotation=90, fontsize=6)
     ax.set_ylabel("arrival rate (ped/min)")
     ax.set_xlim(-1, len(links))
-    ax.set_ylim(bottom=0)
+    # links seen for a few seconds have huge upper bounds: keep the scale of the rates
+    truth = est.loc[est["method"] == "ground_truth", "rate_per_min"].to_numpy(float)
+    top = 4.0 * float(np.nanmax(truth)) if np.isfinite(truth).any() else None
+    ax.set_ylim(0, top)
+    if top is not None and np.nanmax(est["upper_per_min"].to_numpy(float), initial=0) > top:
+        ax.text(0.01, 0.97, "upper bounds above the axis are cut", transform=ax.transAxes,
+                fontsize=7, va="top", color="0.4")
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     if title:
@@ -75,7 +81,11 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
         segs.append(np.asarray(off.coords))
         vals.append(g["rate_per_min"].get(lk.id, np.nan))
     v = np.asarray(vals, dtype=float)
-    lc = LineCollection(segs, array=np.ma.masked_invalid(v), cmap="viridis", linewidths=3)
+    seen = np.isfinite(v)
+    ax.add_collection(LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if not ok],
+                                     colors="0.6", linewidths=1.5, linestyles="dotted"))
+    lc = LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if ok], array=v[seen],
+                        cmap="viridis", linewidths=3)
     ax.add_collection(lc)
     fig.colorbar(lc, ax=ax, label=f"{method.replace('_', ' ')} rate (ped/min)", shrink=0.8)
     for n, (x, y) in net.nodes.items():
@@ -86,6 +96,8 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
                 color="tab:orange", alpha=0.4)
     ax.set_aspect("equal")
     ax.autoscale_view()
+    ax.set_title("directed links drawn on their right-hand side; dotted: not observed",
+                 fontsize=8)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
