@@ -423,7 +423,8 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
         mo = d[(d["link"] == lid) & (d["method"] == "moving_observer")
                & (d["speed_average"] == "pooled")].dropna(subset=["rate_per_min"])
         tr = np.interp(mo["time_s"], t["time_s"], t["rate_per_min"])
-        corr = float(np.corrcoef(mo["rate_per_min"], tr)[0, 1]) if len(mo) > 2 else np.nan
+        ok = len(mo) > 2 and np.std(mo["rate_per_min"]) > 0 and np.std(tr) > 0
+        corr = float(np.corrcoef(mo["rate_per_min"], tr)[0, 1]) if ok else np.nan
         lines.append({"link": lid, "corr_moving_vs_truth": corr,
                       "moving_peak_per_min": float(mo["rate_per_min"].max()) if len(mo)
                       else np.nan,

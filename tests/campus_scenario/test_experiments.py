@@ -1,0 +1,106 @@
+"""Monte Carlo experiments: quick variants, resume, failures, and the Dask path."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from campus_scenario.experiments import EXPERIMENTS, run_experiment
+from campus_scenario.runner import run_tasks
+
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
+
+
+@pytest.mark.parametrize("name", ["network", "visits", "rates", "profile"])
+def test_quick_experiment_writes_table_figures_summary(name, tmp_path):
+    out, report = run_experiment(name, quick=True, runs=2 if name != "profile" else 1,
+                                 workers=2, out=tmp_path / name, progress=False)
+    assert not report.failed
+    assert (out / "results.csv").is_file() and (out / "summary.md").is_file()
+    assert list(out.glob("*.png"))
+    df = pd.read_csv(out / "results.csv")
+    assert {"moving_observer", "stationary_counter", "ground_truth"} <= set(df["method"])
+    text = (out / "summary.md").read_text()
+    assert "coverage" in text or name == "profile"
+    n_tasks = len(EXPERIMENTS[name].tasks(2 if name != "profile" else 1, True))
+    assert len(list((out / "runs").glob("*.csv"))) == n_tasks
+
+
+def test_quick_network_metrics_have_both_speed_averages(tmp_path):
+    out, _ = run_experiment("network", quick=True, runs=1, workers=1, out=tmp_path / "n",
+                            progress=False)
+    text = (out / "summary.md").read_text()
+    for label in ("moving_observer (pooled)", "moving_observer (paper)", "stationary_counter"):
+        assert label in text
+    assert "CI width ratio" in text
+
+
+def _boom_on_second(task):
+    if task["id"].endswith("1"):
+        raise RuntimeError("deliberate failure")
+    return pd.DataFrame({"run": [task["id"]], "x": [1.0]})
+
+
+def test_failed_run_is_recorded_and_others_kept(tmp_path):
+    tasks = [{"id": f"t{i}"} for i in range(3)]
+    rep = run_tasks(_boom_on_second, tasks, tmp_path, workers=2, progress=False)
+    assert rep.failed == ["t1"] and rep.done == 2
+    assert "deliberate failure" in (tmp_path / "t1.error.txt").read_text()
+    assert (tmp_path / "t0.csv").is_file() and (tmp_path / "t2.csv").is_file()
+    # a rerun skips what exists and retries the failure
+    rep2 = run_tasks(_boom_on_second, tasks, tmp_path, workers=1, progress=False)
+    assert rep2.skipped == 2 and rep2.failed == ["t1"]
+
+
+def test_resume_after_kill(tmp_path):
+    out = tmp_path / "visits"
+    cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "visits", "--quick",
+           "--runs", "3", "--workers", "1", "--out", str(out)]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    runs = out / "runs"
+    deadline = time.time() + 240
+    while time.time() < deadline and len(list(runs.glob("*.csv"))) < 1:
+        time.sleep(0.2)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    first = {f.name: f.stat().st_mtime_ns for f in runs.glob("*.csv")}
+    n_tasks = len(EXPERIMENTS["visits"].tasks(3, True))
+    assert 1 <= len(first) < n_tasks
+    assert not list(runs.glob(".*.tmp"))  # nothing half-written
+    r = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    assert f"{n_tasks} of {n_tasks} runs finished" in r.stdout
+    for name, mtime in first.items():  # finished runs were not redone
+        assert (runs / name).stat().st_mtime_ns == mtime
+
+
+def test_dask_local_cluster(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        out, report = run_experiment("rates", quick=True, runs=1,
+                                     scheduler=cluster.scheduler_address,
+                                     out=tmp_path / "rates", progress=False)
+    assert not report.failed and report.done == len(EXPERIMENTS["rates"].tasks(1, True))
+    assert "dask" in (out / "summary.md").read_text()
+
+
+def test_report_assembles_results_doc(tmp_path):
+    from campus_scenario.report import build
+
+    exp = tmp_path / "experiments"
+    (exp / "rates").mkdir(parents=True)
+    (exp / "rates" / "summary.md").write_text("# experiment `rates`\n\n## rates\n\n![r](rates.png)\n")
+    (exp / "rates" / "rates.png").write_bytes(b"png")
+    doc = build(exp, tmp_path / "docs" / "results.md")
+    text = doc.read_text()
+    assert "](figures/rates/rates.png)" in text and "Not run yet" in text
+    assert (tmp_path / "docs" / "figures" / "rates" / "rates.png").is_file()
