@@ -7,7 +7,6 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -98,7 +97,8 @@ def test_report_assembles_results_doc(tmp_path):
 
     exp = tmp_path / "experiments"
     (exp / "rates").mkdir(parents=True)
-    (exp / "rates" / "summary.md").write_text("# experiment `rates`\n\n## rates\n\n![r](rates.png)\n")
+    (exp / "rates" / "summary.md").write_text(
+        "# experiment `rates`\n\n## rates\n\n![r](rates.png)\n")
     (exp / "rates" / "rates.png").write_bytes(b"png")
     doc = build(exp, tmp_path / "docs" / "results.md")
     text = doc.read_text()
