@@ -1,0 +1,318 @@
+"""Camera emulation: pedestrian bounding boxes and their bearing vectors in the map frame.
+
+Each camera is a pinhole (``fx = (W/2) / tan(hfov/2)``, principal point at the image centre)
+mounted at a yaw on the vehicle. A box is made with the *true* extrinsics and intrinsics
+(which differ from the nominal ones by a calibration error drawn once per run) and turned
+back into bearings with the *nominal* calibration and the *localized* pose, as on the vehicle:
+that difference is the calibration error DF is robust to (paper III-C).
+
+Box edges: the tangents from the camera to a circle of ``person_halfwidth_m`` around the
+person, ``u = cx - fx tan(bearing)`` (u grows to the right, bearings CCW). A box is detected
+with probability ``p_near / (1 + exp((r - r50) / scale))`` if at least two of the three rays
+(left edge, middle, right edge) reach the person unobstructed by buildings and other persons.
+False boxes: Poisson per frame at random columns, and on pedestrian-like clutter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fusion.config import CameraConfig
+from fusion.raycast import _circle_t, _segment_t
+
+#: Box truth codes besides person row indices (>= 0).
+BOX_FALSE = -1
+BOX_LOOKALIKE = -2
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """True camera parameters relative to the nominal ones (the calibration error).
+
+    Attributes
+    ----------
+    yaw_err_rad : (c,) float array
+        True yaw minus nominal yaw per camera (rad).
+    xy_err_m : (c, 2) float array
+        True minus nominal mount position per camera, vehicle frame (m).
+    focal_scale : (c,) float array
+        True focal length / nominal focal length.
+    """
+
+    yaw_err_rad: np.ndarray
+    xy_err_m: np.ndarray
+    focal_scale: np.ndarray
+
+    @staticmethod
+    def exact(n_cameras: int) -> Calibration:
+        """No calibration error."""
+        return Calibration(np.zeros(n_cameras), np.zeros((n_cameras, 2)), np.ones(n_cameras))
+
+    @staticmethod
+    def draw(config: CameraConfig, rng: np.random.Generator) -> Calibration:
+        """Draw each camera's calibration error once (normal, the config's sigmas)."""
+        c = len(config.yaws_deg)
+        off = np.radians(np.asarray(config.calib_yaw_offset_deg or np.zeros(c), float))
+        return Calibration(
+            rng.normal(0.0, np.radians(config.calib_yaw_sigma_deg), c) + off,
+            rng.normal(0.0, config.calib_xy_sigma_m, (c, 2)),
+            1.0 + rng.normal(0.0, config.calib_focal_rel_sigma, c),
+        )
+
+
+@dataclass(frozen=True)
+class Boxes:
+    """Bounding boxes of a batch of camera frames, with their map-frame bearing vectors.
+
+    Attributes
+    ----------
+    frame : (m,) int array
+        Camera frame (index into the batch's camera times).
+    camera : (m,) int array
+        Camera index.
+    u_px : (m, 3) float array
+        Left, middle, right edge columns (px).
+    origin_xy : (m, 2) float array
+        Camera position believed from nominal calibration and localized pose (m).
+    bearing_rad : (m, 3) float array
+        Map-frame bearings of the left, middle and right edge vectors (rad).
+    truth : (m,) int array
+        Person row (>= 0), :data:`BOX_FALSE` or :data:`BOX_LOOKALIKE` (evaluation only).
+    """
+
+    frame: np.ndarray
+    camera: np.ndarray
+    u_px: np.ndarray
+    origin_xy: np.ndarray
+    bearing_rad: np.ndarray
+    truth: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.frame)
+
+
+def _wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def _to_map(pose: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
+    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
+    return np.stack([pose[..., 0] + c * mx - s * my, pose[..., 1] + s * mx + c * my], axis=-1)
+
+
+def _occluded(
+    origin: np.ndarray,
+    target: np.ndarray,
+    ray_frame: np.ndarray,
+    skip_circle: np.ndarray,
+    segments: np.ndarray,
+    circles: np.ndarray,
+    circle_frame: np.ndarray,
+    target_clearance_m: np.ndarray,
+) -> np.ndarray:
+    """Whether each ray origin -> target hits an obstacle before the target."""
+    n = len(origin)
+    if n == 0:
+        return np.zeros(0, bool)
+    vec = target - origin
+    dist = np.hypot(vec[:, 0], vec[:, 1])
+    d = vec / np.maximum(dist, 1e-9)[:, None]
+    lim = dist - target_clearance_m
+    occ = np.zeros(n, bool)
+    if len(segments):
+        t = _segment_t(origin[:, 0:1], origin[:, 1:2], d[:, 0:1], d[:, 1:2],
+                       segments[:, 0], segments[:, 1], segments[:, 2], segments[:, 3])
+        occ |= np.min(t, axis=1) < lim
+    if len(circles):
+        # Pair every ray with the circles of its own frame.
+        order = np.argsort(circle_frame, kind="stable")
+        cf = circle_frame[order]
+        lo = np.searchsorted(cf, ray_frame, "left")
+        hi = np.searchsorted(cf, ray_frame, "right")
+        cnt = hi - lo
+        tot = int(cnt.sum())
+        if tot:
+            ri = np.repeat(np.arange(n), cnt)
+            ci = order[np.repeat(lo, cnt) + np.arange(tot) - np.repeat(np.cumsum(cnt) - cnt, cnt)]
+            ok = ci != skip_circle[ri]
+            ri, ci = ri[ok], ci[ok]
+            t = _circle_t(origin[ri, 0], origin[ri, 1], d[ri, 0], d[ri, 1],
+                          circles[ci, 0], circles[ci, 1], circles[ci, 2])
+            hit = t < lim[ri]
+            occ[ri[hit]] = True
+    return occ
+
+
+class CameraRig:
+    """The vehicle's cameras and pedestrian detector.
+
+    Parameters
+    ----------
+    config : CameraConfig
+        Geometry, detector and calibration-error model.
+    calibration : Calibration
+        The true-minus-nominal calibration of this vehicle's rig (draw it once per run).
+    """
+
+    def __init__(self, config: CameraConfig, calibration: Calibration) -> None:
+        self.config = config
+        self.calibration = calibration
+        self._yaw = np.radians(np.asarray(config.yaws_deg))
+
+    def detect(
+        self,
+        true_pose: np.ndarray,
+        believed_pose: np.ndarray,
+        person_frame: np.ndarray,
+        person_xy: np.ndarray,
+        segments: np.ndarray,
+        lookalike_xy: np.ndarray,
+        rng: np.random.Generator | None = None,
+        noise: bool = True,
+        body_radius_m: float = 0.22,
+    ) -> Boxes:
+        """Boxes of ``f`` camera frames (every camera of the rig per frame).
+
+        Parameters
+        ----------
+        true_pose : (f, 3) float array
+            True vehicle (front-bumper) pose per frame: x, y (m), yaw (rad).
+        believed_pose : (f, 3) float array
+            Localized pose per frame, used to project the boxes into the map frame.
+        person_frame : (n,) int array
+            Frame of each person row.
+        person_xy : (n, 2) float array
+            Person positions (m).
+        segments : (s, 4) float array
+            Occluding building edges (m).
+        lookalike_xy : (k, 2) float array
+            Pedestrian-like clutter positions (m).
+        rng : numpy.random.Generator, optional
+            Needed when ``noise``.
+        noise : bool
+            False: every visible person in range is detected exactly, no false boxes.
+        body_radius_m : float
+            Radius persons occlude with (m).
+
+        Returns
+        -------
+        Boxes
+        """
+        c = self.config
+        cal = self.calibration
+        true_pose = np.asarray(true_pose, float).reshape(-1, 3)
+        believed_pose = np.asarray(believed_pose, float).reshape(-1, 3)
+        nf, nc = len(true_pose), len(self._yaw)
+        pf = np.asarray(person_frame, np.int64).reshape(-1)
+        pxy = np.asarray(person_xy, float).reshape(-1, 2)
+        look = np.asarray(lookalike_xy, float).reshape(-1, 2)
+        # Camera centre is shared by the cameras up to the small calibration offsets: test
+        # occlusion once per (frame, target) from the nominal centre.
+        cam0 = _to_map(true_pose, np.full(nf, c.mount_x_m), np.full(nf, c.mount_y_m))
+        nl = len(look)
+        tgt_frame = np.r_[pf, np.repeat(np.arange(nf), nl)]
+        tgt_xy = np.r_[pxy, np.tile(look, (nf, 1))] if nl else pxy
+        tgt_kind = np.r_[np.arange(len(pf)), np.full(nf * nl, BOX_LOOKALIKE)]
+        o = cam0[tgt_frame]
+        v = tgt_xy - o
+        rng_m = np.hypot(v[:, 0], v[:, 1])
+        near = (rng_m <= c.max_range_m) & (rng_m > 0.5)
+        tgt_frame, tgt_xy, tgt_kind, o, v, rng_m = (a[near] for a in
+                                                     (tgt_frame, tgt_xy, tgt_kind, o, v, rng_m))
+        tgt_circle = np.where(tgt_kind >= 0, tgt_kind, -1)
+        # Three rays per target: tangents of the silhouette and the centre.
+        half = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / rng_m))
+        brg = np.arctan2(v[:, 1], v[:, 0])
+        vis = np.zeros(len(rng_m), np.int64)
+        circles = np.c_[pxy, np.full(len(pxy), body_radius_m)]
+        for k in (-0.8, 0.0, 0.8):
+            a = brg + k * half
+            tx = o + (rng_m * np.cos(k * half))[:, None] * np.c_[np.cos(a), np.sin(a)]
+            occ = _occluded(o, tx, tgt_frame, tgt_circle, segments, circles, pf,
+                            np.full(len(o), 0.05))
+            vis += ~occ
+        visible = vis >= 2
+        tgt_frame, tgt_xy, tgt_kind, rng_m = (a[visible] for a in
+                                              (tgt_frame, tgt_xy, tgt_kind, rng_m))
+        # Each visible target in each camera's image.
+        fx0 = c.fx_px
+        cx = c.width_px / 2.0
+        rows_f, rows_c, rows_u, rows_truth = [], [], [], []
+        for j in range(nc):
+            yaw_t = true_pose[tgt_frame, 2] + self._yaw[j] + cal.yaw_err_rad[j]
+            nt = len(yaw_t)
+            cam = _to_map(true_pose[tgt_frame], np.full(nt, c.mount_x_m + cal.xy_err_m[j, 0]),
+                          np.full(nt, c.mount_y_m + cal.xy_err_m[j, 1]))
+            v = tgt_xy - cam
+            r = np.hypot(v[:, 0], v[:, 1])
+            b = _wrap(np.arctan2(v[:, 1], v[:, 0]) - yaw_t)
+            h = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / np.maximum(r, 1e-9)))
+            fx = fx0 * cal.focal_scale[j]
+            ang = np.c_[b + h, b, b - h]
+            ok = (np.abs(b) < np.radians(c.hfov_deg) / 2) & (np.abs(ang).max(axis=1) < np.pi / 2.05)
+            u = cx - fx * np.tan(ang)
+            ok &= (u[:, 1] >= 0) & (u[:, 1] <= c.width_px)
+            if noise:
+                if rng is None:
+                    raise ValueError("CameraRig.detect: rng is required when noise=True")
+                pdet = np.where(tgt_kind >= 0,
+                                c.detect_prob_near / (1 + np.exp((r - c.detect_range50_m)
+                                                                 / c.detect_range_scale_m)),
+                                c.lookalike_prob)
+                ok &= rng.random(len(r)) < pdet
+            else:
+                ok &= tgt_kind >= 0
+            u = np.clip(u[ok], 0.0, c.width_px)
+            rows_f.append(tgt_frame[ok])
+            rows_c.append(np.full(int(ok.sum()), j))
+            rows_u.append(u)
+            rows_truth.append(tgt_kind[ok])
+            if noise and c.false_boxes_per_frame > 0:
+                nfp = rng.poisson(c.false_boxes_per_frame, nf)
+                tot = int(nfp.sum())
+                if tot:
+                    um = rng.uniform(0, c.width_px, tot)
+                    w = 2 * fx0 * c.person_halfwidth_m / rng.uniform(4.0, 25.0, tot)
+                    rows_f.append(np.repeat(np.arange(nf), nfp))
+                    rows_c.append(np.full(tot, j))
+                    rows_u.append(np.clip(np.c_[um - w / 2, um, um + w / 2], 0.0, c.width_px))
+                    rows_truth.append(np.full(tot, BOX_FALSE))
+        fr = np.concatenate(rows_f) if rows_f else np.zeros(0, np.int64)
+        cm = np.concatenate(rows_c) if rows_c else np.zeros(0, np.int64)
+        u = np.concatenate(rows_u) if rows_u else np.zeros((0, 3))
+        tr = np.concatenate(rows_truth) if rows_truth else np.zeros(0, np.int64)
+        if noise and len(u) and c.pixel_sigma_px > 0:
+            u = np.sort(u + rng.normal(0.0, c.pixel_sigma_px, u.shape), axis=1)
+        origin, bearing = self.back_project(u, fr, cm, believed_pose)
+        return Boxes(fr.astype(np.int64), cm.astype(np.int64), u, origin, bearing,
+                     tr.astype(np.int64))
+
+    def back_project(
+        self, u_px: np.ndarray, frame: np.ndarray, camera: np.ndarray, believed_pose: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Map-frame origin and bearings of box edges with the nominal calibration.
+
+        Parameters
+        ----------
+        u_px : (m, 3) float array
+            Left, middle, right columns (px).
+        frame, camera : (m,) int arrays
+            Frame (row of ``believed_pose``) and camera of each box.
+        believed_pose : (f, 3) float array
+            Localized vehicle pose (m, m, rad).
+
+        Returns
+        -------
+        origin_xy : (m, 2) float array
+        bearing_rad : (m, 3) float array
+            Left, middle, right (left is the largest CCW angle).
+        """
+        c = self.config
+        p = believed_pose[frame]
+        n = len(frame)
+        origin = _to_map(p, np.full(n, c.mount_x_m), np.full(n, c.mount_y_m))
+        b = np.arctan((c.width_px / 2.0 - u_px) / c.fx_px)
+        bearing = _wrap(p[:, 2:3] + self._yaw[camera][:, None] + b)
+        return origin, bearing

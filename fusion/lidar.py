@@ -1,0 +1,199 @@
+"""2D LIDAR emulation: scans of pedestrians, buildings and clutter, with noise and dropouts.
+
+A scan is cast from the sensor's *true* pose (the world is where it is); the localized
+(noisy) pose is used only afterwards, to put the returns into the map frame
+(:func:`scan_points`), as on the vehicle.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fusion.config import LidarConfig
+from fusion.raycast import NO_HIT, cast_scans
+from fusion.world import StaticWorld
+
+#: Beam label codes besides person row indices (>= 0).
+LABEL_NONE = NO_HIT
+LABEL_BUILDING = -2
+LABEL_CLUTTER = -3
+
+_STRIDE_M = 1.4
+
+
+def person_circles(
+    config: LidarConfig,
+    xy: np.ndarray,
+    vxy: np.ndarray,
+    t_s: np.ndarray,
+    phase_rad: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Circles the beam plane cuts through each person.
+
+    Parameters
+    ----------
+    config : LidarConfig
+        ``body`` and radii.
+    xy, vxy : (n, 2) float arrays
+        Person positions (m) and velocities (m/s).
+    t_s : (n,) float array
+        Time of each row (s), drives the gait phase of ``"legs"``.
+    phase_rad : (n,) float array
+        Per-person gait phase offset (rad).
+
+    Returns
+    -------
+    circles : (k, 3) float array
+        ``cx, cy, r`` (m); k = n (circle) or 2n (legs).
+    row : (k,) int array
+        Input row of each circle.
+    """
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    n = len(xy)
+    if config.body == "circle":
+        return np.c_[xy, np.full(n, config.body_radius_m)], np.arange(n)
+    v = np.asarray(vxy, float).reshape(-1, 2)
+    sp = np.hypot(v[:, 0], v[:, 1])
+    u = np.where(sp[:, None] > 1e-6, v / np.maximum(sp, 1e-6)[:, None], np.array([1.0, 0.0]))
+    nrm = np.c_[-u[:, 1], u[:, 0]]
+    swing = 0.3 * np.sin(2 * np.pi * sp * np.asarray(t_s) / _STRIDE_M + phase_rad)
+    swing = np.where(sp > 0.1, swing, 0.0)
+    left = xy + 0.1 * nrm + 0.5 * swing[:, None] * u
+    right = xy - 0.1 * nrm - 0.5 * swing[:, None] * u
+    circles = np.r_[np.c_[left, np.full(n, config.leg_radius_m)],
+                    np.c_[right, np.full(n, config.leg_radius_m)]]
+    return circles, np.r_[np.arange(n), np.arange(n)]
+
+
+class Lidar:
+    """A 2D LIDAR: scans many frames at once.
+
+    Parameters
+    ----------
+    config : LidarConfig
+        Sensor parameters.
+    """
+
+    def __init__(self, config: LidarConfig) -> None:
+        self.config = config
+
+    @property
+    def beam_angles_rad(self) -> np.ndarray:
+        """Beam angles relative to the sensor heading, (n_beams,) (rad)."""
+        c = self.config
+        return -np.radians(c.fov_deg) / 2 + np.radians(c.resolution_deg) * np.arange(c.n_beams)
+
+    def measure(
+        self,
+        sensor_xy: np.ndarray,
+        sensor_yaw: np.ndarray,
+        world: StaticWorld,
+        person_frame: np.ndarray,
+        person_xy: np.ndarray,
+        person_vxy: np.ndarray,
+        t_s: np.ndarray,
+        rng: np.random.Generator | None = None,
+        noise: bool = True,
+        person_phase_rad: np.ndarray | None = None,
+        max_range_m: float | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Scans of ``f`` frames.
+
+        Parameters
+        ----------
+        sensor_xy : (f, 2) float array
+            True sensor positions (m).
+        sensor_yaw : (f,) float array
+            True sensor headings (rad).
+        world : StaticWorld
+            Buildings and clutter (cull it to the neighbourhood first for speed).
+        person_frame : (n,) int array
+            Frame of each person row.
+        person_xy, person_vxy : (n, 2) float arrays
+            Person positions (m) and velocities (m/s) in their frame.
+        t_s : (f,) float array
+            Frame times (s).
+        rng : numpy.random.Generator, optional
+            Needed when ``noise``.
+        noise : bool
+            Range noise and dropouts on (True) or an exact scan (False).
+        person_phase_rad : (n,) float array, optional
+            Gait phase offsets for ``body = "legs"``.
+        max_range_m : float, optional
+            Cast only this far (m) when the caller discards farther returns anyway (default:
+            the sensor's range).
+
+        Returns
+        -------
+        range_m : (f, n_beams) float array
+            Measured range, ``inf`` for no return (m).
+        label : (f, n_beams) int array
+            Person row index (>= 0), :data:`LABEL_BUILDING`, :data:`LABEL_CLUTTER` or
+            :data:`LABEL_NONE`: what the beam truly hit (for evaluation only).
+        """
+        c = self.config
+        pf = np.asarray(person_frame, np.int64).reshape(-1)
+        t_s = np.asarray(t_s, float).reshape(-1)
+        phase = (np.zeros(len(pf)) if person_phase_rad is None
+                 else np.asarray(person_phase_rad, float))
+        pc, prow = person_circles(c, person_xy, person_vxy, t_s[pf] if len(pf) else pf, phase)
+        circles = np.vstack([world.circles, pc])
+        circle_frame = np.r_[np.full(len(world.circles), -1, np.int64), pf[prow]]
+        step = np.radians(c.resolution_deg)
+        reach = c.max_range_m if max_range_m is None else min(max_range_m, c.max_range_m)
+        rng_m, lab = cast_scans(
+            sensor_xy, sensor_yaw, -np.radians(c.fov_deg) / 2, step, c.n_beams,
+            reach, world.segments, circles, circle_frame, world.one_sided,
+        )
+        ns, nc = len(world.segments), len(world.circles)
+        code = np.full(lab.shape, LABEL_NONE, np.int64)
+        hit = lab >= 0
+        is_bld = hit & (lab < world.n_building_segments)
+        code[is_bld] = LABEL_BUILDING
+        code[hit & (lab >= world.n_building_segments) & (lab < ns + nc)] = LABEL_CLUTTER
+        is_p = hit & (lab >= ns + nc)
+        code[is_p] = prow[lab[is_p] - ns - nc]
+        if noise and c.range_sigma_m + c.dropout_prob > 0:
+            if rng is None:
+                raise ValueError("Lidar.measure: rng is required when noise=True")
+            rng_m = rng_m + rng.normal(0.0, c.range_sigma_m, rng_m.shape)
+            drop = rng.random(rng_m.shape) < c.dropout_prob
+            drop |= rng_m > reach
+            rng_m[drop] = np.inf
+            code[drop] = LABEL_NONE
+        return rng_m, code
+
+
+def scan_points(
+    range_m: np.ndarray,
+    beam_angles_rad: np.ndarray,
+    sensor_xy: np.ndarray,
+    sensor_yaw: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Returns of ``f`` scans as map-frame points, in scan order.
+
+    Parameters
+    ----------
+    range_m : (f, b) float array
+        Ranges, ``inf`` for no return (m).
+    beam_angles_rad : (b,) float array
+        Beam angles relative to the sensor heading (rad).
+    sensor_xy : (f, 2) float array
+        Sensor position used for the transform, the *localized* one on a vehicle (m).
+    sensor_yaw : (f,) float array
+        Sensor heading used for the transform (rad).
+
+    Returns
+    -------
+    xy : (p, 2) float array
+        Points (m), frame-major, beam order within a frame.
+    frame : (p,) int array
+        Frame of each point.
+    beam : (p,) int array
+        Beam of each point.
+    """
+    f, b = np.nonzero(np.isfinite(range_m))
+    r = range_m[f, b]
+    a = np.asarray(sensor_yaw, float)[f] + np.asarray(beam_angles_rad, float)[b]
+    xy = np.c_[sensor_xy[f, 0] + r * np.cos(a), sensor_xy[f, 1] + r * np.sin(a)]
+    return xy, f, b

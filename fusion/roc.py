@@ -1,0 +1,144 @@
+"""The paper's ROC experiment (Fig. 4) on a synthetic scene: MLF vs DF under calibration error.
+
+``python -m fusion.roc [--seed N] [--duration S] [--out DIR]`` generates the scene
+(:mod:`fusion.scene`), runs :class:`~fusion.perception.FusionPerception` once (the LIDAR,
+static filter and Dynamic Means are shared; MLF and DF hits accumulate side by side on the
+same clusters and boxes), and prints both curves' hit rate at 1.5 false tracks per minute.
+For a SUMO run, call :func:`evaluate` on the run's perception object instead.
+
+Measured (seed 0, default ROC_SCENE: 22 min, 508 pedestrians generated, 237 in the GT set;
+ROC_PERCEPTION: camera yaw errors 2 deg + N(0, 0.5 deg), 5 cm, 2 % focal), at 1.5 false
+tracks per minute: DF 0.954 (226/237), MLF 0.321 (76/237), both 33 false tracks. Without
+calibration error: DF 0.970, MLF 0.983. MLF loses because its alignment gate
+(``fusion.mlf_gate_rad`` = 0.06 rad, summed over the three edges) is tighter than a 2 deg
+error; widened to 0.12 rad it recovers (0.970) in this scene, while DF needs no retuning.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from fusion.config import PerceptionConfig
+from fusion.evaluation import (
+    DEFAULT_RULE,
+    MatchRule,
+    RocCurve,
+    clear_mot,
+    ground_truth_set,
+    match_tracks,
+    plot_roc,
+    roc_curve,
+)
+from fusion.perception import FusionPerception, confirmed_rows
+from fusion.scene import SceneConfig, make_scene
+
+
+@dataclass(frozen=True)
+class RocResult:
+    """Curves and headline numbers of one ROC run."""
+
+    curves: dict[str, RocCurve]
+    n_truth: int
+    duration_s: float
+    n_pedestrians_generated: int
+    wall_s: float
+    summary: dict
+
+
+def evaluate(perception: FusionPerception, duration_s: float, rule: MatchRule = DEFAULT_RULE,
+             at_false_per_min: float = 1.5) -> tuple[dict[str, RocCurve], dict]:
+    """ROC curves of every associator of a perception that has run, and a summary dict."""
+    hist = perception.history()
+    truth = perception.truth_table()
+    gt = ground_truth_set(truth, rule)
+    matches = match_tracks(hist, truth, rule)
+    curves, summary = {}, {"n_truth": len(gt), "duration_min": duration_s / 60.0}
+    for name in perception.associators:
+        c = roc_curve(perception.final_hits(name), matches, gt, duration_s)
+        curves[name] = c
+        hr, nd, nf, th = c.at_false_rate(at_false_per_min)
+        rows = confirmed_rows(hist, perception.final_hits(name), th, name, True)
+        mot = (clear_mot(rows, truth, gt, rule, sensor=perception.sensor_table())
+               if np.isfinite(th) else {})
+        summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
+                         **mot}
+    return curves, summary
+
+
+#: The ROC scene's "realistic calibration error": every camera's extrinsic yaw off by about 2 deg
+#: (fixed offsets plus the random 0.5 deg draw), 5 cm mount position, 2 % focal length.
+ROC_PERCEPTION = replace(
+    PerceptionConfig(),
+    camera=replace(PerceptionConfig().camera, calib_yaw_offset_deg=(2.0, -2.0, 2.0),
+                   calib_yaw_sigma_deg=0.5),
+)
+ROC_SCENE = replace(SceneConfig(), arrivals_per_min=9.0)
+
+
+def roc_experiment(
+    seed: int = 0,
+    scene: SceneConfig = ROC_SCENE,
+    perception: PerceptionConfig = ROC_PERCEPTION,
+    rule: MatchRule = DEFAULT_RULE,
+) -> RocResult:
+    """Generate a scene, run perception, return the MLF and DF curves."""
+    root = np.random.default_rng(seed)
+    r_scene, r_perc = root.spawn(2)
+    sc = make_scene(scene, r_scene)
+    t = time.perf_counter()
+    p = FusionPerception(perception, sc.buildings, sc.clutter, r_perc)
+    p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy)
+    wall = time.perf_counter() - t
+    dur = float(sc.times_s[-1] - sc.times_s[0])
+    curves, summary = evaluate(p, dur, rule)
+    summary.update({"seed": seed, "pedestrians_generated": sc.n_pedestrians, "wall_s": wall,
+                    "realtime_ratio": dur / wall,
+                    "calibration_yaw_err_deg": np.degrees(p.calibration.yaw_err_rad).tolist()})
+    return RocResult(curves, summary["n_truth"], dur, sc.n_pedestrians, wall, summary)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m fusion.roc", description=__doc__.split("\n")[0])
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--duration", type=float, default=SceneConfig().duration_s)
+    ap.add_argument("--calib-deg", type=float, default=None,
+                    help="fixed extrinsic yaw error of every camera (deg, alternating sign); "
+                         "default: the ROC_PERCEPTION one (2 deg)")
+    ap.add_argument("--out", type=Path, default=None)
+    a = ap.parse_args(argv)
+    perc = ROC_PERCEPTION
+    if a.calib_deg is not None:
+        n = len(perc.camera.yaws_deg)
+        off = tuple(a.calib_deg * (-1) ** i for i in range(n))
+        perc = replace(perc, camera=replace(perc.camera, calib_yaw_offset_deg=off))
+    res = roc_experiment(a.seed, replace(ROC_SCENE, duration_s=a.duration), perc)
+    s = res.summary
+    print(f"scene: {res.duration_s / 60:.1f} min, {res.n_truth} pedestrians in the GT set "
+          f"({res.n_pedestrians_generated} generated), perception {res.wall_s:.1f} s "
+          f"({s['realtime_ratio']:.0f}x real time)")
+    for name in res.curves:
+        m = s[name]
+        print(f"{name.upper():>4}: hit rate {m['hit_rate']:.3f} ({m['detected']}/{res.n_truth}) "
+              f"at {m['false_tracks']} false tracks "
+              f"({m['false_tracks'] / (res.duration_s / 60):.2f}/min), "
+              f"threshold {m['threshold']:.2f}; MOTA {m.get('mota', float('nan')):.3f} "
+              f"IDF1 {m.get('idf1', float('nan')):.3f}")
+    if a.out:
+        a.out.mkdir(parents=True, exist_ok=True)
+        plot_roc(res.curves, a.out / "roc.png", "MLF vs DF (synthetic scene)")
+        (a.out / "roc.json").write_text(json.dumps(s, indent=2, default=float))
+        for name, c in res.curves.items():
+            np.savetxt(a.out / f"roc_{name}.csv",
+                       np.c_[c.threshold, c.false_per_min, c.hit_rate], delimiter=",",
+                       header="threshold,false_per_min,hit_rate", comments="")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

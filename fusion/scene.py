@@ -1,0 +1,265 @@
+"""A synthetic scene without SUMO: a shuttle looping past buildings, clutter and walkers.
+
+The shuttle drives a rounded-rectangle loop at constant speed; sidewalks run along both sides
+of the road (offset loops); pedestrians arrive as a Poisson process on each sidewalk, start at
+a uniform point, walk a random distance in either direction at a N(mean, sd) speed and leave.
+Buildings line the outside and the inside of the loop with gaps; clutter (trees, poles,
+benches, bicycles) stands beside the sidewalks. Snapshots come at ``step_s`` like SUMO's, with
+the persons within ``candidate_radius_m`` of the shuttle (like a context subscription).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import shapely
+from shapely.geometry import LineString, Polygon, box
+
+from fusion.world import Clutter, place_clutter
+from sumo_net.errors import InputError
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    """Synthetic scene parameters."""
+
+    duration_s: float = 1320.0
+    """Length of the run (s); 22 min as the paper's data set."""
+    step_s: float = 0.1
+    """Snapshot interval (s), like SUMO's step."""
+    loop_length_m: float = 220.0
+    """Loop extent along x (m)."""
+    loop_width_m: float = 90.0
+    """Loop extent along y (m)."""
+    corner_radius_m: float = 8.0
+    """Corner radius of the loop (m)."""
+    shuttle_speed_mps: float = 3.5
+    """Shuttle speed (m/s)."""
+    sidewalk_offset_m: float = 4.5
+    """Sidewalk centre line distance from the road centre (m), both sides."""
+    sidewalk_halfwidth_m: float = 0.8
+    """Walkers keep within this lateral distance of the sidewalk centre (m)."""
+    arrivals_per_min: float = 3.0
+    """Poisson arrival rate on each of the two sidewalks (1/min)."""
+    walk_speed_mean_mps: float = 1.5
+    """Mean walking speed (m/s)."""
+    walk_speed_sd_mps: float = 0.4
+    """Walking speed standard deviation (m/s); speeds are clipped to >= 0.5."""
+    group_prob: float = 0.0
+    """Probability that an arrival is a pair walking side by side (0.7 m apart)."""
+    trip_m: tuple[float, float] = (60.0, 250.0)
+    """Range of walking distance of one pedestrian (m)."""
+    building_setback_m: float = 10.0
+    """Distance of building fronts from the road centre (m)."""
+    building_depth_m: float = 14.0
+    """Building depth (m)."""
+    building_length_m: tuple[float, float] = (12.0, 40.0)
+    """Range of building lengths along the road (m)."""
+    building_gap_m: tuple[float, float] = (4.0, 15.0)
+    """Range of gaps between buildings (m)."""
+    clutter_per_100m: float = 5.0
+    """Clutter objects per 100 m of sidewalk."""
+    candidate_radius_m: float = 55.0
+    """Persons within this distance of the shuttle are in the snapshots (m)."""
+
+    def __post_init__(self) -> None:
+        for n in ("duration_s", "step_s", "loop_length_m", "loop_width_m", "shuttle_speed_mps",
+                  "sidewalk_offset_m", "walk_speed_mean_mps", "candidate_radius_m"):
+            if not getattr(self, n) > 0:
+                raise InputError(f"scene config: {n} must be > 0, got {getattr(self, n)}")
+        if not 0 <= self.group_prob <= 1:
+            raise InputError(f"scene config: group_prob must be in [0, 1], got {self.group_prob}")
+        if 2 * self.corner_radius_m >= min(self.loop_length_m, self.loop_width_m):
+            raise InputError("scene config: corner_radius_m must be < half the loop size")
+        if self.sidewalk_offset_m >= self.corner_radius_m + min(self.loop_length_m,
+                                                                self.loop_width_m) / 2:
+            raise InputError("scene config: sidewalk_offset_m too large for the loop")
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A generated scene.
+
+    Attributes
+    ----------
+    times_s : (s,) float array
+        Snapshot times (s).
+    poses : (s, 3) float array
+        Shuttle front-bumper pose per snapshot (m, m, rad).
+    person_ids, person_xy, person_vxy : lists of length s
+        Candidate persons per snapshot: (n,) str, (n, 2) m, (n, 2) m/s.
+    buildings : tuple of shapely.Polygon
+    clutter : Clutter
+    route : shapely.LineString
+        The shuttle's loop.
+    n_pedestrians : int
+        Pedestrians generated (all of them, seen or not).
+    """
+
+    times_s: np.ndarray
+    poses: np.ndarray
+    person_ids: list
+    person_xy: list
+    person_vxy: list
+    buildings: tuple
+    clutter: Clutter
+    route: LineString
+    n_pedestrians: int
+
+    def truth(self) -> pd.DataFrame:
+        """Ground-truth trajectories of the candidates: ``time_s, person_id, x_m, y_m``."""
+        n = [len(i) for i in self.person_ids]
+        return pd.DataFrame({
+            "time_s": np.repeat(self.times_s, n),
+            "person_id": np.concatenate(self.person_ids) if n else [],
+            "x_m": np.concatenate([a[:, 0] for a in self.person_xy]),
+            "y_m": np.concatenate([a[:, 1] for a in self.person_xy]),
+        })
+
+
+class _Polyline:
+    def __init__(self, coords: np.ndarray) -> None:
+        self.xy = np.asarray(coords, float)
+        seg = np.hypot(*np.diff(self.xy, axis=0).T)
+        self.cum = np.r_[0.0, np.cumsum(seg)]
+        self.length = float(self.cum[-1])
+
+    def at(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Point and unit tangent at arclength s (wrapped around the closed loop)."""
+        s = np.mod(s, self.length)
+        i = np.clip(np.searchsorted(self.cum, s, "right") - 1, 0, len(self.cum) - 2)
+        w = (s - self.cum[i]) / np.maximum(self.cum[i + 1] - self.cum[i], 1e-12)
+        p = self.xy[i] * (1 - w)[:, None] + self.xy[i + 1] * w[:, None]
+        t = self.xy[i + 1] - self.xy[i]
+        t = t / np.maximum(np.hypot(*t.T), 1e-12)[:, None]
+        return p, t
+
+
+def _ccw_ring(poly: Polygon) -> np.ndarray:
+    c = np.asarray(poly.exterior.coords, float)
+    area2 = np.sum(c[:-1, 0] * c[1:, 1] - c[1:, 0] * c[:-1, 1])
+    return c if area2 > 0 else c[::-1]
+
+
+def _buildings_along(line: _Polyline, side: float, cfg: SceneConfig, rng, keep_out) -> list:
+    """Rectangles beside the straight parts of a loop, on the left (side=+1) or right (-1)."""
+    out = []
+    s = float(rng.uniform(0, cfg.building_gap_m[1]))
+    while s < line.length:
+        length = float(rng.uniform(*cfg.building_length_m))
+        a, t = line.at(np.array([s, s + length]))
+        if abs(float(np.dot(t[0], t[1]))) > 0.999 and np.hypot(*(a[1] - a[0])) > 0.95 * length:
+            n = np.array([-t[0][1], t[0][0]]) * side
+            p0 = a[0] + n * cfg.building_setback_m
+            p1 = a[1] + n * cfg.building_setback_m
+            q1 = p1 + n * cfg.building_depth_m
+            q0 = p0 + n * cfg.building_depth_m
+            poly = Polygon([p0, p1, q1, q0]).buffer(0)
+            if keep_out is None or not poly.intersects(keep_out):
+                out.append(poly)
+        s += length + float(rng.uniform(*cfg.building_gap_m))
+    return out
+
+
+def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
+    """Generate a scene.
+
+    Parameters
+    ----------
+    config : SceneConfig
+    rng : numpy.random.Generator
+        Children are spawned for buildings, clutter and pedestrians.
+
+    Returns
+    -------
+    Scene
+    """
+    c = config
+    r_b, r_c, r_p = rng.spawn(3)
+    r = c.corner_radius_m
+    inner = box(-c.loop_length_m / 2 + r, -c.loop_width_m / 2 + r,
+                c.loop_length_m / 2 - r, c.loop_width_m / 2 - r)
+    road_poly = inner.buffer(r, quad_segs=8)
+    route = _Polyline(_ccw_ring(road_poly))
+    walk_out = _Polyline(_ccw_ring(inner.buffer(r + c.sidewalk_offset_m, quad_segs=8)))
+    walk_in = _Polyline(_ccw_ring(inner.buffer(r - c.sidewalk_offset_m, quad_segs=8)))
+    # Buildings: outside (right of a CCW loop) and inside (left); none may come closer to the
+    # road than the setback or overlap another.
+    road_line = LineString(route.xy)
+    buildings: list[Polygon] = []
+    for b in (_buildings_along(route, -1.0, c, r_b, None)
+              + _buildings_along(route, +1.0, c, r_b, None)):
+        if road_line.distance(b) < c.building_setback_m - 0.5:
+            continue
+        if any(b.distance(o) < 1.0 for o in buildings):
+            continue
+        buildings.append(b)
+    clutter = place_clutter([LineString(walk_out.xy), LineString(walk_in.xy)], buildings, r_c,
+                            density_per_100m=c.clutter_per_100m, offset_m=(1.3, 3.0))
+    # Keep clutter off the road.
+    if len(clutter.circles) or len(clutter.segments):
+        road_band = road_line.buffer(1.6)
+        kc = ~shapely.intersects_xy(road_band, clutter.circles[:, 0], clutter.circles[:, 1])
+        mid = 0.5 * (clutter.segments[:, :2] + clutter.segments[:, 2:])
+        ks = ~shapely.intersects_xy(road_band, mid[:, 0], mid[:, 1])
+        clutter = Clutter(clutter.circles[kc], clutter.circle_kind[kc], clutter.segments[ks],
+                          clutter.segment_kind[ks], clutter.lookalike[kc])
+    # Pedestrians: Poisson arrivals on each sidewalk, from before t = 0 for a steady state.
+    t_lead = c.trip_m[1] / 0.5
+    starts, walks = [], []
+    for w in (walk_out, walk_in):
+        n = r_p.poisson(c.arrivals_per_min * (c.duration_s + t_lead) / 60.0)
+        starts.append(np.sort(r_p.uniform(-t_lead, c.duration_s, n)))
+        walks.append(np.full(n, 0 if w is walk_out else 1))
+    t0 = np.concatenate(starts)
+    which = np.concatenate(walks)
+    n = len(t0)
+    s0 = r_p.uniform(0, walk_out.length, n) * np.where(which == 0, 1.0,
+                                                        walk_in.length / walk_out.length)
+    direction = r_p.choice([-1.0, 1.0], n)
+    speed = np.maximum(r_p.normal(c.walk_speed_mean_mps, c.walk_speed_sd_mps, n), 0.5)
+    trip = r_p.uniform(*c.trip_m, n)
+    lateral = np.clip(r_p.normal(0.0, c.sidewalk_halfwidth_m / 2, n), -c.sidewalk_halfwidth_m,
+                      c.sidewalk_halfwidth_m)
+    if c.group_prob > 0:
+        g = np.nonzero(r_p.random(n) < c.group_prob)[0]
+        side = np.where(lateral[g] > 0, -1.0, 1.0)
+        t0 = np.r_[t0, t0[g]]
+        which = np.r_[which, which[g]]
+        s0 = np.r_[s0, s0[g] + r_p.normal(0.0, 0.2, len(g))]
+        direction = np.r_[direction, direction[g]]
+        speed = np.r_[speed, speed[g]]
+        trip = np.r_[trip, trip[g]]
+        lateral = np.r_[lateral, lateral[g] + 0.7 * side]
+        n = len(t0)
+    t1 = t0 + trip / speed
+    ids = np.array([f"ped{k}" for k in range(n)])
+    # Shuttle.
+    times = np.arange(round(c.duration_s / c.step_s) + 1) * c.step_s
+    p, _ = route.at(c.shuttle_speed_mps * times)
+    p2, _ = route.at(c.shuttle_speed_mps * times + 0.5)
+    yaw = np.arctan2(p2[:, 1] - p[:, 1], p2[:, 0] - p[:, 0])
+    poses = np.c_[p, yaw]
+    pid, pxy, pvxy = [], [], []
+    order = np.argsort(t0)
+    t0s, t1s = t0[order], t1[order]
+    for k, t in enumerate(times):
+        hi = np.searchsorted(t0s, t, "right")
+        cand = order[:hi][t1s[:hi] >= t]
+        s = (t - t0[cand]) * speed[cand] * direction[cand] + s0[cand]
+        xy = np.zeros((len(cand), 2))
+        tg = np.zeros((len(cand), 2))
+        for wi, w in enumerate((walk_out, walk_in)):
+            m = which[cand] == wi
+            if m.any():
+                xy[m], tg[m] = w.at(s[m])
+        nrm = np.c_[-tg[:, 1], tg[:, 0]]
+        xy = xy + lateral[cand, None] * nrm
+        v = tg * (speed[cand] * direction[cand])[:, None]
+        near = np.hypot(*(xy - poses[k, :2]).T) <= c.candidate_radius_m
+        pid.append(ids[cand[near]])
+        pxy.append(xy[near])
+        pvxy.append(v[near])
+    return Scene(times, poses, pid, pxy, pvxy, tuple(buildings), clutter, LineString(route.xy), n)
