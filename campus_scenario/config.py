@@ -154,14 +154,40 @@ class ShuttleConfig:
 
 @dataclass(frozen=True)
 class PerceptionConfig:
-    """How tracks are made: ``oracle`` (true persons in the sensing region) or ``fusion``."""
+    """How tracks are made: ``oracle`` (true persons in the sensing region) or ``fusion``.
+
+    Attributes
+    ----------
+    mode : {"oracle", "fusion"}
+    candidate_margin_m : float
+        The oracle's context subscription reaches this far beyond the sensing range (m).
+    clutter_per_100m : float
+        Fusion: unmapped objects (trees, poles, benches, bicycles) per 100 m of path.
+    clutter_offset_m : (float, float)
+        Fusion: their lateral distance from the path centre line (m): beyond the sidewalks.
+    fusion : dict
+        Fusion: the ``fusion`` package's config table (lidar, camera, localization,
+        static_map, dynamic_means, fusion, noise, batch_s); checked by that package.
+    """
 
     mode: Literal["oracle", "fusion"] = "oracle"
     candidate_margin_m: float = 5.0
+    clutter_per_100m: float = 4.0
+    clutter_offset_m: tuple[float, float] = (5.8, 9.0)
+    fusion: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.mode not in ("oracle", "fusion"):
             _fail("perception", f"mode must be 'oracle' or 'fusion', got {self.mode!r}")
+        if self.clutter_per_100m < 0:
+            _fail("perception", f"clutter_per_100m must be >= 0, got {self.clutter_per_100m}")
+        if self.mode == "fusion":
+            from fusion.config import perception_config_from_mapping
+
+            try:
+                perception_config_from_mapping(dict(self.fusion))
+            except InputError as exc:
+                _fail("perception.fusion", str(exc))
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -88,6 +89,7 @@ class SimulationResult:
     wall_s: float
     visits: dict[str, int] = field(default_factory=dict)
     person_of_track: dict[int, str] = field(default_factory=dict)
+    perception: Any = None
     truth_polls: int = 0
     walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
 
@@ -210,8 +212,9 @@ def simulate(
     truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
                           PERSON_LENGTH_M)
     vids = [f"gem{k}" for k in range(cfg.shuttle.count)]
-    radius = cfg.observer.range_m + max(abs(x) for x in cfg.observer.mount_offset_m) \
-        + cfg.perception.candidate_margin_m
+    radius = getattr(perception, "candidate_radius_m", None) or (
+        cfg.observer.range_m + max(abs(x) for x in cfg.observer.mount_offset_m)
+        + cfg.perception.candidate_margin_m)
 
     pose_rows: list[np.ndarray] = []
     pose_vid: list[np.ndarray] = []
@@ -296,7 +299,8 @@ def simulate(
                        for p, lid in zip(truth_df["person"], truth_df["link"], strict=True)],
                       dtype=bool)
     poses_df = _poses_frame(pose_rows, pose_vid)
-    tracks_df = _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
+    finish = getattr(perception, "finish", None)
+    tracks_df = finish() if callable(finish) else _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
     person_of_track = getattr(perception, "person_of_track", {})
     walk_speeds = realised_walk_speeds(tripinfo)
     return SimulationResult(
@@ -306,7 +310,7 @@ def simulate(
         tracks=tracks_df,
         poses=poses_df, completed=completed, sim_time_s=sim_time, wall_s=wall,
         visits=dict(getattr(policy, "visits", {})), person_of_track=person_of_track,
-        truth_polls=truth.polls, walk_speeds_mps=walk_speeds,
+        truth_polls=truth.polls, walk_speeds_mps=walk_speeds, perception=perception,
     )
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import Any, Literal
 
 from sumo_net.errors import InputError
@@ -27,17 +27,24 @@ class ObserverConfig:
         Two-sided confidence level of the intervals, in (0, 1).
     obs_rate_hz : float
         Observation instants per second (Hz); instants are ``k / obs_rate_hz`` for integer k.
-    lateral_tolerance_m : float
+    lateral_tolerance_m : float or None
         A track point matches a link whose centre line is within this distance (m).
+        None (default): the network's walk half-width + 1 m (6.2 m on the campus, whose
+        sidewalks reach 5.2 m from a path's centre line), or 5 m when the network does not
+        know its lane widths (synthetic networks).
     heading_tolerance_deg : float
         A track point matches a link when its velocity is within this angle of the link's
         direction (deg).
     min_speed_mps : float
         Points slower than this along the link are not matched (m/s; heading undefined).
-    visibility_halfwidth_m : float
+    visibility_halfwidth_m : float or None
         A stretch of a link counts as observed only where the centre line and both parallel
         lines at this lateral offset are inside the sensing region (m): walkers on either
-        sidewalk there are certainly seen. 0 = the centre line only.
+        sidewalk there are certainly seen. 0 = the centre line only. None (default): the
+        network's walk half-width (:attr:`sumo_net.network.Link.walk_halfwidth_m`), or 3 m
+        when unknown. Smaller than where walkers really are, the count of a stretch at the
+        edge of the sector misses walkers that its exposure includes (measured on the campus:
+        3 m gave estimates 6 % low, the walk half-width 5.2 m none).
     speed_average : {"pooled", "paper"}
         Exposure rule. ``"paper"``: tau = d_obs / harmonic mean of the window's own speeds
         (expected speed when n = 0). ``"pooled"`` (default, unbiased; see
@@ -68,10 +75,10 @@ class ObserverConfig:
     mount_offset_m: tuple[float, float] = (0.0, 0.0)
     confidence: float = 0.9
     obs_rate_hz: float = 2.0
-    lateral_tolerance_m: float = 5.0
+    lateral_tolerance_m: float | None = None
     heading_tolerance_deg: float = 60.0
     min_speed_mps: float = 0.2
-    visibility_halfwidth_m: float = 3.0
+    visibility_halfwidth_m: float | None = None
     speed_average: SpeedAverage = "pooled"
     prior_speed_mps: float = 1.4
     ci_overdispersion: bool = True
@@ -83,7 +90,7 @@ class ObserverConfig:
     profile_step_s: float = 60.0
 
     def __post_init__(self) -> None:
-        positive = ("range_m", "obs_rate_hz", "lateral_tolerance_m", "prior_speed_mps",
+        positive = ("range_m", "obs_rate_hz", "prior_speed_mps",
                     "velocity_window_s", "max_pose_gap_s", "max_track_gap_s",
                     "profile_window_s", "profile_step_s")
         for name in positive:
@@ -91,8 +98,15 @@ class ObserverConfig:
             if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
                 raise InputError(f"observer config field {name!r}: expected a positive "
                                  f"number, got {v!r}")
+        if self.lateral_tolerance_m is not None:
+            v = self.lateral_tolerance_m
+            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
+                raise InputError("observer config field 'lateral_tolerance_m': expected a "
+                                 f"positive number, got {v!r}")
         for name in ("min_speed_mps", "visibility_halfwidth_m"):
             v = getattr(self, name)
+            if v is None:
+                continue
             if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0):
                 raise InputError(f"observer config field {name!r}: expected a number >= 0, "
                                  f"got {v!r}")
@@ -119,6 +133,17 @@ class ObserverConfig:
             if not isinstance(getattr(self, name), bool):
                 raise InputError(f"observer config field {name!r}: expected true or false, "
                                  f"got {getattr(self, name)!r}")
+
+    def for_network(self, network: Any) -> ObserverConfig:
+        """This config with ``None`` fields resolved from ``network``'s walk half-width."""
+        hw = float(getattr(network, "walk_halfwidth_m", 0.0) or 0.0)
+        vis = self.visibility_halfwidth_m
+        lat = self.lateral_tolerance_m
+        if vis is None:
+            vis = hw if hw > 0 else 3.0
+        if lat is None:
+            lat = hw + 1.0 if hw > 0 else 5.0
+        return replace(self, visibility_halfwidth_m=vis, lateral_tolerance_m=lat)
 
     @classmethod
     def from_mapping(cls, data: dict[str, Any], where: str = "observer") -> ObserverConfig:

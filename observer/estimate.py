@@ -165,7 +165,7 @@ def estimate_from_logs(
     InputError
         Bad input (see :mod:`observer.logs`).
     """
-    cfg = config or ObserverConfig()
+    cfg = (config or ObserverConfig()).for_network(network)
     geom = geometry or link_geometry(network)
     tracks, notes = check_tracks(tracks, tracks_name)
     poses, pnotes = check_poses(poses, poses_name)

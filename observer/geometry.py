@@ -199,6 +199,7 @@ def observed_pieces(
         Sorted by (pose, link, x2).
     """
     r = cfg.range_m
+    cfg = cfg.for_network(None)  # fields left None take their network-free defaults
     w = cfg.visibility_halfwidth_m
     sensor_xy = np.asarray(sensor_xy, float).reshape(-1, 2)
     heading = np.asarray(heading, float).reshape(-1)

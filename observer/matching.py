@@ -70,6 +70,7 @@ def match_points(
     near = np.zeros(p, dtype=bool)
     if p == 0:
         return Matches(link, s_out, v_out, near)
+    cfg = cfg.for_network(None)  # fields left None take their network-free defaults
     tol = cfg.lateral_tolerance_m
     pi, si = geom.tree.query(shapely.points(xy), predicate="dwithin", distance=tol)
     if len(pi) == 0:

@@ -55,6 +55,10 @@ class Link:
     lane_forward : tuple of bool
         For each of ``ped_lanes``: True when its edge runs FROM -> TO (walkers of this link
         walk it forward), False when it runs TO -> FROM (they walk it backward).
+    walk_halfwidth_m : float
+        How far from ``geometry`` walkers can be: the outer edge of the farthest pedestrian
+        lane (m; e.g. 5.2 for 2 m sidewalks beside a 3.2 m road lane each side). 0 when
+        unknown (synthetic networks).
     """
 
     id: str
@@ -66,6 +70,7 @@ class Link:
     ped_edges: tuple[str, ...] = ()
     drive_edge: str | None = None
     lane_forward: tuple[bool, ...] = ()
+    walk_halfwidth_m: float = 0.0
 
     @property
     def drivable(self) -> bool:
@@ -242,6 +247,11 @@ class PedestrianNetwork:
         return np.array([lk.length_m for lk in self.links.values()], dtype=float)
 
     @property
+    def walk_halfwidth_m(self) -> float:
+        """Largest :attr:`Link.walk_halfwidth_m` of the network (m; 0 when unknown)."""
+        return max((lk.walk_halfwidth_m for lk in self.links.values()), default=0.0)
+
+    @property
     def total_path_length_m(self) -> float:
         """Sum of undirected path lengths (each path counted once), m."""
         seen: dict[str, float] = {}
@@ -411,9 +421,11 @@ def load_network(
     for (a, b), members in groups.items():
         shapes: list[np.ndarray] = []
         lanes: list[str] = []
+        widths: list[float] = []
         for _e, ped in members:
             for ln in ped:
                 lane_len[ln.getID()] = float(ln.getLength())
+                widths.append(float(ln.getWidth()))
         edges: list[str] = []
         fwd: list[bool] = []
         for e, ped in members:
@@ -427,6 +439,10 @@ def load_network(
                 lanes.append(ln.getID())
         centre = _centre_line(shapes)
         geom = LineString(centre)
+        halfwidth = max(
+            float(geom.distance(LineString(sh).interpolate(0.5, normalized=True))) + w / 2.0
+            for sh, w in zip(shapes, widths, strict=True)
+        )
         used.update((a, b))
         for f, t, g, forward in ((a, b, geom, fwd), (b, a, geom.reverse(), [not x for x in fwd])):
             links.append(
@@ -434,6 +450,7 @@ def load_network(
                     id=link_id(f, t), from_node=f, to_node=t, geometry=g,
                     length_m=float(g.length), ped_lanes=tuple(lanes), ped_edges=tuple(edges),
                     drive_edge=drive.get((f, t)), lane_forward=tuple(forward),
+                    walk_halfwidth_m=round(halfwidth, 3),
                 )
             )
     links.sort(key=lambda lk: _natural_key(lk.id))

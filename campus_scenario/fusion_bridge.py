@@ -1,0 +1,101 @@
+"""``--perception fusion``: the fusion package's LIDAR + camera pipeline inside the loop.
+
+One :class:`fusion.FusionPerception` per shuttle (its own calibration error and noise).
+Perception does not feed back into SUMO, so the bridge buffers each shuttle's snapshots and
+hands them over about once per simulated second (``process`` is ~2.5x faster than stepping
+every 0.1 s). Tracks are the paper's: a cluster whose accumulated hits reach the threshold is
+labelled a pedestrian and its whole trajectory is recorded (``retroactive``), so the track
+table is produced when the run ends (:meth:`FusionBridge.finish`). Track ids are unique per
+shuttle and the table carries ``vehicle_id``, so the observer counts a track only in its own
+shuttle's windows.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import ScenarioConfig
+from fusion import FusionPerception, perception_config_from_mapping, place_clutter
+from sumo_net.network import PedestrianNetwork
+
+#: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
+TRACK_ID_STRIDE = 1_000_000
+
+
+class FusionBridge:
+    """The :class:`campus_scenario.perception.Perception` of ``--perception fusion``.
+
+    Parameters
+    ----------
+    cfg : ScenarioConfig
+        ``perception.fusion`` is the fusion package's config table; ``perception.clutter``
+        the unmapped objects per 100 m of path.
+    net : PedestrianNetwork
+        Buildings (static map) and paths (where clutter stands).
+    rng : numpy.random.Generator
+        Clutter and each shuttle's perception draw from children of it.
+    """
+
+    def __init__(self, cfg: ScenarioConfig, net: PedestrianNetwork, rng: np.random.Generator):
+        self.config = perception_config_from_mapping(dict(cfg.perception.fusion))
+        clutter_rng, self._rng = rng.spawn(2)
+        lo, hi = cfg.perception.clutter_offset_m
+        self.clutter = place_clutter(net, net.buildings, clutter_rng,
+                                     density_per_100m=cfg.perception.clutter_per_100m,
+                                     offset_m=(lo, hi))
+        self.buildings = net.buildings
+        self.perceptions: dict[str, FusionPerception] = {}
+        self._buf: dict[str, list[tuple]] = {}
+        self.batch_s = float(self.config.batch_s)
+        #: persons farther than this from the shuttle cannot be sensed (LIDAR range + margin)
+        self.candidate_radius_m = float(self.config.lidar.max_range_m) + 2.0
+
+    def _perception(self, vid: str) -> FusionPerception:
+        if vid not in self.perceptions:
+            (child,) = self._rng.spawn(1)
+            self.perceptions[vid] = FusionPerception(self.config, self.buildings,
+                                                     self.clutter, child)
+            self._buf[vid] = []
+        return self.perceptions[vid]
+
+    def step(self, t_s: float, vehicle: str, pose: np.ndarray, ids: np.ndarray,
+             xy: np.ndarray, vxy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Buffer one snapshot; tracks come from :meth:`finish` (returns nothing now)."""
+        self._perception(vehicle)
+        buf = self._buf[vehicle]
+        buf.append((t_s, np.array(pose, float), ids, xy, vxy))
+        if buf[-1][0] - buf[0][0] >= self.batch_s:
+            self._flush(vehicle)
+        return np.empty(0, dtype=np.int64), np.empty((0, 2)), np.empty((0, 2))
+
+    def _flush(self, vid: str) -> None:
+        buf = self._buf[vid]
+        if buf:
+            t, pose, ids, xy, vxy = zip(*buf, strict=True)
+            self.perceptions[vid].process(list(t), list(pose), list(ids), list(xy), list(vxy))
+            buf.clear()
+
+    def finish(self) -> pd.DataFrame:
+        """Confirmed tracks of every shuttle: time_s, track_id, x_m, y_m, vx_mps, vy_mps,
+        vehicle_id."""
+        frames = []
+        for k, (vid, p) in enumerate(self.perceptions.items()):
+            self._flush(vid)
+            rows = p.tracks_table(retroactive=True)
+            rows["track_id"] = rows["track_id"].astype(np.int64) + k * TRACK_ID_STRIDE
+            rows["vehicle_id"] = vid
+            frames.append(rows)
+        cols = ["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps", "vehicle_id"]
+        if not frames:
+            return pd.DataFrame({c: [] for c in cols})
+        df = pd.concat(frames, ignore_index=True)[cols]
+        return df.sort_values(["time_s", "track_id"], kind="stable").reset_index(drop=True)
+
+
+def make_fusion_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
+                           rng: np.random.Generator) -> Any:
+    """The fusion perception of a run (see :class:`FusionBridge`)."""
+    return FusionBridge(cfg, net, rng)

@@ -1,0 +1,145 @@
+"""The ``roc`` experiment (paper Fig. 4) on the SUMO campus: DF vs MLF under calibration error.
+
+Each task simulates the default campus for 22 minutes with ``--perception fusion`` and
+evaluates the shuttle's perception against SUMO's ground truth (:func:`fusion.roc.evaluate`:
+the GT set is the pedestrians the LIDAR actually sensed; a track follows a pedestrian when it
+stays within 1 m of it for most of its life). MLF and DF accumulate hits side by side on the
+same clusters and camera boxes, and sweeping the hit threshold gives both ROC curves.
+
+Calibration settings (the same SUMO world for each, seed by seed):
+
+- ``calibrated``: no extrinsic error;
+- ``yaw2deg``: every camera's extrinsic yaw off by about 2 deg (2, -2, 2 deg + N(0, 0.5 deg)),
+  5 cm mount and 2 % focal-length error (``fusion.roc.ROC_PERCEPTION``);
+- ``yaw2deg_wide_mlf``: the same error with MLF's alignment gate doubled (0.06 -> 0.12 rad),
+  to show how much of MLF's loss a retuned gate recovers.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import load_scenario, replace
+from campus_scenario.runner import Task
+
+SETTINGS = ("calibrated", "yaw2deg", "yaw2deg_wide_mlf")
+ROC_RATE_PER_MIN = 2.0  # about 240 sensed pedestrians in 22 min, as in the paper
+ROC_DURATION_S = 22 * 60.0
+
+
+def _fusion_table(setting: str) -> dict:
+    table: dict = {"camera": {"calib_yaw_offset_deg": [0.0, 0.0, 0.0],
+                              "calib_yaw_sigma_deg": 0.0}}
+    if setting.startswith("yaw2deg"):
+        from fusion.roc import ROC_PERCEPTION
+
+        cam = ROC_PERCEPTION.camera
+        table = {"camera": {"calib_yaw_offset_deg": list(cam.calib_yaw_offset_deg),
+                            "calib_yaw_sigma_deg": cam.calib_yaw_sigma_deg}}
+    if setting == "yaw2deg_wide_mlf":
+        table["fusion"] = {"mlf_gate_rad": 0.12}
+    return table
+
+
+def roc_tasks(runs: int, quick: bool) -> list[Task]:
+    """One task per (calibration setting, run)."""
+    cfg0, _ = load_scenario()
+    settings = ("yaw2deg",) if quick else SETTINGS
+    out = []
+    for setting in settings:
+        for i in range(runs):
+            perc = replace(cfg0.perception, mode="fusion", fusion=_fusion_table(setting))
+            cfg = replace(cfg0, name="roc", seed=5000 + i,
+                          duration_s=300.0 if quick else ROC_DURATION_S, perception=perc,
+                          demand=replace(cfg0.demand, rate_per_min=ROC_RATE_PER_MIN))
+            out.append({"id": f"roc_{setting}_run{i:03d}", "experiment": "roc",
+                        "config": cfg, "params": {"setting": setting}})
+    return out
+
+
+def roc_task(task: Task) -> pd.DataFrame:
+    """Simulate with fusion perception and return both ROC curves as rows."""
+    from campus_scenario.cosim import simulate
+    from campus_scenario.run import make_perception
+    from fusion.roc import evaluate
+    from sumo_net.network import load_network
+
+    cfg = task["config"]
+    net = load_network(cfg.map_path())
+    sim_rng, perc_rng = np.random.default_rng(cfg.seed).spawn(2)
+    perception = make_perception(cfg, net, perc_rng)
+    with tempfile.TemporaryDirectory(prefix="campus-mod-roc-") as tmp:
+        sim = simulate(cfg, net, Path(tmp) / "sumo", sim_rng, perception=perception)
+    (perc,) = perception.perceptions.values()
+    curves, summary = evaluate(perc, sim.measured_s)  # the shuttle starts after the warm-up
+    rows = []
+    for name, c in curves.items():
+        s = summary[name]
+        rows.append(pd.DataFrame({
+            "method": name, "threshold": c.threshold, "hit_rate": c.hit_rate,
+            "false_per_min": c.false_per_min, "n_detected": c.n_detected,
+            "n_false": c.n_false}).assign(
+            n_truth=c.n_truth, duration_min=c.duration_min,
+            hit_rate_at_1_5=s["hit_rate"], false_tracks_at_1_5=s["false_tracks"],
+            threshold_at_1_5=s["threshold"], mota=s.get("mota", np.nan),
+            idf1=s.get("idf1", np.nan)))
+    df = pd.concat(rows, ignore_index=True)
+    df["setting"] = task["params"]["setting"]
+    df["run"] = task["id"]
+    df["seed"] = cfg.seed
+    df["wall_s"] = sim.wall_s
+    df["simulated_s"] = sim.measured_s
+    return df
+
+
+def report_roc(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> str:
+    """ROC figure (one panel per calibration setting) and the 1.5 false/min operating point."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from campus_scenario.experiments import _md_table, _save
+
+    settings = [s for s in SETTINGS if s in set(df["setting"])]
+    fig, axes = plt.subplots(1, len(settings), figsize=(4.2 * len(settings), 3.8),
+                             squeeze=False)
+    table = []
+    for ax, setting in zip(axes[0], settings, strict=True):
+        d = df[df["setting"] == setting]
+        for (method, run), g in d.groupby(["method", "run"], sort=False):
+            col = "tab:blue" if method == "df" else "tab:red"
+            first = run == d["run"].iloc[0]
+            ax.step(g["false_per_min"], g["hit_rate"], where="post", color=col, lw=1.2,
+                    alpha=1.0 if first else 0.35,
+                    label=method.upper() if first else None)
+        ax.axvline(1.5, color="0.5", lw=0.8, ls="--")
+        ax.set_xlim(0, 6)
+        ax.set_ylim(0, 1.02)
+        ax.set_xlabel("false tracks per minute")
+        ax.set_title(setting, fontsize=9)
+        ax.legend(fontsize=8, loc="lower right")
+        for method, g in d.groupby("method", sort=False):
+            per_run = g.drop_duplicates("run")
+            table.append({"setting": setting, "method": method.upper(),
+                          "runs": len(per_run),
+                          "pedestrians_in_gt_set": float(per_run["n_truth"].mean()),
+                          "hit_rate_at_1.5_per_min": float(per_run["hit_rate_at_1_5"].mean()),
+                          "false_tracks": float(per_run["false_tracks_at_1_5"].mean()),
+                          "mota": float(per_run["mota"].mean()),
+                          "idf1": float(per_run["idf1"].mean())})
+    axes[0, 0].set_ylabel("hit rate")
+    fig.suptitle(f"DF vs MLF on the SUMO campus ({df['duration_min'].max():.0f} min per run)",
+                 fontsize=9)
+    _save(fig, out / "roc.png")
+    plt.close(fig)
+    return "\n\n".join([
+        "## roc (Fig. 4)\n\nDefault campus at "
+        f"{ROC_RATE_PER_MIN:g} ped/min per link, one shuttle, fusion perception (50 Hz LIDAR, "
+        "3 cameras at 30 fps); hit rate at the best threshold with at most 1.5 false tracks "
+        "per minute.", _md_table(pd.DataFrame(table)), "![roc](roc.png)"])
+
