@@ -55,7 +55,7 @@ def test_writes_outputs_and_is_reproducible(tmp_path, mini_net_path, logs, capsy
     [
         (lambda t, p: (t.drop(columns=["x_m"]), p), "missing column(s) x_m"),
         (lambda t, p: (t, p.drop(columns=["yaw_rad"])), "missing column(s) yaw_rad"),
-        (lambda t, p: (t.assign(x_m=t["x_m"] + 5000.0), p), "farther than 6.2 m"),  # mini: 5.2 m half-width + 1
+        (lambda t, p: (t.assign(x_m=t["x_m"] + 5000.0), p), "farther than 6.2 m"),  # 5.2 + 1 m
         (lambda t, p: (t.assign(vehicle_id="v9"), p), "no poses"),
         (lambda t, p: (t.assign(time_s="soon"), p), "expected a number"),
         (lambda t, p: (t, p.iloc[:0]), "no rows"),
