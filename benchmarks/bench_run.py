@@ -6,6 +6,7 @@ event-driven ground truth, poses and oracle perception from a context subscripti
 alternate (baseline, run, baseline, run, ...) so machine noise hits both; medians are quoted.
 
     python benchmarks/bench_run.py --duration 3600 --repeats 3
+    python benchmarks/bench_run.py --duration 3600 --repeats 3 --perception fusion
 """
 
 from __future__ import annotations
@@ -39,8 +40,12 @@ def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) ->
 
 
 def full_run(cfg, net, workdir: Path) -> tuple[float, int, int]:
+    from campus_scenario.run import make_perception
+
+    sim_rng, perc_rng = np.random.default_rng(cfg.seed).spawn(2)
     t0 = time.perf_counter()
-    res = simulate(cfg, net, workdir, np.random.default_rng(cfg.seed))
+    perception = make_perception(cfg, net, perc_rng)
+    res = simulate(cfg, net, workdir, sim_rng, perception=perception)
     return time.perf_counter() - t0, len(res.tracks), res.truth_polls
 
 
@@ -48,9 +53,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=1800.0, help="simulated seconds")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--perception", choices=["oracle", "fusion"], default="oracle")
     a = ap.parse_args()
     cfg, base = load_scenario()
-    cfg = replace(cfg, duration_s=a.duration)
+    cfg = replace(cfg, duration_s=a.duration,
+                  perception=replace(cfg.perception, mode=a.perception))
     net = load_network(cfg.map_path(base))
     base_t, bare_t, run_t = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
@@ -62,13 +69,15 @@ def main() -> None:
             print(f"repeat {k}: stepping {base_t[-1]:.2f} s (no detectors {bare_t[-1]:.2f} s), "
                   f"campus-mod run {t:.2f} s ({rows} track rows, {polls} truth polls)")
     mb, mn, mr = (statistics.median(x) for x in (base_t, bare_t, run_t))
-    print(f"\n{a.duration:.0f} simulated s, {len(net.links)} links, step {cfg.step_s} s; "
-          f"medians of {a.repeats}:")
+    print(f"\n{a.duration:.0f} measured s (+{cfg.warmup_s:.0f} s warm-up in both), "
+          f"{len(net.links)} links, step {cfg.step_s} s; medians of {a.repeats}:")
     print(f"  SUMO stepping alone (net + demand + E1 counters): {mb:7.2f} s")
     print(f"  SUMO stepping alone (net + demand, no detectors): {mn:7.2f} s")
-    print(f"  campus-mod run, oracle perception:               {mr:7.2f} s")
+    print(f"  campus-mod run, {a.perception} perception:{' ' * (15 - len(a.perception))}"
+          f"{mr:7.2f} s")
     print(f"  ratio run / stepping: {mr / mb:.2f}   (vs no detectors: {mr / mn:.2f})")
-    print(f"  real-time factor of the run: {a.duration / mr:.0f}x")
+    print(f"  real-time factor of the run: {(a.duration + cfg.warmup_s) / mr:.0f}x "
+          f"(perception runs only after the warm-up: {a.duration / mr:.0f}x per measured s)")
 
 
 if __name__ == "__main__":

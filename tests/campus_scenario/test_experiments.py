@@ -17,18 +17,24 @@ from campus_scenario.runner import run_tasks
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 
-@pytest.mark.parametrize("name", ["network", "visits", "rates", "profile"])
+@pytest.mark.parametrize("name", ["network", "visits", "rates", "profile", "roc"])
 def test_quick_experiment_writes_table_figures_summary(name, tmp_path):
-    out, report = run_experiment(name, quick=True, runs=2 if name != "profile" else 1,
+    runs = 1 if name in ("profile", "roc") else 2
+    out, report = run_experiment(name, quick=True, runs=runs,
                                  workers=2, out=tmp_path / name, progress=False)
     assert not report.failed
     assert (out / "results.csv").is_file() and (out / "summary.md").is_file()
     assert list(out.glob("*.png"))
     df = pd.read_csv(out / "results.csv")
-    assert {"moving_observer", "stationary_counter", "ground_truth"} <= set(df["method"])
     text = (out / "summary.md").read_text()
-    assert "coverage" in text or name == "profile"
-    n_tasks = len(EXPERIMENTS[name].tasks(2 if name != "profile" else 1, True))
+    if name == "roc":
+        assert {"df", "mlf"} == set(df["method"])
+        assert df["hit_rate"].between(0, 1).all() and (df["false_per_min"] >= 0).all()
+        assert "hit_rate_at_1.5_per_min" in text
+    else:
+        assert {"moving_observer", "stationary_counter", "ground_truth"} <= set(df["method"])
+        assert "coverage" in text or name == "profile"
+    n_tasks = len(EXPERIMENTS[name].tasks(runs, True))
     assert len(list((out / "runs").glob("*.csv"))) == n_tasks
 
 

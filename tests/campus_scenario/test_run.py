@@ -168,6 +168,22 @@ def test_interrupted_run_writes_summary_marked_incomplete(tmp_path, monkeypatch)
     assert len(pd.read_csv(out / "estimates.csv")) == 74 * 3
 
 
+@pytest.mark.slow
+def test_fusion_perception_run(tmp_path):
+    """--perception fusion: LIDAR + cameras tracks feed the observer; same seed, same bytes."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    for out in (a, b):
+        assert main(["run", "--duration", "120", "--perception", "fusion", "--seed", "3",
+                     "--out", str(out), "--quiet"]) == 0
+    tracks = pd.read_csv(a / "tracks.csv")
+    assert {"time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps", "vehicle_id"} <= set(
+        tracks.columns)
+    assert len(tracks) > 0 and set(tracks["vehicle_id"]) == {"gem0"}
+    assert len(pd.read_csv(a / "estimates.csv")) == 74 * 3
+    assert (a / "tracks.csv").read_bytes() == (b / "tracks.csv").read_bytes()
+    assert (a / "estimates.csv").read_bytes() == (b / "estimates.csv").read_bytes()
+
+
 def _fails(capsys, argv, *fragments):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
