@@ -29,11 +29,12 @@ from sumo_net.session import SumoSession
 def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) -> float:
     routes = resolve_routes(net, cfg.demand)
     net_copy, rou, add, _ = write_sumo_files(cfg, net, routes, workdir, seed)
-    n = round(cfg.duration_s / cfg.step_s)
+    n = round((cfg.warmup_s + cfg.duration_s) / cfg.step_s)
     t0 = time.perf_counter()
     with SumoSession(net_copy, routes=[rou], additional=[add] if detectors else [],
                      step_s=cfg.step_s, seed=seed,
-                     options=[*SUMO_OPTIONS, "--end", f"{cfg.duration_s:g}"]) as s:
+                     options=[*SUMO_OPTIONS, "--end",
+                              f"{cfg.warmup_s + cfg.duration_s:g}"]) as s:
         for _ in range(n):
             s.step()
     return time.perf_counter() - t0
