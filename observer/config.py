@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 from sumo_net.errors import InputError
@@ -144,16 +144,3 @@ class ObserverConfig:
         if lat is None:
             lat = hw + 1.0 if hw > 0 else 5.0
         return replace(self, visibility_halfwidth_m=vis, lateral_tolerance_m=lat)
-
-    @classmethod
-    def from_mapping(cls, data: dict[str, Any], where: str = "observer") -> ObserverConfig:
-        """Build from a TOML table; unknown keys are an error naming the allowed ones."""
-        allowed = [f.name for f in fields(cls)]
-        unknown = sorted(set(data) - set(allowed))
-        if unknown:
-            raise InputError(f"{where}: unknown key(s) {', '.join(unknown)} "
-                             f"(allowed: {', '.join(allowed)})")
-        kw = dict(data)
-        if "mount_offset_m" in kw and isinstance(kw["mount_offset_m"], list):
-            kw["mount_offset_m"] = tuple(kw["mount_offset_m"])
-        return cls(**kw)
