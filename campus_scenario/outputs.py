@@ -15,7 +15,8 @@ from observer.estimate import ESTIMATE_COLUMNS
 from observer.io import FLOAT_FORMAT, atomic_write
 from observer.poisson import poisson_rate_interval
 
-__all__ = ["FLOAT_FORMAT", "atomic_write"]
+__all__ = ["ESTIMATE_COLUMNS", "FLOAT_FORMAT", "Progress", "atomic_write", "method_rows",
+           "write_csv", "write_json"]
 
 
 def write_csv(df: pd.DataFrame, path: Path, float_format: str | None = FLOAT_FORMAT) -> None:

@@ -27,13 +27,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from campus_scenario.config import (
-    PerceptionConfig,
-    ScenarioConfig,
-    ShuttleConfig,
-    load_scenario,
-    replace,
-)
+from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, simulate
 from campus_scenario.outputs import Progress, method_rows, write_csv, write_json
 from observer.estimate import EstimateResult, estimate_from_logs
@@ -256,5 +250,3 @@ def run_command(args: argparse.Namespace) -> int:
         return 130
     return 0
 
-
-__all__ = ["PerceptionConfig", "RunOutput", "ShuttleConfig", "run_command", "run_scenario"]
