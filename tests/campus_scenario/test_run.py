@@ -168,6 +168,21 @@ def test_interrupted_run_writes_summary_marked_incomplete(tmp_path, monkeypatch)
     assert len(pd.read_csv(out / "estimates.csv")) == 74 * 3
 
 
+def test_two_shuttles_share_the_least_visited_counts(tmp_path):
+    out = tmp_path / "k2"
+    assert main(["run", "--duration", "300", "--vehicles", "2", "--out", str(out),
+                 "--quiet"]) == 0
+    poses = pd.read_csv(out / "poses.csv")
+    assert set(poses["vehicle_id"]) == {"gem0", "gem1"}
+    assert (poses.groupby("vehicle_id").size() == 3000).all()
+    obs = pd.read_csv(out / "observations.csv")
+    assert set(obs["vehicle_id"]) == {"gem0", "gem1"}
+    # the fleet never counts overlapping projected windows of a link twice
+    for _, g in obs.groupby("link"):
+        g = g.sort_values("t1_s")
+        assert (g["t1_s"].to_numpy()[1:] >= g["t2_s"].to_numpy()[:-1] - 1e-9).all()
+
+
 @pytest.mark.slow
 def test_fusion_perception_run(tmp_path):
     """--perception fusion: LIDAR + cameras tracks feed the observer; same seed, same bytes."""
