@@ -219,6 +219,8 @@ def _profile_rows(out: dict[str, pd.DataFrame], cfg: ScenarioConfig, run: str) -
 
     prof = out["profile"]
     prof = prof[prof["link"].isin(PROFILE_LINKS)].assign(method="moving_observer")
+    # every time of this table counts from the end of the warm-up (the profile's t = 0)
+    prof = prof.assign(time_s=prof["time_s"] - cfg.warmup_s)
     per = out["counters"].set_index("link").loc[list(PROFILE_LINKS)]
     period = float(per.columns[1] - per.columns[0]) if per.shape[1] > 1 else 60.0
     w = round(cfg.observer.profile_window_s / period)
@@ -400,46 +402,67 @@ def report_rates(df, out, tasks, quick) -> str:
         "estimates vs true rate", "true rate (ped/min)", "rates.png")
 
 
+def pooled_profile(df: pd.DataFrame, confidence: float = 0.9) -> pd.DataFrame:
+    """Sliding-window profiles pooled over runs (like the paper's 20 days of data): per link,
+    method and time, the summed counts over the summed exposures, with the exact interval."""
+    from observer.poisson import poisson_rate_interval
+
+    d = df[df["method"] != "ground_truth"].copy()
+    d["speed_average"] = d["speed_average"].fillna("")
+    g = (d.groupby(["link", "method", "speed_average", "time_s"], sort=False)
+         [["count", "exposure_s"]].sum().reset_index())
+    r, lo, hi = poisson_rate_interval(g["count"].to_numpy(float),
+                                      g["exposure_s"].to_numpy(float), confidence)
+    return g.assign(rate_per_min=r * 60, lower_per_min=lo * 60, upper_per_min=hi * 60)
+
+
 def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> str:
     plt = _plt()
-    run0 = df["run"].iloc[0]
-    d = df[df["run"] == run0]
+    runs = df["run"].nunique()
+    pooled = pooled_profile(df)
+    truth_all = df[df["method"] == "ground_truth"]
     fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
     lines = []
     for ax, lid in zip(axes.ravel(), PROFILE_LINKS, strict=True):
+        t = (truth_all[truth_all["link"] == lid].drop_duplicates("time_s")
+             .sort_values("time_s"))
+        row: dict[str, Any] = {"link": lid}
         for meth, avg, col in (("moving_observer", "pooled", "tab:blue"),
                                ("stationary_counter", "", "tab:red")):
-            g = d[(d["link"] == lid) & (d["method"] == meth)
-                  & (d["speed_average"].fillna("") == avg)].sort_values("time_s")
+            g = pooled[(pooled["link"] == lid) & (pooled["method"] == meth)
+                       & (pooled["speed_average"] == avg)].sort_values("time_s")
             tm = g["time_s"] / 60
             ax.plot(tm, g["rate_per_min"], color=col, lw=1.2, label=meth.replace("_", " "))
             ax.fill_between(tm, g["lower_per_min"], g["upper_per_min"], color=col, alpha=0.15)
-        t = d[(d["link"] == lid) & (d["method"] == "ground_truth")].sort_values("time_s")
+            # does the estimate follow the peak? correlation with the truth profile
+            ok = g.dropna(subset=["rate_per_min"])
+            ok = ok[(ok["time_s"] >= 0) & (ok["time_s"] <= t["time_s"].max())]
+            tr = np.interp(ok["time_s"], t["time_s"], t["rate_per_min"])
+            fine = len(ok) > 2 and np.std(ok["rate_per_min"]) > 0 and np.std(tr) > 0
+            short = "moving" if meth == "moving_observer" else "counter"
+            row[f"corr_{short}_vs_truth"] = (float(np.corrcoef(ok["rate_per_min"], tr)[0, 1])
+                                             if fine else np.nan)
+            row[f"{short}_peak_per_min"] = float(ok["rate_per_min"].max()) if len(ok) \
+                else np.nan
+        row["truth_peak_per_min"] = float(t["rate_per_min"].max())
+        lines.append(row)
         ax.step(t["time_s"] / 60, t["rate_per_min"], where="post", color="black", lw=1,
                 label="truth")
         ax.set_title(lid, fontsize=9)
-        ax.set_ylim(0, 8)
-        # does the moving observer follow the peak? correlation with the truth profile
-        mo = d[(d["link"] == lid) & (d["method"] == "moving_observer")
-               & (d["speed_average"] == "pooled")].dropna(subset=["rate_per_min"])
-        tr = np.interp(mo["time_s"], t["time_s"], t["rate_per_min"])
-        ok = len(mo) > 2 and np.std(mo["rate_per_min"]) > 0 and np.std(tr) > 0
-        corr = float(np.corrcoef(mo["rate_per_min"], tr)[0, 1]) if ok else np.nan
-        lines.append({"link": lid, "corr_moving_vs_truth": corr,
-                      "moving_peak_per_min": float(mo["rate_per_min"].max()) if len(mo)
-                      else np.nan,
-                      "truth_peak_per_min": float(t["rate_per_min"].max())})
+        ax.set_ylim(0, 2.2 * float(t["rate_per_min"].max()))
     axes[0, 0].legend(fontsize=7)
     for ax in axes[-1]:
-        ax.set_xlabel("time (min)")
+        ax.set_xlabel("time since the measurement start (min)")
     for ax in axes[:, 0]:
         ax.set_ylabel("ped/min")
-    fig.suptitle("noon-peak profile: 10-min sliding window, 90% CI shaded", fontsize=9)
+    fig.suptitle(f"noon-peak profile, {runs} run(s) pooled: 10-min sliding window, 90% CI "
+                 "shaded", fontsize=9)
     _save(fig, out / "profile.png")
     plt.close(fig)
     return "\n\n".join(["## profile (Fig. 5)\n\nNoon peak: factors "
                         f"{', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min per "
-                        "10-minute piece (1.5 h); run 0 shown.",
+                        f"10-minute piece (1.5 h); {runs} run(s) (\"days\") pooled: per "
+                        "window time, summed counts over summed exposures.",
                         _md_table(pd.DataFrame(lines)), "![profile](profile.png)"])
 
 
@@ -467,7 +490,7 @@ EXPERIMENTS: dict[str, Experiment] = {
     "visits": Experiment("visits", 100, _visits_tasks_tagged, report_visits),
     "rates": Experiment("rates", 100, rates_tasks, report_rates),
     "roc": Experiment("roc", 1, roc_tasks, report_roc),
-    "profile": Experiment("profile", 1, profile_tasks, report_profile),
+    "profile": Experiment("profile", 20, profile_tasks, report_profile),
 }
 
 

@@ -139,8 +139,10 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     write_csv(truth, out / "truth.csv")
     write_csv(obs.observations, out / "observations.csv")
     write_csv(obs.profile, out / "profile.csv")
+    # columns: start of each counting period in simulation time (s), like every other time
     per = pd.DataFrame(sim.counter_per_period, columns=[
-        f"{k * sim.counter_period_s:g}" for k in range(sim.counter_per_period.shape[1])])
+        f"{sim.warmup_s + k * sim.counter_period_s:g}"
+        for k in range(sim.counter_per_period.shape[1])])
     per.insert(0, "link", net.link_ids)
     write_csv(per, out / "counters.csv")
 
