@@ -75,15 +75,15 @@ def _numeric(df: pd.DataFrame, cols: tuple[str, ...], name: str) -> pd.DataFrame
 
 
 def _clean(df: pd.DataFrame, num: tuple[str, ...], id_col: str, name: str,
-           notes: list[str]) -> pd.DataFrame:
-    if len(df) == 0:
+           notes: list[str], allow_empty: bool = False) -> pd.DataFrame:
+    if len(df) == 0 and not allow_empty:
         raise InputError(f"{name}: no rows")
     df = _numeric(df, num, name)
     isnan = df[[*num, id_col]].isna().any(axis=1)
     if isnan.any():
         notes.append(f"{name}: dropped {int(isnan.sum())} row(s) with an empty or NaN field")
         df = df.loc[~isnan]
-    if len(df) == 0:
+    if len(df) == 0 and not allow_empty:
         raise InputError(f"{name}: no rows left after dropping rows with NaN fields")
     df = df.assign(**{id_col: df[id_col].astype(str)})
     ids = df[id_col].to_numpy()
@@ -112,7 +112,10 @@ def check_tracks(df: pd.DataFrame, name: str = "tracks") -> tuple[pd.DataFrame, 
     notes: list[str] = []
     num = ("time_s", "x_m", "y_m", *has_v)
     keep = [*TRACK_COLUMNS, *has_v] + (["vehicle_id"] if "vehicle_id" in df.columns else [])
-    out = _clean(df[keep], num, "track_id", name, notes)
+    # no track at all is data too: the shuttles saw nobody, every count is 0
+    out = _clean(df[keep], num, "track_id", name, notes, allow_empty=True)
+    if len(out) == 0:
+        notes.append(f"{name}: no track rows; every window counts 0 walkers")
     if "vehicle_id" in out.columns:
         vid = out["vehicle_id"]
         if vid.isna().any():
@@ -277,6 +280,9 @@ def sample_tracks(tracks: pd.DataFrame, rate_hz: float, velocity_window_s: float
     Velocities come from ``vx_mps, vy_mps`` when present, else from the central difference
     of the interpolated positions over ``velocity_window_s`` (clipped to the track's span).
     """
+    if len(tracks) == 0:
+        e = np.empty(0, dtype=np.int64)
+        return TrackSamples(e, e, np.empty((0, 2)), np.empty((0, 2)), e, ())
     if "vehicle_id" in tracks.columns:
         # a track id is one vehicle's: group by (vehicle, track)
         gkey = tracks["vehicle_id"] + "\x1f" + tracks["track_id"]
