@@ -340,7 +340,7 @@ def report_network(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
     ax.set_xticks(x, links, rotation=90, fontsize=6)
     ax.set_ylabel("arrival rate (ped/min)")
     ax.set_ylim(0, max(6, float(np.nanmax(t)) * 3))
-    ax.legend(fontsize=7, ncol=4)
+    ax.legend(fontsize=7, ncol=4, loc="upper left")
     ax.set_title(f"network: {df['seed'].nunique()} runs x {df['simulated_s'].max() / 60:.0f} min;"
                  " mean estimate and mean 90% CI per link", fontsize=9)
     _save(fig, out / "network.png")
@@ -489,7 +489,7 @@ EXPERIMENTS: dict[str, Experiment] = {
     "network": Experiment("network", 100, network_tasks, report_network),
     "visits": Experiment("visits", 100, _visits_tasks_tagged, report_visits),
     "rates": Experiment("rates", 100, rates_tasks, report_rates),
-    "roc": Experiment("roc", 1, roc_tasks, report_roc),
+    "roc": Experiment("roc", 3, roc_tasks, report_roc),
     "profile": Experiment("profile", 20, profile_tasks, report_profile),
 }
 
