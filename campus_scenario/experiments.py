@@ -431,6 +431,7 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
                                ("stationary_counter", "", "tab:red")):
             g = pooled[(pooled["link"] == lid) & (pooled["method"] == meth)
                        & (pooled["speed_average"] == avg)].sort_values("time_s")
+            g = g[(g["time_s"] >= 0) & (g["time_s"] <= t["time_s"].max())]
             tm = g["time_s"] / 60
             ax.plot(tm, g["rate_per_min"], color=col, lw=1.2, label=meth.replace("_", " "))
             ax.fill_between(tm, g["lower_per_min"], g["upper_per_min"], color=col, alpha=0.15)
