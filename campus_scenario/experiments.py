@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import tempfile
 import time
 from collections.abc import Callable
@@ -505,18 +506,35 @@ def run_experiment(name: str, runs: int | None = None, workers: int | None = Non
     tasks = exp.tasks(n, quick)
     report = run_tasks(experiment_task, tasks, out / "runs", workers=workers,
                        scheduler=scheduler, label=name, progress=progress)
+    where = f"dask {scheduler}" if scheduler else f"{workers or os.cpu_count()} local workers"
+    batches = _log_batch(out / "batches.csv", report, where)
     df = collect(out / "runs", tasks)
     if df.empty:
         raise InputError(f"{out / 'runs'}: no run finished (see the *.error.txt files)")
     write_csv(df, out / "results.csv")
     body = exp.report(df, out, tasks, quick)
     finished = df["run"].nunique() if "run" in df else len(tasks)
-    where = f"dask {scheduler}" if scheduler else f"{workers or 'all'} local workers"
+    parts = "; ".join(f"{r.runs_done} runs in {r.wall_s:.0f} s on {r.where}"
+                      for r in batches.itertuples() if r.runs_done)
     head = (f"# experiment `{name}`{' (quick)' if quick else ''}\n\n"
-            f"{finished} of {len(tasks)} runs finished; {len(report.failed)} failed this time; "
-            f"batch wall time {report.wall_s:.0f} s ({where}).")
+            f"{finished} of {len(tasks)} runs finished; {len(report.failed)} failed this time. "
+            f"Wall time {batches['wall_s'].sum():.0f} s in {len(batches)} invocation(s) "
+            f"({parts}).")
     (out / "summary.md").write_text(head + "\n\n" + body + "\n")
     return out, report
+
+
+def _log_batch(path: Path, report: Any, where: str) -> pd.DataFrame:
+    """Append this invocation to ``batches.csv`` (runs done, failed, wall time) and return
+    the whole log: a resumed study's wall time is the sum over its invocations."""
+    row = pd.DataFrame([{"finished_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
+                         "runs_done": report.done, "failed": len(report.failed),
+                         "skipped": report.skipped, "wall_s": round(report.wall_s, 1),
+                         "where": where}])
+    old = pd.read_csv(path) if path.is_file() else None
+    log = pd.concat([old, row], ignore_index=True) if old is not None else row
+    write_csv(log, path)
+    return log
 
 
 def experiment_command(args: argparse.Namespace) -> int:
