@@ -216,8 +216,8 @@ def simulate(
         cfg.observer.range_m + max(abs(x) for x in cfg.observer.mount_offset_m)
         + cfg.perception.candidate_margin_m)
 
-    pose_rows: list[np.ndarray] = []
-    pose_vid: list[np.ndarray] = []
+    pose_buf: list[tuple[float, str, float, float, float]] = []
+    raw_step = getattr(perception, "step_raw", None)
     trk_t: list[np.ndarray] = []
     trk_id: list[np.ndarray] = []
     trk_xy: list[np.ndarray] = []
@@ -234,7 +234,6 @@ def simulate(
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
                      seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
-        ls = s.sumo
 
         def start_shuttles() -> None:
             for vid, lid in zip(vids, starts, strict=True):
@@ -255,14 +254,14 @@ def simulate(
                 if k + 1 == warm:  # the measurement starts now
                     at_start = truth.passed_middle(s)
                     start_shuttles()
-                running = s.vehicle_ids()
-                poses = s.vehicle_poses()
-                for j, vid in enumerate(running):
+                for vid in s.vehicle_id_list():
+                    x, y, yaw = s.vehicle_pose(vid)
+                    pose_buf.append((t, vid, x, y, yaw))
                     if vid not in subscribed:
                         s.subscribe_persons_near(vid, radius)
                         subscribed.add(vid)
                         continue
-                    road = ls.vehicle.getRoadID(vid)
+                    road = s.vehicle_road(vid)
                     if road != last_road[vid]:
                         last_road[vid] = road
                         lid = edge_link.get(road)
@@ -270,16 +269,16 @@ def simulate(
                             policy.visited(vid, lid)
                             nxt = policy.choose(vid, lid, net.drive_successors[lid], policy_rng)
                             s.set_route(vid, [road, net.link(nxt).drive_edge])
+                    if raw_step is not None:  # batch perception: raw results, arrays later
+                        raw_step(t, vid, (x, y, yaw), s.persons_near_raw(vid))
+                        continue
                     ids, xy, vxy = s.persons_near(vid)
-                    tid, txy, tv = perception.step(t, vid, poses[j], ids, xy, vxy)
+                    tid, txy, tv = perception.step(t, vid, np.array((x, y, yaw)), ids, xy, vxy)
                     if len(tid):
                         trk_t.append(np.full(len(tid), t))
                         trk_id.append(tid)
                         trk_xy.append(txy)
                         trk_v.append(tv)
-                if len(running):
-                    pose_rows.append(np.column_stack([np.full(len(running), t), poses]))
-                    pose_vid.append(running)
                 if progress is not None and (k + 1) % report_every == 0:
                     progress(t, t_end)
         except KeyboardInterrupt:
@@ -298,7 +297,7 @@ def simulate(
     passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
                        for p, lid in zip(truth_df["person"], truth_df["link"], strict=True)],
                       dtype=bool)
-    poses_df = _poses_frame(pose_rows, pose_vid)
+    poses_df = _poses_frame(pose_buf)
     finish = getattr(perception, "finish", None)
     tracks_df = finish() if callable(finish) else _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
     person_of_track = getattr(perception, "person_of_track", {})
@@ -331,13 +330,11 @@ def realised_walk_speeds(tripinfo: Path) -> np.ndarray:
     return np.asarray(out)
 
 
-def _poses_frame(rows: list[np.ndarray], vid: list[np.ndarray]) -> pd.DataFrame:
+def _poses_frame(rows: list[tuple[float, str, float, float, float]]) -> pd.DataFrame:
+    cols = ["time_s", "vehicle_id", "x_m", "y_m", "yaw_rad"]
     if not rows:
-        return pd.DataFrame({"time_s": [], "vehicle_id": [], "x_m": [], "y_m": [],
-                             "yaw_rad": []})
-    a = np.concatenate(rows)
-    return pd.DataFrame({"time_s": a[:, 0], "vehicle_id": np.concatenate(vid).astype(str),
-                         "x_m": a[:, 1], "y_m": a[:, 2], "yaw_rad": a[:, 3]})
+        return pd.DataFrame({c: [] for c in cols})
+    return pd.DataFrame(rows, columns=cols)
 
 
 def _tracks_frame(t: list, tid: list, xy: list, v: list) -> pd.DataFrame:

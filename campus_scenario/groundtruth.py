@@ -68,11 +68,12 @@ class TruthRecorder:
     def step(self, s: SumoSession) -> None:
         """Update after one SUMO step (call once per step)."""
         t = s.time_s
-        for pid in s.arrived_person_ids():
+        sim = s.sumo.simulation
+        for pid in sim.getArrivedPersonIDList():
             w = self._walkers.pop(pid, None)
             if w is not None and w.link >= 0:
                 self.exits.append((pid, w.link, t))
-        for pid in s.departed_person_ids():
+        for pid in sim.getDepartedPersonIDList():
             self._poll(s, pid, t)
         q = self._queue
         while q and q[0][0] <= t + 1e-9:

@@ -25,6 +25,9 @@ from sumo_net.build import sumo_binary
 from sumo_net.errors import InputError
 
 _LIVE: SumoSession | None = None
+#: Variables of the person context subscription: libsumo's VAR_POSITION, VAR_SPEED, VAR_ANGLE
+#: (TraCI protocol constants, fixed: 0x42, 0x40, 0x43).
+CONTEXT_VARS: tuple[int, int, int] = (0x42, 0x40, 0x43)
 
 
 class SumoError(InputError):
@@ -276,6 +279,16 @@ class SumoSession:
 
         return self._cached("vpose", read)
 
+    def vehicle_id_list(self) -> tuple[str, ...]:
+        """Ids of running vehicles as SUMO returns them (no array: for the per-step loop)."""
+        return self.sumo.vehicle.getIDList()
+
+    def vehicle_pose(self, vid: str) -> tuple[float, float, float]:
+        """Front-bumper pose of one vehicle: x (m), y (m), yaw (rad)."""
+        v = self.sumo.vehicle
+        x, y = v.getPosition(vid)
+        return x, y, math.radians(90.0 - v.getAngle(vid))
+
     def vehicle_road(self, vid: str) -> str:
         """Road id of a vehicle (``":..."`` inside junctions)."""
         return self.sumo.vehicle.getRoadID(vid)
@@ -329,10 +342,14 @@ class SumoSession:
         """Subscribe to persons within ``radius_m`` of vehicle ``vid`` (position, speed, angle)."""
         c = self.sumo.constants
         self.sumo.vehicle.subscribeContext(
-            vid, c.CMD_GET_PERSON_VARIABLE, float(radius_m),
-            [c.VAR_POSITION, c.VAR_SPEED, c.VAR_ANGLE],
-        )
+            vid, c.CMD_GET_PERSON_VARIABLE, float(radius_m), list(CONTEXT_VARS))
         self._contexts[vid] = float(radius_m)
+
+    def persons_near_raw(self, vid: str) -> dict[str, dict[int, Any]]:
+        """SUMO's context-subscription result for a vehicle: person id -> {variable: value}
+        with ``constants.VAR_POSITION``, ``VAR_SPEED``, ``VAR_ANGLE`` (for batch consumers;
+        :meth:`persons_near` gives arrays)."""
+        return self.sumo.vehicle.getContextSubscriptionResults(vid) or {}
 
     def persons_near(self, vid: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Persons near a subscribed vehicle after this step.

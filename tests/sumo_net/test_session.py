@@ -96,3 +96,12 @@ def test_angle_conventions():
     assert angle_to_yaw(0.0) == pytest.approx(np.pi / 2)  # north
     assert angle_to_yaw(90.0) == pytest.approx(0.0)  # east
     assert yaw_to_angle(np.pi) == pytest.approx(270.0)  # west
+
+
+def test_context_vars_are_libsumos():
+    import libsumo
+
+    from sumo_net.session import CONTEXT_VARS
+
+    c = libsumo.constants
+    assert CONTEXT_VARS == (c.VAR_POSITION, c.VAR_SPEED, c.VAR_ANGLE)
