@@ -383,7 +383,8 @@ def _single_link_report(df: pd.DataFrame, out: Path, by: str, title: str, xlabel
     ax.set_xlabel(xlabel)
     ax.set_ylabel("arrival rate of 1->2 (ped/min)")
     ax.legend(fontsize=7)
-    ax.set_title(title + f" ({d['seed'].nunique()} runs per point; mean estimate, mean 90% CI)",
+    per_point = int(d.groupby(by)["seed"].nunique().max())
+    ax.set_title(title + f" ({per_point} runs per point; mean estimate, mean 90% CI)",
                  fontsize=8)
     _save(fig, out / fig_name)
     plt.close(fig)
@@ -514,12 +515,13 @@ def run_experiment(name: str, runs: int | None = None, workers: int | None = Non
     write_csv(df, out / "results.csv")
     body = exp.report(df, out, tasks, quick)
     finished = df["run"].nunique() if "run" in df else len(tasks)
+    worked = batches[(batches["runs_done"] > 0) | (batches["failed"] > 0)]
     parts = "; ".join(f"{r.runs_done} runs in {r.wall_s:.0f} s on {r.where}"
-                      for r in batches.itertuples() if r.runs_done)
+                      for r in worked.itertuples())
     head = (f"# experiment `{name}`{' (quick)' if quick else ''}\n\n"
             f"{finished} of {len(tasks)} runs finished; {len(report.failed)} failed this time. "
-            f"Wall time {batches['wall_s'].sum():.0f} s in {len(batches)} invocation(s) "
-            f"({parts}).")
+            f"Wall time {worked['wall_s'].sum():.0f} s in {len(worked)} invocation(s) "
+            f"that ran something ({parts or 'none'}).")
     (out / "summary.md").write_text(head + "\n\n" + body + "\n")
     return out, report
 
