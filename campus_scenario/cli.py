@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import typing
 from collections.abc import Sequence
 
 from sumo_net.errors import InputError
@@ -69,9 +70,16 @@ def _cmd_net_build(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with the project's error contract: one line on stderr, exit 2."""
+
+    def error(self, message: str) -> typing.NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``campus-mod`` (all subcommands)."""
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="campus-mod",
         description="Pedestrian arrival-rate estimation from campus shuttle sensors "
         "(SUMO co-simulation of the moving-observer method).",

@@ -84,3 +84,11 @@ def test_console_script_exit_code(tmp_path):
                         str(tmp_path / "none.net.xml")], capture_output=True, text=True)
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_usage_errors_are_one_line(capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["run", "--duration", "-5"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--duration" in err and "positive" in err
