@@ -115,7 +115,8 @@ class Experiment:
     report: Callable[[pd.DataFrame, Path, list[Task], bool], str]
 
 
-def _base_cfg(quick: bool, **changes: Any) -> ScenarioConfig:
+def _base_cfg(**changes: Any) -> ScenarioConfig:
+    """The shipped default scenario with ``changes``."""
     cfg, _ = load_scenario()
     return replace(cfg, **changes)
 
@@ -158,7 +159,7 @@ def _task(exp: str, i: int, cfg: ScenarioConfig, **params: Any) -> Task:
 
 def network_tasks(runs: int, quick: bool) -> list[Task]:
     dur = 600.0 if quick else 3600.0
-    return [_task("network", i, _base_cfg(quick, duration_s=dur, seed=1000 + i))
+    return [_task("network", i, _base_cfg(duration_s=dur, seed=1000 + i))
             for i in range(runs)]
 
 
@@ -186,7 +187,7 @@ def profile_tasks(runs: int, quick: bool) -> list[Task]:
     cfg0, _ = load_scenario()
     obs = replace(cfg0.observer, profile_window_s=600.0 if not quick else 240.0,
                   profile_step_s=60.0)
-    return [_task("profile", i, _base_cfg(quick, name="noon-peak", duration_s=dur,
+    return [_task("profile", i, _base_cfg(name="noon-peak", duration_s=dur,
                                           seed=4000 + i,
                                           demand=DemandConfig(rate_per_min=1.62, profile=prof),
                                           observer=obs))
