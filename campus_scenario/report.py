@@ -39,6 +39,10 @@ def build(experiments: Path, out: Path) -> Path:
             continue
         text = src.read_text()
         text = re.sub(r"^# .*\n", "", text, count=1)  # the experiment heading
+        status, _, body = text.partition("\n## ")
+        if body:  # the section heading first, then the run status
+            head, _, rest = body.partition("\n")
+            text = f"## {head}\n\n{status.strip()}\n{rest}"
         for png in sorted((experiments / name).glob("*.png")):
             (figdir / name).mkdir(parents=True, exist_ok=True)
             shutil.copyfile(png, figdir / name / png.name)
