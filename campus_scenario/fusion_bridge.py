@@ -50,8 +50,13 @@ class FusionBridge:
         self.perceptions: dict[str, FusionPerception] = {}
         self._buf: dict[str, list[tuple]] = {}
         self.batch_s = float(self.config.batch_s)
-        #: persons farther than this from the shuttle cannot be sensed (LIDAR range + margin)
-        self.candidate_radius_m = float(self.config.lidar.max_range_m) + 2.0
+        #: persons farther than this from the shuttle cannot matter: the pipeline clusters
+        #: LIDAR returns (and casts its scans) only to dynamic_means.max_range_m, and cameras
+        #: detect only to camera.max_range_m; + 3 m for sensor mounts and motion in a step
+        c = self.config
+        reach = min(c.lidar.max_range_m,
+                    max(c.dynamic_means.max_range_m, c.camera.max_range_m))
+        self.candidate_radius_m = float(reach) + 3.0
 
     def _perception(self, vid: str) -> FusionPerception:
         if vid not in self.perceptions:

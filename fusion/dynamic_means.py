@@ -339,7 +339,7 @@ def dynamic_means_reference(
                 rev = gamma / (gamma + 1) * d2[:, :k_old] + q * age
                 cost[:, :k_old] = np.where(active[None, :k_old], d2[:, :k_old], rev)
             cost[:, k_old:][:, ~active[k_old:]] = np.inf
-            cost = np.c_[cost, np.full(p, lam)]
+            cost = np.column_stack([cost, np.full(p, lam)])
             nl = np.argmin(cost, axis=1)
             nl = np.where(nl == cost.shape[1] - 1, k + np.arange(p), nl)
             used = np.zeros(k + p, bool)
