@@ -32,7 +32,7 @@ from campus_scenario.demand import (
     write_routes_file,
 )
 from campus_scenario.groundtruth import TruthRecorder
-from campus_scenario.perception import OraclePerception, Perception
+from campus_scenario.perception import OraclePerception, Perception, tracks_table
 from campus_scenario.policy import make_policy
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork
@@ -339,13 +339,7 @@ def _poses_frame(rows: list[tuple[float, str, float, float, float]]) -> pd.DataF
 
 def _tracks_frame(t: list, tid: list, xy: list, v: list) -> pd.DataFrame:
     if not t:
-        return pd.DataFrame({c: [] for c in
-                             ("time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps")})
-    xy_a, v_a = np.concatenate(xy), np.concatenate(v)
-    df = pd.DataFrame({"time_s": np.concatenate(t), "track_id": np.concatenate(tid),
-                       "x_m": xy_a[:, 0], "y_m": xy_a[:, 1], "vx_mps": v_a[:, 0],
-                       "vy_mps": v_a[:, 1]})
-    # a person seen by two shuttles at once is one track row
-    df = df.drop_duplicates(["time_s", "track_id"]).sort_values(["time_s", "track_id"],
-                                                                kind="stable")
-    return df.reset_index(drop=True)
+        return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
+                            np.empty((0, 2)))
+    return tracks_table(np.concatenate(t), np.concatenate(tid), np.concatenate(xy),
+                        np.concatenate(v))

@@ -36,7 +36,7 @@ from campus_scenario.config import (
     load_scenario,
     replace,
 )
-from campus_scenario.outputs import write_csv
+from campus_scenario.outputs import estimate_stats, write_csv
 from campus_scenario.runner import Task, collect, run_tasks
 from sumo_net.errors import InputError
 
@@ -270,22 +270,16 @@ def metrics(df: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
                   for m, a in zip(d["method"], d["speed_average"].fillna(""), strict=True)]
     out = []
     for key, g in d.groupby([*by, "label"], sort=False):
-        ok = np.isfinite(g["rate_per_min"].to_numpy(float))
-        e, t = g["rate_per_min"].to_numpy(float)[ok], g["truth_per_min"].to_numpy(float)[ok]
-        lo, hi = g["lower_per_min"].to_numpy(float)[ok], g["upper_per_min"].to_numpy(float)[ok]
-        cover = (lo <= t) & (t <= hi)
-        ratio = e / t
-        n = int(ok.sum())
+        st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"],
+                            g["truth_per_min"])
         out.append({**dict(zip([*by, "method"], key if isinstance(key, tuple) else (key,),
                                strict=True)),
-                    "link_runs": n, "missing": int((~ok).sum()),
-                    "mean_estimate_per_min": float(e.mean()) if n else np.nan,
-                    "bias_per_min": float((e - t).mean()) if n else np.nan,
-                    "mean_ratio": float(ratio.mean()) if n else np.nan,
-                    "ratio_se": float(ratio.std(ddof=1) / np.sqrt(n)) if n > 1 else np.nan,
-                    "rmse_per_min": float(np.sqrt(((e - t) ** 2).mean())) if n else np.nan,
-                    "coverage_90": float(cover.mean()) if n else np.nan,
-                    "mean_ci_width_per_min": float((hi - lo).mean()) if n else np.nan})
+                    "link_runs": st["n"], "missing": st["missing"],
+                    "mean_estimate_per_min": st["mean_estimate"],
+                    "bias_per_min": st["bias"], "mean_ratio": st["mean_ratio"],
+                    "ratio_se": st["ratio_se"], "rmse_per_min": st["rmse"],
+                    "coverage_90": st["coverage"],
+                    "mean_ci_width_per_min": st["mean_ci_width"]})
     return pd.DataFrame(out)
 
 

@@ -15,8 +15,8 @@ from observer.estimate import ESTIMATE_COLUMNS
 from observer.io import FLOAT_FORMAT, atomic_write
 from observer.poisson import poisson_rate_interval
 
-__all__ = ["ESTIMATE_COLUMNS", "FLOAT_FORMAT", "Progress", "atomic_write", "method_rows",
-           "write_csv", "write_json"]
+__all__ = ["ESTIMATE_COLUMNS", "FLOAT_FORMAT", "Progress", "atomic_write", "estimate_stats",
+           "method_rows", "write_csv", "write_json"]
 
 
 def write_csv(df: pd.DataFrame, path: Path, float_format: str | None = FLOAT_FORMAT) -> None:
@@ -77,6 +77,42 @@ def method_rows(net_links: list, method: str, count: np.ndarray, exposure_s: np.
         "observations": observations if observations is not None
         else np.ones(len(net_links), dtype=np.int64),
     }, columns=list(ESTIMATE_COLUMNS))
+
+
+def estimate_stats(rate: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+                   truth: np.ndarray) -> dict[str, float]:
+    """Accuracy of estimates against the truth, over the rows that have an estimate.
+
+    Parameters
+    ----------
+    rate, lower, upper : ndarray, shape (n,)
+        Estimates and interval bounds (ped/min); NaN where nothing was observed.
+    truth : ndarray, shape (n,)
+        True rates (ped/min).
+
+    Returns
+    -------
+    dict
+        ``n`` (rows with an estimate), ``missing``, ``mean_estimate``, ``bias``,
+        ``mean_ratio`` and its standard error ``ratio_se``, ``rmse``, ``coverage`` (fraction
+        of intervals holding the truth) and ``mean_ci_width``; NaN where undefined.
+    """
+    r, lo, hi, t = (np.asarray(a, dtype=float) for a in (rate, lower, upper, truth))
+    ok = np.isfinite(r)
+    e, t, lo, hi = r[ok], t[ok], lo[ok], hi[ok]
+    n = int(ok.sum())
+    nan = float("nan")
+    ratio = e / t
+    return {
+        "n": n, "missing": int((~ok).sum()),
+        "mean_estimate": float(e.mean()) if n else nan,
+        "bias": float((e - t).mean()) if n else nan,
+        "mean_ratio": float(ratio.mean()) if n else nan,
+        "ratio_se": float(ratio.std(ddof=1) / np.sqrt(n)) if n > 1 else nan,
+        "rmse": float(np.sqrt(((e - t) ** 2).mean())) if n else nan,
+        "coverage": float(((lo <= t) & (t <= hi)).mean()) if n else nan,
+        "mean_ci_width": float((hi - lo).mean()) if n else nan,
+    }
 
 
 class Progress:

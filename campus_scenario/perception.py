@@ -15,6 +15,30 @@ import pandas as pd
 
 from observer.config import ObserverConfig
 
+TRACK_COLUMNS = ("time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps")
+
+
+def tracks_table(time_s: np.ndarray, track_id: np.ndarray, xy: np.ndarray,
+                 vxy: np.ndarray) -> pd.DataFrame:
+    """Track rows (time order, then id) as ``tracks.csv`` holds them.
+
+    Parameters
+    ----------
+    time_s : ndarray, shape (n,)
+    track_id : ndarray of int, shape (n,)
+    xy, vxy : ndarray, shape (n, 2)
+        Positions (m) and velocities (m/s).
+
+    A person seen by two shuttles at the same instant is one row.
+    """
+    if len(time_s) == 0:
+        return pd.DataFrame({c: [] for c in TRACK_COLUMNS})
+    df = pd.DataFrame({"time_s": time_s, "track_id": track_id, "x_m": xy[:, 0],
+                       "y_m": xy[:, 1], "vx_mps": vxy[:, 0], "vy_mps": vxy[:, 1]})
+    df = df.drop_duplicates(["time_s", "track_id"]).sort_values(["time_s", "track_id"],
+                                                                kind="stable")
+    return df.reset_index(drop=True)
+
 
 class Perception(Protocol):
     """Per-step pedestrian tracks seen from one shuttle."""
@@ -90,10 +114,11 @@ class OraclePerception:
 
     def finish(self) -> pd.DataFrame:
         """Tracks of the whole run: time_s, track_id, x_m, y_m, vx_mps, vy_mps."""
-        cols = ["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps"]
         if not self._rows:
-            return pd.DataFrame({c: [] for c in cols})
+            return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
+                                np.empty((0, 2)))
         t, x, y, yaw, pid, px, py, sp, ang = zip(*self._rows, strict=True)
+        self._rows = []
         pose = np.column_stack([x, y, yaw])
         xy = np.column_stack([px, py])
         m = in_sector(pose, xy, self.cfg)
@@ -102,16 +127,10 @@ class OraclePerception:
             self._ids.setdefault(p, len(self._ids))
         heading = np.radians(90.0 - np.asarray(ang, dtype=float)[m])
         speed = np.asarray(sp, dtype=float)[m]
-        df = pd.DataFrame({
-            "time_s": np.asarray(t, dtype=float)[m],
-            "track_id": np.array([self._ids[p] for p in seen], dtype=np.int64),
-            "x_m": xy[m, 0], "y_m": xy[m, 1],
-            "vx_mps": speed * np.cos(heading), "vy_mps": speed * np.sin(heading)})
-        self._rows = []
-        # a person seen by two shuttles at once is one track row
-        df = df.drop_duplicates(["time_s", "track_id"]).sort_values(["time_s", "track_id"],
-                                                                    kind="stable")
-        return df.reset_index(drop=True)
+        return tracks_table(np.asarray(t, dtype=float)[m],
+                            np.array([self._ids[p] for p in seen], dtype=np.int64), xy[m],
+                            np.column_stack([speed * np.cos(heading),
+                                             speed * np.sin(heading)]))
 
     @property
     def person_of_track(self) -> dict[int, str]:

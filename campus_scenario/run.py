@@ -29,7 +29,13 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, simulate
-from campus_scenario.outputs import Progress, method_rows, write_csv, write_json
+from campus_scenario.outputs import (
+    Progress,
+    estimate_stats,
+    method_rows,
+    write_csv,
+    write_json,
+)
 from observer.estimate import EstimateResult, estimate_from_logs
 from observer.logs import read_table
 from sumo_net.errors import InputError
@@ -163,21 +169,15 @@ def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: floa
     out: dict[str, dict[str, float]] = {}
     for method in ("moving_observer", "stationary_counter"):
         g = est[est["method"] == method]
-        r = g["rate_per_min"].to_numpy(float)
-        lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
-        ok = np.isfinite(r)
-        tr = truth_rate_per_min[ok]
+        st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"],
+                            truth_rate_per_min)
         out[method] = {
-            "links_estimated": int(ok.sum()),
-            "mean_rate_per_min": float(np.mean(r[ok])) if ok.any() else float("nan"),
-            "mean_ratio_to_truth": float(np.mean(r[ok] / tr)) if ok.any() else float("nan"),
-            "rmse_per_min": float(np.sqrt(np.mean((r[ok] - tr) ** 2))) if ok.any()
-            else float("nan"),
-            f"ci{round(confidence * 100)}_coverage": float(np.mean((lo[ok] <= tr)
-                                                                   & (tr <= hi[ok])))
-            if ok.any() else float("nan"),
-            "mean_ci_width_per_min": float(np.mean(hi[ok] - lo[ok])) if ok.any()
-            else float("nan"),
+            "links_estimated": st["n"],
+            "mean_rate_per_min": st["mean_estimate"],
+            "mean_ratio_to_truth": st["mean_ratio"],
+            "rmse_per_min": st["rmse"],
+            f"ci{round(confidence * 100)}_coverage": st["coverage"],
+            "mean_ci_width_per_min": st["mean_ci_width"],
             "total_count": int(g["count"].sum()),
             "total_exposure_s": float(g["exposure_s"].sum()),
         }
