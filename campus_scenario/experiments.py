@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import os
 import tempfile
 import time
@@ -121,6 +122,7 @@ def _base_cfg(**changes: Any) -> ScenarioConfig:
     return replace(cfg, **changes)
 
 
+@functools.lru_cache(maxsize=8)
 def _loop_period_s(speed_mps: float) -> float:
     """Time (s) for the shuttle to go once round the loop map (edges + junction lanes)."""
     import sumolib

@@ -269,13 +269,8 @@ class SumoSession:
         """Front-bumper poses x, y (m), yaw (rad) of running vehicles, shape (k, 3)."""
 
         def read() -> np.ndarray:
-            v = self.sumo.vehicle
-            ids = self.vehicle_ids()
-            out = np.empty((len(ids), 3))
-            for i, vid in enumerate(ids):
-                out[i, :2] = v.getPosition(vid)
-                out[i, 2] = math.radians(90.0 - v.getAngle(vid))
-            return out
+            return np.array([self.vehicle_pose(v) for v in self.vehicle_ids()],
+                            dtype=float).reshape(-1, 3)
 
         return self._cached("vpose", read)
 
