@@ -68,12 +68,11 @@ class TruthRecorder:
     def step(self, s: SumoSession) -> None:
         """Update after one SUMO step (call once per step)."""
         t = s.time_s
-        sim = s.sumo.simulation
-        for pid in sim.getArrivedPersonIDList():
+        for pid in s.arrived_person_ids():
             w = self._walkers.pop(pid, None)
             if w is not None and w.link >= 0:
                 self.exits.append((pid, w.link, t))
-        for pid in sim.getDepartedPersonIDList():
+        for pid in s.departed_person_ids():
             self._poll(s, pid, t)
         q = self._queue
         while q and q[0][0] <= t + 1e-9:

@@ -208,17 +208,13 @@ class SumoSession:
         """Ids of walking persons, shape (n,), str."""
         return self._cached("pid", lambda: np.array(self.sumo.person.getIDList(), dtype=object))
 
-    def departed_person_ids(self) -> np.ndarray:
-        """Persons that departed in the last step, shape (m,)."""
-        return self._cached(
-            "dep", lambda: np.array(self.sumo.simulation.getDepartedPersonIDList(), dtype=object)
-        )
+    def departed_person_ids(self) -> tuple[str, ...]:
+        """Persons that departed in the last step (SUMO's tuple: read every step, kept cheap)."""
+        return self.sumo.simulation.getDepartedPersonIDList()
 
-    def arrived_person_ids(self) -> np.ndarray:
-        """Persons that arrived in the last step, shape (m,)."""
-        return self._cached(
-            "arr", lambda: np.array(self.sumo.simulation.getArrivedPersonIDList(), dtype=object)
-        )
+    def arrived_person_ids(self) -> tuple[str, ...]:
+        """Persons that arrived in the last step (SUMO's tuple)."""
+        return self.sumo.simulation.getArrivedPersonIDList()
 
     def person_roads(self) -> np.ndarray:
         """Road id of every walking person (order of :meth:`person_ids`), shape (n,)."""
