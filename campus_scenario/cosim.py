@@ -35,7 +35,7 @@ from campus_scenario.groundtruth import TruthRecorder
 from campus_scenario.perception import OraclePerception, Perception, tracks_table
 from campus_scenario.policy import make_policy
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork
+from sumo_net.network import PedestrianNetwork, lane_edge
 from sumo_net.session import SumoSession
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without
@@ -105,7 +105,7 @@ class SimulationResult:
 
 
 def _edge_lane_lengths(net: PedestrianNetwork) -> dict[str, float]:
-    return {lane.rsplit("_", 1)[0]: length for lane, length in net.lane_lengths_m.items()}
+    return {lane_edge(lane): length for lane, length in net.lane_lengths_m.items()}
 
 
 def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[Route],

@@ -18,7 +18,7 @@ import numpy as np
 
 from campus_scenario.config import DemandConfig, RouteDemand, WalkerConfig
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork
+from sumo_net.network import PedestrianNetwork, lane_edge
 
 #: Walker body length (m): SUMO's pedestrian default, written into the walkers' vType.
 PERSON_LENGTH_M = 0.215
@@ -120,7 +120,7 @@ def walk_edges(net: PedestrianNetwork, route: Route) -> tuple[list[str], bool, b
     for lid in route.links:
         lk = net.link(lid)
         k = lk.lane_forward.index(True) if True in lk.lane_forward else 0
-        edges.append(lk.ped_lanes[k].rsplit("_", 1)[0])
+        edges.append(lane_edge(lk.ped_lanes[k]))
         backward.append(not lk.lane_forward[k])
     return edges, backward[0], backward[-1]
 

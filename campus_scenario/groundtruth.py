@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from sumo_net.network import PedestrianNetwork
+from sumo_net.network import PedestrianNetwork, lane_edge
 from sumo_net.session import SumoSession
 
 
@@ -61,7 +61,7 @@ class TruthRecorder:
         self._edge_link: dict[tuple[str, bool], int] = {}
         for i, lk in enumerate(self.net.links.values()):
             for lane, fwd in zip(lk.ped_lanes, lk.lane_forward, strict=True):
-                self._edge_link[(lane.rsplit("_", 1)[0], fwd)] = i
+                self._edge_link[(lane_edge(lane), fwd)] = i
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
 

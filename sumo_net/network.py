@@ -89,6 +89,11 @@ class Link:
         return f"{a}--{b}"
 
 
+def lane_edge(lane_id: str) -> str:
+    """SUMO edge id of a lane id (``"3to7_0"`` -> ``"3to7"``)."""
+    return lane_id.rsplit("_", 1)[0]
+
+
 def link_id(from_node: str, to_node: str) -> str:
     """Directed link id ``FROM->TO``."""
     return f"{from_node}->{to_node}"
