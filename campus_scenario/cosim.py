@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import shutil
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import pandas as pd
@@ -32,11 +32,12 @@ from campus_scenario.demand import (
     write_routes_file,
 )
 from campus_scenario.groundtruth import TruthRecorder
-from campus_scenario.perception import OraclePerception, Perception, tracks_table
-from campus_scenario.policy import make_policy
+from campus_scenario.oracle import OraclePerception
+from campus_scenario.policy import ShuttlePolicy, make_policy
+from campus_scenario.sensing import Perception
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork, lane_edge
-from sumo_net.session import SumoSession
+from sumo_net.session import NearbyPersons, SumoSession
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without
 #: dawdling, so the configured walking-speed distribution is what walkers realise.
@@ -171,6 +172,149 @@ def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
     return [drivable[i] for i in idx]
 
 
+class Session(Protocol):
+    """What the loop needs of a running simulation: the public API of
+    :class:`sumo_net.session.SumoSession` that the loop uses (a scripted fake implements it
+    for tests of the loop's logic without SUMO)."""
+
+    time_s: float
+
+    def step(self) -> float: ...
+    def departed_person_ids(self) -> tuple[str, ...]: ...
+    def arrived_person_ids(self) -> tuple[str, ...]: ...
+    def person_road(self, pid: str) -> str: ...
+    def person_lane_position(self, pid: str) -> float: ...
+    def person_speed_factor(self, pid: str) -> float: ...
+    def vehicle_id_list(self) -> tuple[str, ...]: ...
+    def vehicle_pose(self, vid: str) -> tuple[float, float, float]: ...
+    def vehicle_road(self, vid: str) -> str: ...
+    def add_vehicle(self, vid: str, edges: Sequence[str], type_id: str = ...,
+                    depart_pos: float = ..., speed_mps: float | None = ...) -> None: ...
+    def set_route(self, vid: str, edges: Sequence[str]) -> None: ...
+    def subscribe_persons_near(self, vid: str, radius_m: float) -> None: ...
+    def persons_near(self, vid: str) -> NearbyPersons: ...
+
+
+class CoSimulation:
+    """The per-step logic of one co-simulation, over any :class:`Session`.
+
+    Each step (:meth:`step`): ground truth records link entries; at the end of the warm-up
+    the measurement begins (:meth:`begin_measurement`: ground truth's snapshot of who has
+    passed each counter, then the shuttles start); then, for every running shuttle, its pose
+    is logged (:meth:`log_pose`), its first step subscribes to the persons near it, and every
+    later step steers it at the end of a link (:meth:`steer`) and hands its surroundings to
+    perception (:meth:`perceive`).
+
+    Parameters
+    ----------
+    net : PedestrianNetwork
+    policy : ShuttlePolicy
+    perception : Perception
+    truth : TruthRecorder
+    starts : list of str
+        The link each shuttle starts on; shuttle ``k`` is ``gem{k}``.
+    speed_mps : float
+        Shuttle speed held by SUMO.
+    policy_rng : numpy.random.Generator
+        The policy's tie-breaks.
+    warmup_steps : int
+        Steps before the measurement starts (0: the shuttles start before the first step).
+    """
+
+    def __init__(self, net: PedestrianNetwork, policy: ShuttlePolicy, perception: Perception,
+                 truth: TruthRecorder, starts: list[str], speed_mps: float,
+                 policy_rng: np.random.Generator, warmup_steps: int) -> None:
+        self.net = net
+        self.policy = policy
+        self.perception = perception
+        self.truth = truth
+        self.starts = list(starts)
+        self.vehicles = [f"gem{k}" for k in range(len(starts))]
+        self.speed_mps = float(speed_mps)
+        self.policy_rng = policy_rng
+        self.warmup_steps = int(warmup_steps)
+        self.radius_m = float(perception.candidate_radius_m)
+        self.edge_link = {lk.drive_edge: lk.id for lk in net.drivable_links}
+        self.poses: list[tuple[float, str, float, float, float]] = []
+        self.at_start: dict[tuple[str, int], bool] = {}
+        self._last_road = dict.fromkeys(self.vehicles, "")
+        self._subscribed: set[str] = set()
+        self._k = 0
+
+    def start_shuttles(self, s: Session) -> None:
+        """Insert every shuttle on its start link, routed to the policy's first choice."""
+        net = self.net
+        for vid, lid in zip(self.vehicles, self.starts, strict=True):
+            self.policy.visited(vid, lid)
+            nxt = self.policy.choose(vid, lid, net.drive_successors[lid], self.policy_rng)
+            s.add_vehicle(vid, [net.link(lid).drive_edge, net.link(nxt).drive_edge],
+                          type_id="gem", speed_mps=self.speed_mps)
+
+    def begin_measurement(self, s: Session) -> None:
+        """The warm-up is over: note who has passed each counter, start the shuttles."""
+        self.at_start = self.truth.passed_middle(s)
+        self.start_shuttles(s)
+
+    def step(self, s: Session) -> float:
+        """Advance SUMO one step and do the loop's work; returns the new time (s)."""
+        if self._k == 0 and self.warmup_steps == 0:
+            self.start_shuttles(s)
+        t = s.step()
+        self._k += 1
+        self.truth.step(s)
+        if self._k == self.warmup_steps:
+            self.begin_measurement(s)
+        for vid in s.vehicle_id_list():
+            pose = s.vehicle_pose(vid)
+            self.log_pose(t, vid, pose)
+            if vid not in self._subscribed:
+                s.subscribe_persons_near(vid, self.radius_m)
+                self._subscribed.add(vid)
+                continue
+            self.steer(s, vid)
+            self.perceive(s, t, vid, pose)
+        return t
+
+    def log_pose(self, t_s: float, vid: str, pose: tuple[float, float, float]) -> None:
+        """Keep a shuttle's pose of this step (poses.csv)."""
+        self.poses.append((t_s, vid, *pose))
+
+    def steer(self, s: Session, vid: str) -> None:
+        """On entering a drivable link, tell the policy and route to its next choice.
+
+        The route is always ``[current edge, next edge]``, so the shuttle never arrives.
+        """
+        road = s.vehicle_road(vid)
+        if road == self._last_road[vid]:
+            return
+        self._last_road[vid] = road
+        lid = self.edge_link.get(road)
+        if lid is None:  # inside a junction
+            return
+        self.policy.visited(vid, lid)
+        nxt = self.policy.choose(vid, lid, self.net.drive_successors[lid], self.policy_rng)
+        s.set_route(vid, [road, self.net.link(nxt).drive_edge])
+
+    def perceive(self, s: Session, t_s: float, vid: str, pose: tuple[float, float, float]
+                 ) -> None:
+        """Hand the persons near a shuttle to perception."""
+        self.perception.observe(t_s, vid, pose, s.persons_near(vid))
+
+    def run(self, s: Session, n_steps: int,
+            progress: Callable[[float, float], None] | None = None,
+            t_end_s: float = 0.0) -> bool:
+        """Step ``n_steps`` times; False when interrupted (Ctrl-C), True when done."""
+        report_every = max(1, round(10.0 / self.truth.step_s))
+        try:
+            for k in range(n_steps):
+                t = self.step(s)
+                if progress is not None and (k + 1) % report_every == 0:
+                    progress(t, t_end_s)
+        except KeyboardInterrupt:
+            return False
+        return True
+
+
 def simulate(
     cfg: ScenarioConfig,
     net: PedestrianNetwork,
@@ -206,83 +350,23 @@ def simulate(
     starts = start_links(cfg, net, start_rng)
     net_copy, rou, add, layout = write_sumo_files(cfg, net, routes, workdir, sumo_seed)
     lam = link_rates(net, routes) * mean_factor(cfg.demand, cfg.duration_s)
-    perception = perception or OraclePerception(cfg.observer)
+    perception = perception or OraclePerception(cfg.observer,
+                                                cfg.perception.candidate_margin_m)
     policy = make_policy(cfg.shuttle.policy, net)
-    edge_link = {lk.drive_edge: lk.id for lk in net.drivable_links}
     truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
                           PERSON_LENGTH_M)
-    vids = [f"gem{k}" for k in range(cfg.shuttle.count)]
-    radius = getattr(perception, "candidate_radius_m", None) or (
-        cfg.observer.range_m + max(abs(x) for x in cfg.observer.mount_offset_m)
-        + cfg.perception.candidate_margin_m)
-
-    pose_buf: list[tuple[float, str, float, float, float]] = []
-    raw_step = getattr(perception, "step_raw", None)
-    trk_t: list[np.ndarray] = []
-    trk_id: list[np.ndarray] = []
-    trk_xy: list[np.ndarray] = []
-    trk_v: list[np.ndarray] = []
     warm = round(cfg.warmup_s / cfg.step_s)
     n_steps = warm + round(cfg.duration_s / cfg.step_s)
     t_start = warm * cfg.step_s
     t_end = n_steps * cfg.step_s
-    completed = True
+    loop = CoSimulation(net, policy, perception, truth, starts, cfg.shuttle.speed_mps,
+                        policy_rng, warm)
     wall0 = time.perf_counter()
-    at_start: dict[tuple[str, int], bool] = {}
-    at_end: dict[tuple[str, int], bool] = {}
     tripinfo = workdir / "tripinfo.out.xml"
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
                      seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
-
-        def start_shuttles() -> None:
-            for vid, lid in zip(vids, starts, strict=True):
-                policy.visited(vid, lid)
-                nxt = policy.choose(vid, lid, net.drive_successors[lid], policy_rng)
-                s.add_vehicle(vid, [net.link(lid).drive_edge, net.link(nxt).drive_edge],
-                              type_id="gem", speed_mps=cfg.shuttle.speed_mps)
-
-        if warm == 0:
-            start_shuttles()
-        last_road = dict.fromkeys(vids, "")
-        subscribed: set[str] = set()
-        report_every = max(1, round(10.0 / cfg.step_s))
-        try:
-            for k in range(n_steps):
-                t = s.step()
-                truth.step(s)
-                if k + 1 == warm:  # the measurement starts now
-                    at_start = truth.passed_middle(s)
-                    start_shuttles()
-                for vid in s.vehicle_id_list():
-                    x, y, yaw = s.vehicle_pose(vid)
-                    pose_buf.append((t, vid, x, y, yaw))
-                    if vid not in subscribed:
-                        s.subscribe_persons_near(vid, radius)
-                        subscribed.add(vid)
-                        continue
-                    road = s.vehicle_road(vid)
-                    if road != last_road[vid]:
-                        last_road[vid] = road
-                        lid = edge_link.get(road)
-                        if lid is not None:
-                            policy.visited(vid, lid)
-                            nxt = policy.choose(vid, lid, net.drive_successors[lid], policy_rng)
-                            s.set_route(vid, [road, net.link(nxt).drive_edge])
-                    if raw_step is not None:  # batch perception: raw results, arrays later
-                        raw_step(t, vid, (x, y, yaw), s.persons_near_raw(vid))
-                        continue
-                    ids, xy, vxy = s.persons_near(vid)
-                    tid, txy, tv = perception.step(t, vid, np.array((x, y, yaw)), ids, xy, vxy)
-                    if len(tid):
-                        trk_t.append(np.full(len(tid), t))
-                        trk_id.append(tid)
-                        trk_xy.append(txy)
-                        trk_v.append(tv)
-                if progress is not None and (k + 1) % report_every == 0:
-                    progress(t, t_end)
-        except KeyboardInterrupt:
-            completed = False
+        completed = loop.run(s, n_steps, progress, t_end)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
     wall = time.perf_counter() - wall0
@@ -291,25 +375,20 @@ def simulate(
                               max(sim_time, t_start))
     truth_df = truth.entries_frame()
     truth_df["in_window"] = (truth_df["t_s"] >= t_start) & (truth_df["t_s"] < sim_time)
-    before = truth.passed_by(at_start, t_start) if warm else set()
+    before = truth.passed_by(loop.at_start, t_start) if warm else set()
     after = truth.passed_by(at_end, sim_time)
     index = {lid: i for i, lid in enumerate(net.link_ids)}
     passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
                        for p, lid in zip(truth_df["person"], truth_df["link"], strict=True)],
                       dtype=bool)
-    poses_df = _poses_frame(pose_buf)
-    finish = getattr(perception, "finish", None)
-    tracks_df = finish() if callable(finish) else _tracks_frame(trk_t, trk_id, trk_xy, trk_v)
-    person_of_track = getattr(perception, "person_of_track", {})
-    walk_speeds = realised_walk_speeds(tripinfo)
     return SimulationResult(
         net=net, config=cfg, sumo_seed=sumo_seed, routes=routes, link_rate_per_s=lam,
         truth=truth_df, counter_count=counts, counter_per_period=per,
         counter_period_s=layout.period_s, truth_passed_counter=passed, warmup_s=t_start,
-        tracks=tracks_df,
-        poses=poses_df, completed=completed, sim_time_s=sim_time, wall_s=wall,
-        visits=dict(getattr(policy, "visits", {})), person_of_track=person_of_track,
-        truth_polls=truth.polls, walk_speeds_mps=walk_speeds, perception=perception,
+        tracks=perception.finish(), poses=_poses_frame(loop.poses), completed=completed,
+        sim_time_s=sim_time, wall_s=wall, visits=dict(policy.visits),
+        person_of_track=perception.person_of_track, truth_polls=truth.polls,
+        walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception,
     )
 
 
@@ -335,11 +414,3 @@ def _poses_frame(rows: list[tuple[float, str, float, float, float]]) -> pd.DataF
     if not rows:
         return pd.DataFrame({c: [] for c in cols})
     return pd.DataFrame(rows, columns=cols)
-
-
-def _tracks_frame(t: list, tid: list, xy: list, v: list) -> pd.DataFrame:
-    if not t:
-        return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
-                            np.empty((0, 2)))
-    return tracks_table(np.concatenate(t), np.concatenate(tid), np.concatenate(xy),
-                        np.concatenate(v))

@@ -18,15 +18,17 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
+from campus_scenario.sensing import Pose
 from fusion import FusionPerception, perception_config_from_mapping, place_clutter
 from sumo_net.network import PedestrianNetwork
+from sumo_net.session import NearbyPersons
 
 #: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
 TRACK_ID_STRIDE = 1_000_000
 
 
 class FusionBridge:
-    """The :class:`campus_scenario.perception.Perception` of ``--perception fusion``.
+    """The :class:`campus_scenario.sensing.Perception` of ``--perception fusion``.
 
     Parameters
     ----------
@@ -66,15 +68,19 @@ class FusionBridge:
             self._buf[vid] = []
         return self.perceptions[vid]
 
-    def step(self, t_s: float, vehicle: str, pose: np.ndarray, ids: np.ndarray,
-             xy: np.ndarray, vxy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Buffer one snapshot; tracks come from :meth:`finish` (returns nothing now)."""
+    @property
+    def person_of_track(self) -> dict[int, str]:
+        """Fusion tracks are not labelled with persons (evaluation matches them by position)."""
+        return {}
+
+    def observe(self, t_s: float, vehicle: str, pose: Pose, persons: NearbyPersons) -> None:
+        """Buffer one snapshot; tracks come from :meth:`finish`."""
         self._perception(vehicle)
         buf = self._buf[vehicle]
-        buf.append((t_s, np.array(pose, float), ids, xy, vxy))
+        buf.append((t_s, np.array(pose, float), np.array(persons.ids, dtype=object),
+                    persons.xy, persons.vxy))
         if buf[-1][0] - buf[0][0] >= self.batch_s:
             self._flush(vehicle)
-        return np.empty(0, dtype=np.int64), np.empty((0, 2)), np.empty((0, 2))
 
     def _flush(self, vid: str) -> None:
         buf = self._buf[vid]

@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import heapq
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from sumo_net.network import PedestrianNetwork, lane_edge
-from sumo_net.session import SumoSession
+
+if TYPE_CHECKING:
+    from campus_scenario.cosim import Session
 
 
 @dataclass
@@ -65,7 +68,7 @@ class TruthRecorder:
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
 
-    def step(self, s: SumoSession) -> None:
+    def step(self, s: Session) -> None:
         """Update after one SUMO step (call once per step)."""
         t = s.time_s
         for pid in s.arrived_person_ids():
@@ -80,10 +83,9 @@ class TruthRecorder:
             if pid in self._walkers:
                 self._poll(s, pid, t)
 
-    def _poll(self, s: SumoSession, pid: str, t: float) -> None:
+    def _poll(self, s: Session, pid: str, t: float) -> None:
         self.polls += 1
-        p = s.sumo.person
-        road = p.getRoadID(pid)
+        road = s.person_road(pid)
         w = self._walkers.get(pid)
         if w is not None and road == w.road:
             if w.link < 0 and road not in self.lane_lengths:
@@ -93,13 +95,13 @@ class TruthRecorder:
             return
         if w is not None and w.link >= 0:
             self.exits.append((pid, w.link, t))
-        speed = w.speed if w is not None else self.desired_speed_mps * p.getSpeedFactor(pid)
+        speed = w.speed if w is not None else self.desired_speed_mps * s.person_speed_factor(pid)
         if road.startswith(":") or not road:
             # on a walkingarea/crossing: poll every step until it is on its next lane
             self._walkers[pid] = _Walker(road, -1, speed, t)
             heapq.heappush(self._queue, (t + self.step_s, pid))
             return
-        pos = float(p.getLanePosition(pid))
+        pos = s.person_lane_position(pid)
         length = self.lane_lengths[road]
         # a poll finds a walker within one step of the end it entered by
         forward = pos < length / 2.0
@@ -111,11 +113,10 @@ class TruthRecorder:
             self.entries.append((pid, link, entry_t, speed))
         self._schedule_on_lane(s, pid, road, t, speed, pos=pos, forward=forward)
 
-    def _schedule_on_lane(self, s: SumoSession, pid: str, road: str, t: float, speed: float,
+    def _schedule_on_lane(self, s: Session, pid: str, road: str, t: float, speed: float,
                           pos: float | None = None, forward: bool | None = None) -> None:
-        p = s.sumo.person
         if pos is None:
-            pos = float(p.getLanePosition(pid))
+            pos = s.person_lane_position(pid)
         length = self.lane_lengths[road]
         if forward is None:
             lk = self._walkers[pid].link
@@ -129,21 +130,20 @@ class TruthRecorder:
     def _is_forward(self, road: str, link: int) -> bool:
         return self._edge_link.get((road, True)) == link
 
-    def passed_middle(self, s: SumoSession) -> dict[tuple[str, int], bool]:
+    def passed_middle(self, s: Session) -> dict[tuple[str, int], bool]:
         """Now: for each walker believed on a link, has its back passed the middle of its lane?
 
         The walker's road is read afresh: one that has already left its link (not yet polled)
         has passed the middle.
         """
         out: dict[tuple[str, int], bool] = {}
-        p = s.sumo.person
         for pid, w in self._walkers.items():
             if w.link < 0:
                 continue
-            if p.getRoadID(pid) != w.road:
+            if s.person_road(pid) != w.road:
                 out[(pid, w.link)] = True
                 continue
-            pos = float(p.getLanePosition(pid))
+            pos = s.person_lane_position(pid)
             mid, b = self.lane_lengths[w.road] / 2.0, self.person_length_m
             out[(pid, w.link)] = (pos - b >= mid if self._is_forward(w.road, w.link)
                                   else pos + b <= mid)

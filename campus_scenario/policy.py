@@ -18,6 +18,9 @@ from sumo_net.network import PedestrianNetwork
 class ShuttlePolicy(Protocol):
     """Chooses each shuttle's next link."""
 
+    #: Entries per link so far, fleet-wide (summary.json's ``link_visits``).
+    visits: dict[str, int]
+
     def visited(self, vehicle: str, link: str) -> None:
         """Shuttle ``vehicle`` has entered ``link``."""
 

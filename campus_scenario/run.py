@@ -18,7 +18,6 @@ from __future__ import annotations
 import argparse
 import platform
 import sys
-import time
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -28,17 +27,10 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
-from campus_scenario.cosim import SimulationResult, simulate
-from campus_scenario.outputs import (
-    Progress,
-    estimate_stats,
-    method_rows,
-    write_csv,
-    write_json,
-)
-from observer.estimate import EstimateResult, estimate_from_logs
-from observer.logs import read_table
-from sumo_net.errors import InputError
+from campus_scenario.cosim import SimulationResult
+from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
+from campus_scenario.pipeline import run_pipeline
+from observer.estimate import EstimateResult
 from sumo_net.network import load_network
 
 
@@ -79,17 +71,6 @@ def _versions() -> dict[str, str]:
     return out
 
 
-def make_perception(cfg: ScenarioConfig, net, rng: np.random.Generator):
-    """The configured perception pipeline (``oracle`` or ``fusion``)."""
-    if cfg.perception.mode == "oracle":
-        return None  # simulate() builds the oracle
-    try:
-        from campus_scenario.fusion_bridge import make_fusion_perception
-    except ImportError:
-        raise InputError("perception.mode = 'fusion' is not available in this build") from None
-    return make_fusion_perception(cfg, net, rng)
-
-
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
@@ -107,39 +88,15 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         Override ``cfg.output.figures``.
     """
     net = load_network(cfg.map_path(base))
-    rng = np.random.default_rng(cfg.seed)
-    sim_rng, perc_rng = rng.spawn(2)
-    perception = make_perception(cfg, net, perc_rng)
     out.mkdir(parents=True, exist_ok=True)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
-    t0 = time.perf_counter()
     try:
-        sim = simulate(cfg, net, out / "sumo", sim_rng, perception=perception, progress=bar)
+        # the observer estimates from tracks.csv and poses.csv, exactly as `estimate` reads them
+        run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out)
     finally:
         bar.close()
-    t_sim = time.perf_counter() - t0
-
-    # the logs the observer estimates from are the files, exactly as `estimate` reads them
-    write_csv(sim.tracks, out / "tracks.csv", float_format=None)
-    write_csv(sim.poses, out / "poses.csv", float_format=None)
-    t1 = time.perf_counter()
-    tracks = read_table(out / "tracks.csv")
-    poses = read_table(out / "poses.csv")
-    if len(poses) == 0:
-        raise InputError(f"{out / 'poses.csv'}: the run ended before any shuttle pose")
-    obs = estimate_from_logs(net, tracks, poses, cfg.observer,
-                             tracks_name=str(out / "tracks.csv"),
-                             poses_name=str(out / "poses.csv"))
-    t_est = time.perf_counter() - t1
-
-    links = list(net.links.values())
-    T = sim.measured_s
-    truth_counts = sim.truth_counts()
-    counter = method_rows(links, "stationary_counter", sim.counter_count,
-                          np.full(len(links), T), cfg.observer.confidence)
-    truth_rows = method_rows(links, "ground_truth", truth_counts, np.full(len(links), T),
-                             cfg.observer.confidence, rate_per_s=sim.link_rate_per_s)
-    est = pd.concat([obs.estimates, counter, truth_rows], ignore_index=True)
+    sim, obs = run.sim, run.observers[""]
+    est = run.estimates()
     write_csv(est, out / "estimates.csv")
     truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
     write_csv(truth, out / "truth.csv")
@@ -152,12 +109,13 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     per.insert(0, "link", net.link_ids)
     write_csv(per, out / "counters.csv")
 
-    summary = _summary(cfg, sim, obs, est, t_sim, t_est)
+    summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
+                       run.timing_s["estimation"])
     if figures if figures is not None else cfg.output.figures:
         from campus_scenario.figures import plot_link_rates, plot_rate_map
 
         plot_link_rates(est, out / "rates.png",
-                        title=f"{cfg.name}: {T / 60:.0f} min, seed {cfg.seed}")
+                        title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}")
         plot_rate_map(net, est, out / "map.png", poses=sim.poses)
     write_json(summary, out / "summary.json")
     return RunOutput(sim, obs, est, summary)

@@ -342,3 +342,33 @@ def _link_line(geom: LinkGeometry, li: int) -> LineString:
     a = geom.seg_a[m]
     pts = np.vstack([a, a[-1:] + geom.seg_e[m][-1:]])
     return LineString(pts)
+
+
+def points_in_sector(vehicle_pose: np.ndarray, xy: np.ndarray, cfg: ObserverConfig) -> np.ndarray:
+    """Mask of points inside the sensing sector (range ``range_m``, field of view ``fov_deg``
+    centred on the heading, sensor at ``mount_offset_m``).
+
+    Parameters
+    ----------
+    vehicle_pose : ndarray, shape (3,) or (n, 3)
+        x, y (m), yaw (rad) of the vehicle reference point: one pose for all points, or one
+        per point.
+    xy : ndarray, shape (n, 2)
+        Points (m).
+    cfg : ObserverConfig
+
+    Returns
+    -------
+    ndarray of bool, shape (n,)
+    """
+    pose = np.asarray(vehicle_pose, dtype=float).reshape(-1, 3)
+    sensor = sensor_poses(pose[:, :2], pose[:, 2], cfg)
+    d = np.asarray(xy, dtype=float).reshape(-1, 2) - sensor
+    r2 = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
+    half = np.radians(cfg.fov_deg) / 2.0
+    if half >= np.pi:
+        ang_ok = np.ones(len(d), dtype=bool)
+    else:  # angle to the heading <= F/2, via the dot product
+        ang_ok = d[:, 0] * np.cos(pose[:, 2]) + d[:, 1] * np.sin(pose[:, 2]) >= (
+            np.cos(half) * np.sqrt(r2))
+    return (r2 <= cfg.range_m**2) & ang_ok

@@ -331,3 +331,31 @@ def sample_tracks(tracks: pd.DataFrame, rate_hz: float, velocity_window_s: float
         veh = np.full(len(cq), -1, dtype=np.int64)
     return TrackSamples(kq[ok], cq[ok], xy[ok], vel[ok], veh[ok],
                         tuple(str(u) for u in uniq))
+
+
+def tracks_table(time_s: np.ndarray, track_id: np.ndarray, xy: np.ndarray,
+                 vxy: np.ndarray) -> pd.DataFrame:
+    """Track rows in the log format this module reads (time order, then id).
+
+    Parameters
+    ----------
+    time_s : ndarray, shape (n,)
+        Times (s).
+    track_id : ndarray of int, shape (n,)
+    xy, vxy : ndarray, shape (n, 2)
+        Positions (m) and velocities (m/s), map frame.
+
+    Returns
+    -------
+    DataFrame
+        Columns :data:`TRACK_COLUMNS` + :data:`TRACK_OPTIONAL`. A track seen twice at the
+        same instant (by two vehicles) is one row.
+    """
+    cols = (*TRACK_COLUMNS, *TRACK_OPTIONAL)
+    if len(time_s) == 0:
+        return pd.DataFrame({c: [] for c in cols})
+    df = pd.DataFrame(dict(zip(cols, (time_s, track_id, xy[:, 0], xy[:, 1], vxy[:, 0],
+                                      vxy[:, 1]), strict=True)))
+    df = df.drop_duplicates(["time_s", "track_id"]).sort_values(["time_s", "track_id"],
+                                                                kind="stable")
+    return df.reset_index(drop=True)

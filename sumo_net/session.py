@@ -83,6 +83,40 @@ class Snapshot:
     vehicle_pose: np.ndarray
 
 
+@dataclass(frozen=True)
+class NearbyPersons:
+    """Persons near one vehicle after a step, from its context subscription.
+
+    Attributes
+    ----------
+    ids : tuple of str, shape (m,)
+        Person ids, sorted (SUMO's result order is not stable across runs).
+    xy : ndarray, shape (m, 2)
+        Positions (m).
+    speed : ndarray, shape (m,)
+        Speeds (m/s).
+    yaw : ndarray, shape (m,)
+        Walking directions (rad, counter-clockwise from +x).
+    """
+
+    ids: tuple[str, ...]
+    xy: np.ndarray
+    speed: np.ndarray
+    yaw: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    @property
+    def vxy(self) -> np.ndarray:
+        """Velocities (m/s), shape (m, 2), from speed and walking direction."""
+        return np.column_stack([self.speed * np.cos(self.yaw), self.speed * np.sin(self.yaw)])
+
+
+#: The result for a vehicle with nobody near (shared: it is immutable).
+NOBODY = NearbyPersons((), np.empty((0, 2)), np.empty(0), np.empty(0))
+
+
 class SumoSession:
     """A headless libsumo simulation as a context manager.
 
@@ -179,7 +213,7 @@ class SumoSession:
                     _LIVE = None
 
     @property
-    def sumo(self) -> ModuleType:
+    def _sumo(self) -> ModuleType:
         """The libsumo module, for what this adapter does not wrap (keep such use rare)."""
         if self._ls is None:
             raise RuntimeError("the SUMO session is not running")
@@ -188,7 +222,7 @@ class SumoSession:
     # -- stepping -------------------------------------------------------------------------
     def step(self) -> float:
         """Advance one step; returns the new simulation time (s)."""
-        ls = self.sumo
+        ls = self._sumo
         try:
             ls.simulationStep()
         except Exception as exc:
@@ -206,39 +240,51 @@ class SumoSession:
     # -- persons ----------------------------------------------------------------------------
     def person_ids(self) -> np.ndarray:
         """Ids of walking persons, shape (n,), str."""
-        return self._cached("pid", lambda: np.array(self.sumo.person.getIDList(), dtype=object))
+        return self._cached("pid", lambda: np.array(self._sumo.person.getIDList(), dtype=object))
 
     def departed_person_ids(self) -> tuple[str, ...]:
         """Persons that departed in the last step (SUMO's tuple: read every step, kept cheap)."""
-        return self.sumo.simulation.getDepartedPersonIDList()
+        return self._sumo.simulation.getDepartedPersonIDList()
 
     def arrived_person_ids(self) -> tuple[str, ...]:
         """Persons that arrived in the last step (SUMO's tuple)."""
-        return self.sumo.simulation.getArrivedPersonIDList()
+        return self._sumo.simulation.getArrivedPersonIDList()
 
     def person_roads(self) -> np.ndarray:
         """Road id of every walking person (order of :meth:`person_ids`), shape (n,)."""
-        get = self.sumo.person.getRoadID
+        get = self._sumo.person.getRoadID
         return self._cached("proad",
                             lambda: np.array([get(p) for p in self.person_ids()], dtype=object))
 
     def person_xy(self) -> np.ndarray:
         """Positions of every walking person, shape (n, 2), m."""
-        get = self.sumo.person.getPosition
+        get = self._sumo.person.getPosition
         return self._cached("pxy", lambda: np.array([get(p) for p in self.person_ids()],
                                                     dtype=float).reshape(-1, 2))
 
     def person_speed(self) -> np.ndarray:
         """Speeds of every walking person, shape (n,), m/s."""
-        get = self.sumo.person.getSpeed
+        get = self._sumo.person.getSpeed
         return self._cached("pv", lambda: np.array([get(p) for p in self.person_ids()],
                                                    dtype=float))
 
     def person_lanepos(self) -> np.ndarray:
         """Lane positions of every walking person, shape (n,), m."""
-        get = self.sumo.person.getLanePosition
+        get = self._sumo.person.getLanePosition
         return self._cached("plp", lambda: np.array([get(p) for p in self.person_ids()],
                                                     dtype=float))
+
+    def person_road(self, pid: str) -> str:
+        """Road id of one person (``":..."`` on walkingareas and crossings)."""
+        return self._sumo.person.getRoadID(pid)
+
+    def person_lane_position(self, pid: str) -> float:
+        """Position of one person along its current lane (m)."""
+        return float(self._sumo.person.getLanePosition(pid))
+
+    def person_speed_factor(self, pid: str) -> float:
+        """The speed factor SUMO drew for one person (its speed / the vType's desired speed)."""
+        return float(self._sumo.person.getSpeedFactor(pid))
 
     def person_values(self, ids: Sequence[str], what: str) -> np.ndarray:
         """One variable for selected persons.
@@ -248,7 +294,7 @@ class SumoSession:
         ids : sequence of str
         what : {"xy", "speed", "lanepos", "angle", "road"}
         """
-        p = self.sumo.person
+        p = self._sumo.person
         if what == "xy":
             return np.array([p.getPosition(i) for i in ids], dtype=float).reshape(-1, 2)
         getter = {"speed": p.getSpeed, "lanepos": p.getLanePosition, "angle": p.getAngle,
@@ -259,7 +305,7 @@ class SumoSession:
     # -- vehicles -------------------------------------------------------------------------
     def vehicle_ids(self) -> np.ndarray:
         """Ids of running vehicles, shape (k,)."""
-        return self._cached("vid", lambda: np.array(self.sumo.vehicle.getIDList(), dtype=object))
+        return self._cached("vid", lambda: np.array(self._sumo.vehicle.getIDList(), dtype=object))
 
     def vehicle_poses(self) -> np.ndarray:
         """Front-bumper poses x, y (m), yaw (rad) of running vehicles, shape (k, 3)."""
@@ -272,21 +318,21 @@ class SumoSession:
 
     def vehicle_id_list(self) -> tuple[str, ...]:
         """Ids of running vehicles as SUMO returns them (no array: for the per-step loop)."""
-        return self.sumo.vehicle.getIDList()
+        return self._sumo.vehicle.getIDList()
 
     def vehicle_pose(self, vid: str) -> tuple[float, float, float]:
         """Front-bumper pose of one vehicle: x (m), y (m), yaw (rad)."""
-        v = self.sumo.vehicle
+        v = self._sumo.vehicle
         x, y = v.getPosition(vid)
         return x, y, math.radians(90.0 - v.getAngle(vid))
 
     def vehicle_road(self, vid: str) -> str:
         """Road id of a vehicle (``":..."`` inside junctions)."""
-        return self.sumo.vehicle.getRoadID(vid)
+        return self._sumo.vehicle.getRoadID(vid)
 
     def vehicle_speed(self, vid: str) -> float:
         """Current speed of a vehicle (m/s)."""
-        return float(self.sumo.vehicle.getSpeed(vid))
+        return float(self._sumo.vehicle.getSpeed(vid))
 
     def add_vehicle(self, vid: str, edges: Sequence[str], type_id: str = "DEFAULT_VEHTYPE",
                     depart_pos: float = 0.0, speed_mps: float | None = None) -> None:
@@ -304,7 +350,7 @@ class SumoSession:
         speed_mps : float, optional
             If given, ``setSpeed`` holds this speed (SUMO keeps it safe around persons).
         """
-        ls = self.sumo
+        ls = self._sumo
         rid = f"route_{vid}"
         try:
             ls.route.add(rid, list(edges))
@@ -319,58 +365,40 @@ class SumoSession:
     def set_route(self, vid: str, edges: Sequence[str]) -> None:
         """Replace a vehicle's route; it must begin with the vehicle's current edge."""
         try:
-            self.sumo.vehicle.setRoute(vid, list(edges))
+            self._sumo.vehicle.setRoute(vid, list(edges))
         except Exception as exc:
             raise SumoError(f"{self.net}: cannot route {vid!r} along {list(edges)}: "
                             f"{_sumo_message(exc)}") from None
 
     def set_speed(self, vid: str, speed_mps: float) -> None:
         """Hold a vehicle at a speed (m/s); -1 gives control back to SUMO."""
-        self.sumo.vehicle.setSpeed(vid, float(speed_mps))
+        self._sumo.vehicle.setSpeed(vid, float(speed_mps))
 
     # -- context subscriptions (cheap candidate lists around a vehicle) -------------------
     def subscribe_persons_near(self, vid: str, radius_m: float) -> None:
         """Subscribe to persons within ``radius_m`` of vehicle ``vid`` (position, speed, angle)."""
-        c = self.sumo.constants
-        self.sumo.vehicle.subscribeContext(
+        c = self._sumo.constants
+        self._sumo.vehicle.subscribeContext(
             vid, c.CMD_GET_PERSON_VARIABLE, float(radius_m), list(CONTEXT_VARS))
         self._contexts[vid] = float(radius_m)
 
-    def persons_near_raw(self, vid: str) -> dict[str, dict[int, Any]]:
-        """SUMO's context-subscription result for a vehicle: person id -> {variable: value}
-        with ``constants.VAR_POSITION``, ``VAR_SPEED``, ``VAR_ANGLE`` (for batch consumers;
-        :meth:`persons_near` gives arrays)."""
-        return self.sumo.vehicle.getContextSubscriptionResults(vid) or {}
-
-    def persons_near(self, vid: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Persons near a subscribed vehicle after this step.
-
-        Returns
-        -------
-        ids : ndarray of str, shape (m,)
-        xy : ndarray, shape (m, 2)
-            Positions (m).
-        vxy : ndarray, shape (m, 2)
-            Velocities (m/s) from speed and heading.
-        """
-
-        def read() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            c = self.sumo.constants
-            res = self.sumo.vehicle.getContextSubscriptionResults(vid) or {}
-            ids = np.array(sorted(res), dtype=object)
-            if len(ids) == 0:
-                return ids, np.empty((0, 2)), np.empty((0, 2))
-            xy = np.array([res[i][c.VAR_POSITION] for i in ids], dtype=float)
-            sp = np.array([res[i][c.VAR_SPEED] for i in ids], dtype=float)
-            yaw = np.radians(90.0 - np.array([res[i][c.VAR_ANGLE] for i in ids], dtype=float))
-            return ids, xy, np.column_stack([sp * np.cos(yaw), sp * np.sin(yaw)])
-
-        return self._cached(f"ctx:{vid}", read)
+    def persons_near(self, vid: str) -> NearbyPersons:
+        """Persons near a subscribed vehicle after this step (sorted by id)."""
+        res = self._sumo.vehicle.getContextSubscriptionResults(vid)
+        if not res:
+            return NOBODY
+        kp, ks, ka = CONTEXT_VARS
+        ids = tuple(sorted(res))
+        rows = [res[i] for i in ids]
+        xy = np.array([r[kp] for r in rows], dtype=float)
+        speed = np.array([r[ks] for r in rows], dtype=float)
+        yaw = np.radians(90.0 - np.array([r[ka] for r in rows], dtype=float))
+        return NearbyPersons(ids, xy, speed, yaw)
 
     # -- detectors ----------------------------------------------------------------------------
     def loop_interval_count(self, det_id: str) -> int:
         """Persons/vehicles an E1 detector counted in its current interval."""
-        return int(self.sumo.inductionloop.getIntervalVehicleNumber(det_id))
+        return int(self._sumo.inductionloop.getIntervalVehicleNumber(det_id))
 
     # -- whole snapshot -------------------------------------------------------------------------
     def snapshot(self) -> Snapshot:
@@ -388,7 +416,7 @@ class SumoSession:
 
     def min_expected_persons(self) -> int:
         """Persons still to depart or walking (0 when all demand is done)."""
-        return int(self.sumo.simulation.getMinExpectedNumber())
+        return int(self._sumo.simulation.getMinExpectedNumber())
 
 
 def _sumo_message(exc: BaseException) -> str:

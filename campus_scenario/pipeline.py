@@ -1,0 +1,149 @@
+"""One run, start to finish: scenario + seed -> generators -> perception -> simulation ->
+moving-observer estimates beside the stationary counters and ground truth.
+
+Every consumer runs this one pipeline: ``campus-mod run`` (which then writes the outputs),
+every experiment, the Fig. 4 study and the benchmarks.
+
+The seeding convention is written here once: the root generator is
+``numpy.random.default_rng(cfg.seed)`` and its two children, by ``spawn(2)``, feed the
+co-simulation (SUMO's seed, start links, policy tie-breaks: see
+:func:`campus_scenario.cosim.simulate`) and the perception (clutter, sensor noise). Oracle
+perception draws nothing; it still takes its child so that switching perception never
+changes the simulated world.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import ScenarioConfig
+from campus_scenario.cosim import SimulationResult, simulate
+from campus_scenario.oracle import OraclePerception
+from campus_scenario.outputs import method_rows, write_csv
+from campus_scenario.sensing import Perception
+from observer.config import ObserverConfig
+from observer.estimate import EstimateResult, estimate_from_logs
+from observer.geometry import link_geometry
+from observer.logs import read_table
+from sumo_net.errors import InputError
+from sumo_net.network import PedestrianNetwork, load_network
+
+
+def generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
+    """The run's generators: (simulation, perception), children of ``default_rng(seed)``."""
+    sim_rng, perception_rng = np.random.default_rng(seed).spawn(2)
+    return sim_rng, perception_rng
+
+
+def make_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
+                    rng: np.random.Generator) -> Perception:
+    """The configured perception: the oracle, or the LIDAR + camera pipeline."""
+    if cfg.perception.mode == "oracle":
+        return OraclePerception(cfg.observer, cfg.perception.candidate_margin_m)
+    from campus_scenario.fusion_bridge import FusionBridge
+
+    return FusionBridge(cfg, net, rng)
+
+
+@dataclass
+class PipelineRun:
+    """What one pass of the pipeline produced.
+
+    Attributes
+    ----------
+    sim : SimulationResult
+    observers : dict of str -> EstimateResult
+        The moving observer's result under each observer configuration asked for
+        (key ``""``: the scenario's own).
+    reference : DataFrame
+        estimates.csv rows of the stationary counter and the ground truth.
+    timing_s : dict
+        Wall time of the simulation and of the estimation (s).
+    """
+
+    sim: SimulationResult
+    observers: dict[str, EstimateResult]
+    reference: pd.DataFrame
+    timing_s: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def net(self) -> PedestrianNetwork:
+        return self.sim.net
+
+    def estimates(self, key: str = "") -> pd.DataFrame:
+        """The three-method table: moving observer (under ``key``), counter, truth."""
+        return pd.concat([self.observers[key].estimates, self.reference], ignore_index=True)
+
+
+def reference_rows(sim: SimulationResult, confidence: float) -> pd.DataFrame:
+    """Stationary-counter and ground-truth rows of every link over the measured time."""
+    links = list(sim.net.links.values())
+    T = np.full(len(links), sim.measured_s)
+    counter = method_rows(links, "stationary_counter", sim.counter_count, T, confidence)
+    truth = method_rows(links, "ground_truth", sim.truth_counts(), T, confidence,
+                        rate_per_s=sim.link_rate_per_s)
+    return pd.concat([counter, truth], ignore_index=True)
+
+
+def run_pipeline(
+    cfg: ScenarioConfig,
+    workdir: Path,
+    *,
+    base: Path | None = None,
+    net: PedestrianNetwork | None = None,
+    progress: Callable[[float, float], None] | None = None,
+    logs_dir: Path | None = None,
+    observer_configs: Mapping[str, ObserverConfig] | None = None,
+) -> PipelineRun:
+    """Simulate ``cfg`` and estimate every link by every method.
+
+    Parameters
+    ----------
+    cfg : ScenarioConfig
+    workdir : Path
+        Where SUMO's inputs and outputs go (a ``.sumocfg`` that replays the scenario).
+    base : Path, optional
+        Directory relative map paths refer to.
+    net : PedestrianNetwork, optional
+        The loaded map (default: loaded from ``cfg.map_path(base)``).
+    progress : callable, optional
+        ``progress(sim_time_s, end_s)`` during the simulation.
+    logs_dir : Path, optional
+        If given, the tracks and poses are written there as ``tracks.csv`` and ``poses.csv``
+        (full precision) and the observer estimates from those files exactly as
+        ``campus-mod estimate`` reads logged data; otherwise from memory.
+    observer_configs : mapping of str -> ObserverConfig, optional
+        Estimate once per configuration (default ``{"": cfg.observer}``).
+    """
+    net = net or load_network(cfg.map_path(base))
+    sim_rng, perception_rng = generators(cfg.seed)
+    perception = make_perception(cfg, net, perception_rng)
+    t0 = time.perf_counter()
+    sim = simulate(cfg, net, workdir, sim_rng, perception=perception, progress=progress)
+    t_sim = time.perf_counter() - t0
+
+    tracks, poses = sim.tracks, sim.poses
+    names = {"tracks_name": "tracks", "poses_name": "poses"}
+    if logs_dir is not None:
+        paths = {"tracks": logs_dir / "tracks.csv", "poses": logs_dir / "poses.csv"}
+        write_csv(sim.tracks, paths["tracks"], float_format=None)
+        write_csv(sim.poses, paths["poses"], float_format=None)
+    t1 = time.perf_counter()
+    if logs_dir is not None:
+        tracks, poses = read_table(paths["tracks"]), read_table(paths["poses"])
+        names = {"tracks_name": str(paths["tracks"]), "poses_name": str(paths["poses"])}
+    if len(poses) == 0:
+        raise InputError(f"{names['poses_name']}: the run ended before any shuttle pose")
+    configs = dict(observer_configs or {"": cfg.observer})
+    geom = link_geometry(net) if len(configs) > 1 else None
+    observers = {key: estimate_from_logs(net, tracks, poses, ocfg, geometry=geom, **names)
+                 for key, ocfg in configs.items()}
+    t_est = time.perf_counter() - t1
+    return PipelineRun(sim, observers, reference_rows(sim, cfg.observer.confidence),
+                       {"simulation": t_sim, "estimation": t_est})
