@@ -17,11 +17,10 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 from campus_scenario.config import load_scenario, replace
-from campus_scenario.cosim import SUMO_OPTIONS, simulate, write_sumo_files
+from campus_scenario.cosim import SUMO_OPTIONS, write_sumo_files
 from campus_scenario.demand import resolve_routes
+from campus_scenario.pipeline import run_pipeline
 from sumo_net.network import load_network
 from sumo_net.session import SumoSession
 
@@ -41,12 +40,9 @@ def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) ->
 
 
 def full_run(cfg, net, workdir: Path) -> tuple[float, int, int]:
-    from campus_scenario.run import make_perception
-
-    sim_rng, perc_rng = np.random.default_rng(cfg.seed).spawn(2)
+    """The pipeline's simulation (perception included), without estimation."""
     t0 = time.perf_counter()
-    perception = make_perception(cfg, net, perc_rng)
-    res = simulate(cfg, net, workdir, sim_rng, perception=perception)
+    res = run_pipeline(cfg, workdir, net=net, observer_configs={}).sim
     return time.perf_counter() - t0, len(res.tracks), res.truth_polls
 
 

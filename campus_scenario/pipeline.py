@@ -119,7 +119,8 @@ def run_pipeline(
         (full precision) and the observer estimates from those files exactly as
         ``campus-mod estimate`` reads logged data; otherwise from memory.
     observer_configs : mapping of str -> ObserverConfig, optional
-        Estimate once per configuration (default ``{"": cfg.observer}``).
+        Estimate once per configuration (default ``{"": cfg.observer}``; empty: simulate
+        only, e.g. to evaluate perception).
     """
     net = net or load_network(cfg.map_path(base))
     sim_rng, perception_rng = generators(cfg.seed)
@@ -138,9 +139,9 @@ def run_pipeline(
     if logs_dir is not None:
         tracks, poses = read_table(paths["tracks"]), read_table(paths["poses"])
         names = {"tracks_name": str(paths["tracks"]), "poses_name": str(paths["poses"])}
-    if len(poses) == 0:
+    configs = dict({"": cfg.observer} if observer_configs is None else observer_configs)
+    if configs and len(poses) == 0:
         raise InputError(f"{names['poses_name']}: the run ended before any shuttle pose")
-    configs = dict(observer_configs or {"": cfg.observer})
     geom = link_geometry(net) if len(configs) > 1 else None
     observers = {key: estimate_from_logs(net, tracks, poses, ocfg, geometry=geom, **names)
                  for key, ocfg in configs.items()}

@@ -11,7 +11,7 @@ import time
 import pandas as pd
 import pytest
 
-from campus_scenario.experiments import EXPERIMENTS, run_experiment
+from campus_scenario.experiments import get_experiment, run_experiment
 from campus_scenario.runner import run_tasks
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
@@ -34,7 +34,7 @@ def test_quick_experiment_writes_table_figures_summary(name, tmp_path):
     else:
         assert {"moving_observer", "stationary_counter", "ground_truth"} <= set(df["method"])
         assert "coverage" in text or name == "profile"
-    n_tasks = len(EXPERIMENTS[name].tasks(runs, True))
+    n_tasks = len(get_experiment(name).tasks(runs, True))
     assert len(list((out / "runs").glob("*.csv"))) == n_tasks
 
 
@@ -77,7 +77,7 @@ def test_resume_after_kill(tmp_path):
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
     first = {f.name: f.stat().st_mtime_ns for f in runs.glob("*.csv")}
-    n_tasks = len(EXPERIMENTS["visits"].tasks(3, True))
+    n_tasks = len(get_experiment("visits").tasks(3, True))
     assert 1 <= len(first) < n_tasks
     assert not list(runs.glob(".*.tmp"))  # nothing half-written
     r = subprocess.run(cmd, capture_output=True, text=True, check=False)
@@ -94,7 +94,7 @@ def test_dask_local_cluster(tmp_path):
         out, report = run_experiment("rates", quick=True, runs=1,
                                      scheduler=cluster.scheduler_address,
                                      out=tmp_path / "rates", progress=False)
-    assert not report.failed and report.done == len(EXPERIMENTS["rates"].tasks(1, True))
+    assert not report.failed and report.done == len(get_experiment("rates").tasks(1, True))
     assert "dask" in (out / "summary.md").read_text()
 
 

@@ -24,6 +24,8 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import load_scenario, replace
+from campus_scenario.experiments.base import Experiment, md_table, pyplot, save_figure
+from campus_scenario.pipeline import run_pipeline
 from campus_scenario.runner import Task
 
 SETTINGS = ("calibrated", "yaw2deg", "yaw2deg_wide_mlf")
@@ -61,19 +63,14 @@ def roc_tasks(runs: int, quick: bool) -> list[Task]:
     return out
 
 
-def roc_task(task: Task) -> pd.DataFrame:
+def roc_run(task: Task) -> pd.DataFrame:
     """Simulate with fusion perception and return both ROC curves as rows."""
-    from campus_scenario.cosim import simulate
-    from campus_scenario.run import make_perception
     from fusion.roc import evaluate
-    from sumo_net.network import load_network
 
     cfg = task["config"]
-    net = load_network(cfg.map_path())
-    sim_rng, perc_rng = np.random.default_rng(cfg.seed).spawn(2)
-    perception = make_perception(cfg, net, perc_rng)
     with tempfile.TemporaryDirectory(prefix="campus-mod-roc-") as tmp:
-        sim = simulate(cfg, net, Path(tmp) / "sumo", sim_rng, perception=perception)
+        sim = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs={}).sim
+    perception = sim.perception
     (perc,) = perception.perceptions.values()
     curves, summary = evaluate(perc, sim.measured_s)  # the shuttle starts after the warm-up
     rows = []
@@ -98,13 +95,7 @@ def roc_task(task: Task) -> pd.DataFrame:
 
 def report_roc(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> str:
     """ROC figure (one panel per calibration setting) and the 1.5 false/min operating point."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from campus_scenario.experiments import _md_table, _save
-
+    plt = pyplot()
     settings = [s for s in SETTINGS if s in set(df["setting"])]
     fig, axes = plt.subplots(1, len(settings), figsize=(4.2 * len(settings), 3.8),
                              squeeze=False)
@@ -135,11 +126,13 @@ def report_roc(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> s
     axes[0, 0].set_ylabel("hit rate")
     fig.suptitle(f"DF vs MLF on the SUMO campus ({df['duration_min'].max():.0f} min per run)",
                  fontsize=9)
-    _save(fig, out / "roc.png")
+    save_figure(fig, out / "roc.png")
     plt.close(fig)
     return "\n\n".join([
         "## roc (Fig. 4)\n\nDefault campus at "
         f"{ROC_RATE_PER_MIN:g} ped/min per link, one shuttle, fusion perception (50 Hz LIDAR, "
         "3 cameras at 30 fps); hit rate at the best threshold with at most 1.5 false tracks "
-        "per minute.", _md_table(pd.DataFrame(table)), "![roc](roc.png)"])
+        "per minute.", md_table(pd.DataFrame(table)), "![roc](roc.png)"])
 
+
+EXPERIMENT = Experiment("roc", 3, roc_tasks, roc_run, report_roc)

@@ -1,0 +1,154 @@
+"""What every study shares: its definition, one simulated run -> rows, metrics and report
+helpers (tables, figures)."""
+
+from __future__ import annotations
+
+import dataclasses
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import ScenarioConfig, load_scenario, replace
+from campus_scenario.outputs import atomic_write, estimate_stats
+from campus_scenario.pipeline import run_pipeline
+from campus_scenario.runner import Task
+
+#: The moving observer's exposure rules every rate study reports side by side.
+SPEED_AVERAGES = ("pooled", "paper")
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One study: how to make its tasks, run one, and report on all of them.
+
+    Attributes
+    ----------
+    name : str
+    default_runs : int
+        Monte Carlo runs without ``--runs``.
+    tasks : callable
+        ``tasks(runs, quick) -> list of Task``.
+    run : callable
+        ``run(task) -> DataFrame``: one task's rows (runs in a worker process).
+    report : callable
+        ``report(results, out, tasks, quick) -> markdown``; writes the figures into ``out``.
+    """
+
+    name: str
+    default_runs: int
+    tasks: Callable[[int, bool], list[Task]]
+    run: Callable[[Task], pd.DataFrame]
+    report: Callable[[pd.DataFrame, Path, list[Task], bool], str]
+
+
+def make_task(exp: str, i: int, cfg: ScenarioConfig, **params: Any) -> Task:
+    """A task of study ``exp``: run ``i`` of ``cfg``; ``params`` tag its rows and id."""
+    tag = "_".join(f"{k}{v}" for k, v in params.items())
+    return {"id": f"{exp}_{tag + '_' if tag else ''}run{i:03d}", "experiment": exp,
+            "config": cfg, "params": params}
+
+
+def base_cfg(**changes: Any) -> ScenarioConfig:
+    """The shipped default scenario with ``changes``."""
+    cfg, _ = load_scenario()
+    return replace(cfg, **changes)
+
+
+def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
+                          extra: dict[str, Any] | None = None,
+                          keep_profile: bool = False) -> pd.DataFrame | dict[str, pd.DataFrame]:
+    """Simulate ``cfg`` and estimate every link by every method.
+
+    Returns one row per (link, method, speed_average): the moving observer with each of
+    :data:`SPEED_AVERAGES`, the stationary counter and the configured truth, with the run's
+    seed, wall time and ``extra`` columns. ``links`` restricts the rows. With
+    ``keep_profile`` a dict: ``estimates`` (those rows), ``profile`` (the observer's
+    sliding-window profile per speed average) and ``counters`` (counts per period).
+    """
+    configs = {avg: dataclasses.replace(cfg.observer, speed_average=avg)
+               for avg in SPEED_AVERAGES}
+    with tempfile.TemporaryDirectory(prefix="campus-mod-") as tmp:
+        run = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs=configs)
+    sim = run.sim
+    frames = [run.observers[avg].estimates.assign(speed_average=avg) for avg in SPEED_AVERAGES]
+    frames.append(run.reference.assign(speed_average=""))
+    df = pd.concat(frames, ignore_index=True)
+    truth = dict(zip(sim.net.link_ids, sim.link_rate_per_s * 60.0, strict=True))
+    df["truth_per_min"] = df["link"].map(truth)
+    df["traversals"] = df["link"].map(lambda x: sim.visits.get(x, 0))
+    df["seed"] = cfg.seed
+    df["wall_s"] = run.timing_s["simulation"]
+    df["simulated_s"] = sim.measured_s
+    for k, v in (extra or {}).items():
+        df[k] = v
+    if links:
+        df = df[df["link"].isin(links)].reset_index(drop=True)
+    if not keep_profile:
+        return df
+    per = pd.DataFrame(sim.counter_per_period, columns=np.arange(sim.counter_per_period.shape[1])
+                       * sim.counter_period_s)
+    per.insert(0, "link", sim.net.link_ids)
+    profiles = [run.observers[avg].profile.assign(speed_average=avg) for avg in SPEED_AVERAGES]
+    return {"estimates": df, "profile": pd.concat(profiles, ignore_index=True),
+            "counters": per}
+
+
+def method_label(method: str, avg: str) -> str:
+    """``method (speed average)``, or the method alone."""
+    return f"{method} ({avg})" if avg else method
+
+
+def metrics(df: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
+    """Bias, RMSE, CI coverage and width of each method over link-runs.
+
+    ``df`` holds estimate rows with ``truth_per_min``; rows without an estimate (zero
+    exposure) are counted in ``missing`` and left out of the rest.
+    """
+    by = by or []
+    d = df[df["method"] != "ground_truth"].copy()
+    d["label"] = [method_label(m, a if isinstance(a, str) else "")
+                  for m, a in zip(d["method"], d["speed_average"].fillna(""), strict=True)]
+    out = []
+    for key, g in d.groupby([*by, "label"], sort=False):
+        st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"],
+                            g["truth_per_min"])
+        out.append({**dict(zip([*by, "method"], key if isinstance(key, tuple) else (key,),
+                               strict=True)),
+                    "link_runs": st["n"], "missing": st["missing"],
+                    "mean_estimate_per_min": st["mean_estimate"],
+                    "bias_per_min": st["bias"], "mean_ratio": st["mean_ratio"],
+                    "ratio_se": st["ratio_se"], "rmse_per_min": st["rmse"],
+                    "coverage_90": st["coverage"],
+                    "mean_ci_width_per_min": st["mean_ci_width"]})
+    return pd.DataFrame(out)
+
+
+def md_table(df: pd.DataFrame, floatfmt: str = "{:.3f}") -> str:
+    """A DataFrame as a markdown table."""
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for _, r in df.iterrows():
+        cells = [floatfmt.format(v) if isinstance(v, float) else str(v) for v in r]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def pyplot() -> Any:
+    """matplotlib.pyplot on the file-only Agg backend (imported only when a study reports)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(fig: Any, path: Path) -> None:
+    """Write a figure as PNG atomically."""
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, dpi=130, format="png"))

@@ -1,0 +1,164 @@
+"""``profile`` (paper Fig. 5): a noon peak over 1.5 h; 10-minute sliding-window estimates of
+the moving observer vs the stationary counter on 20->22, 22->20 and four more links, pooled
+over runs like the paper's 20 days of data."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.config import (
+    DemandConfig,
+    ProfilePiece,
+    ScenarioConfig,
+    load_scenario,
+    replace,
+)
+from campus_scenario.experiments.base import (
+    Experiment,
+    base_cfg,
+    make_task,
+    md_table,
+    pyplot,
+    save_figure,
+    simulate_and_estimate,
+)
+from campus_scenario.runner import Task
+
+#: Noon peak: factor on the base rate per 10-minute piece (1.5 h).
+NOON_PEAK = (0.6, 0.8, 1.0, 1.6, 2.4, 1.6, 1.0, 0.8, 0.6)
+#: Links whose profiles are reported: the paper's 20->22 and 22->20, and four more.
+PROFILE_LINKS = ("20->22", "22->20", "5->11", "11->5", "14->15", "15->14")
+
+
+def profile_tasks(runs: int, quick: bool) -> list[Task]:
+    piece_s = 120.0 if quick else 600.0
+    prof = tuple(ProfilePiece(start_s=k * piece_s, factor=f) for k, f in enumerate(NOON_PEAK))
+    dur = piece_s * len(NOON_PEAK)
+    cfg0, _ = load_scenario()
+    obs = replace(cfg0.observer, profile_window_s=600.0 if not quick else 240.0,
+                  profile_step_s=60.0)
+    return [make_task("profile", i, base_cfg(name="noon-peak", duration_s=dur,
+                                          seed=4000 + i,
+                                          demand=DemandConfig(rate_per_min=1.62, profile=prof),
+                                          observer=obs))
+            for i in range(runs)]
+
+
+
+def profile_run(task: Task) -> pd.DataFrame:
+    """The profiles of one run."""
+    out = simulate_and_estimate(task["config"], keep_profile=True, extra={"run": task["id"]})
+    assert isinstance(out, dict)
+    return _profile_rows(out, task["config"], task["id"])
+
+
+def _profile_rows(out: dict[str, pd.DataFrame], cfg: ScenarioConfig, run: str) -> pd.DataFrame:
+    """Sliding-window profiles of the moving observer and the counter, and the truth."""
+    from campus_scenario.demand import profile_pieces
+    from observer.poisson import poisson_rate_interval
+
+    prof = out["profile"]
+    prof = prof[prof["link"].isin(PROFILE_LINKS)].assign(method="moving_observer")
+    # every time of this table counts from the end of the warm-up (the profile's t = 0)
+    prof = prof.assign(time_s=prof["time_s"] - cfg.warmup_s)
+    per = out["counters"].set_index("link").loc[list(PROFILE_LINKS)]
+    period = float(per.columns[1] - per.columns[0]) if per.shape[1] > 1 else 60.0
+    w = round(cfg.observer.profile_window_s / period)
+    rows = []
+    times = np.asarray(per.columns, dtype=float) + period / 2
+    for lid, counts in per.iterrows():
+        c = counts.to_numpy(float)
+        cs = np.concatenate([[0.0], np.cumsum(c)])
+        for j, tc in enumerate(times):
+            a, b = max(0, j - w // 2), min(len(c), j - w // 2 + w)
+            n, expo = cs[b] - cs[a], (b - a) * period
+            r, lo, hi = (x * 60 for x in poisson_rate_interval(n, expo, cfg.observer.confidence))
+            rows.append((lid, tc, float(r), float(lo), float(hi), int(n), expo))
+    sc = pd.DataFrame(rows, columns=["link", "time_s", "rate_per_min", "lower_per_min",
+                                     "upper_per_min", "count", "exposure_s"])
+    sc["method"] = "stationary_counter"
+    sc["speed_average"] = ""
+    pieces = profile_pieces(cfg.demand, cfg.duration_s)
+    tt = np.arange(0.0, cfg.duration_s + 1e-9, 60.0)
+    f = np.array([next((fa for b, e, fa in pieces if b <= t < e), pieces[-1][2]) for t in tt])
+    truth = pd.concat([pd.DataFrame({"link": lid, "time_s": tt,
+                                     "rate_per_min": cfg.demand.rate_per_min * f})
+                       for lid in PROFILE_LINKS], ignore_index=True)
+    truth["method"] = "ground_truth"
+    truth["speed_average"] = ""
+    df = pd.concat([prof, sc, truth], ignore_index=True)
+    df["run"] = run
+    return df
+
+
+def pooled_profile(df: pd.DataFrame, confidence: float = 0.9) -> pd.DataFrame:
+    """Sliding-window profiles pooled over runs (like the paper's 20 days of data): per link,
+    method and time, the summed counts over the summed exposures, with the exact interval."""
+    from observer.poisson import poisson_rate_interval
+
+    d = df[df["method"] != "ground_truth"].copy()
+    d["speed_average"] = d["speed_average"].fillna("")
+    g = (d.groupby(["link", "method", "speed_average", "time_s"], sort=False)
+         [["count", "exposure_s"]].sum().reset_index())
+    r, lo, hi = poisson_rate_interval(g["count"].to_numpy(float),
+                                      g["exposure_s"].to_numpy(float), confidence)
+    return g.assign(rate_per_min=r * 60, lower_per_min=lo * 60, upper_per_min=hi * 60)
+
+
+def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> str:
+    plt = pyplot()
+    runs = df["run"].nunique()
+    pooled = pooled_profile(df)
+    truth_all = df[df["method"] == "ground_truth"]
+    fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
+    lines = []
+    for ax, lid in zip(axes.ravel(), PROFILE_LINKS, strict=True):
+        t = (truth_all[truth_all["link"] == lid].drop_duplicates("time_s")
+             .sort_values("time_s"))
+        row: dict[str, Any] = {"link": lid}
+        for meth, avg, col in (("moving_observer", "pooled", "tab:blue"),
+                               ("stationary_counter", "", "tab:red")):
+            g = pooled[(pooled["link"] == lid) & (pooled["method"] == meth)
+                       & (pooled["speed_average"] == avg)].sort_values("time_s")
+            g = g[(g["time_s"] >= 0) & (g["time_s"] <= t["time_s"].max())]
+            tm = g["time_s"] / 60
+            ax.plot(tm, g["rate_per_min"], color=col, lw=1.2, label=meth.replace("_", " "))
+            ax.fill_between(tm, g["lower_per_min"], g["upper_per_min"], color=col, alpha=0.15)
+            # does the estimate follow the peak? correlation with the truth profile
+            ok = g.dropna(subset=["rate_per_min"])
+            ok = ok[(ok["time_s"] >= 0) & (ok["time_s"] <= t["time_s"].max())]
+            tr = np.interp(ok["time_s"], t["time_s"], t["rate_per_min"])
+            fine = len(ok) > 2 and np.std(ok["rate_per_min"]) > 0 and np.std(tr) > 0
+            short = "moving" if meth == "moving_observer" else "counter"
+            row[f"corr_{short}_vs_truth"] = (float(np.corrcoef(ok["rate_per_min"], tr)[0, 1])
+                                             if fine else np.nan)
+            row[f"{short}_peak_per_min"] = float(ok["rate_per_min"].max()) if len(ok) \
+                else np.nan
+        row["truth_peak_per_min"] = float(t["rate_per_min"].max())
+        lines.append(row)
+        ax.step(t["time_s"] / 60, t["rate_per_min"], where="post", color="black", lw=1,
+                label="truth")
+        ax.set_title(lid, fontsize=9)
+        ax.set_ylim(0, 2.2 * float(t["rate_per_min"].max()))
+    axes[0, 0].legend(fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("time since the measurement start (min)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("ped/min")
+    fig.suptitle(f"noon-peak profile, {runs} run(s) pooled: 10-min sliding window, 90% CI "
+                 "shaded", fontsize=9)
+    save_figure(fig, out / "profile.png")
+    plt.close(fig)
+    return "\n\n".join(["## profile (Fig. 5)\n\nNoon peak: factors "
+                        f"{', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min per "
+                        f"10-minute piece (1.5 h); {runs} run(s) (\"days\") pooled: per "
+                        "window time, summed counts over summed exposures.",
+                        md_table(pd.DataFrame(lines)), "![profile](profile.png)"])
+
+
+
+EXPERIMENT = Experiment("profile", 20, profile_tasks, profile_run, report_profile)
