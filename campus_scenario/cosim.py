@@ -46,7 +46,12 @@ SUMO_OPTIONS: tuple[str, ...] = (
     "--pedestrian.striping.dawdling", "0",
     "--collision.action", "none",
 )
+#: Period of the stationary counters' interval output (s): per-minute counts (counters.csv).
 COUNTER_PERIOD_S = 60.0
+#: How often (simulated s) the loop reports progress.
+PROGRESS_EVERY_S = 10.0
+#: SUMO's --seed is drawn uniformly below this (SUMO reads it as a signed 32-bit int).
+SUMO_SEED_BOUND = 2**31 - 1
 
 
 @dataclass
@@ -304,7 +309,7 @@ class CoSimulation:
             progress: Callable[[float, float], None] | None = None,
             t_end_s: float = 0.0) -> bool:
         """Step ``n_steps`` times; False when interrupted (Ctrl-C), True when done."""
-        report_every = max(1, round(10.0 / self.truth.step_s))
+        report_every = max(1, round(PROGRESS_EVERY_S / self.truth.step_s))
         try:
             for k in range(n_steps):
                 t = self.step(s)
@@ -345,7 +350,7 @@ def simulate(
     ``completed = False``.
     """
     routes = resolve_routes(net, cfg.demand)
-    sumo_seed = int(rng.integers(0, 2**31 - 1))
+    sumo_seed = int(rng.integers(0, SUMO_SEED_BOUND))
     policy_rng, start_rng = rng.spawn(2)
     starts = start_links(cfg, net, start_rng)
     net_copy, rou, add, layout = write_sumo_files(cfg, net, routes, workdir, sumo_seed)

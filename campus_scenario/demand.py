@@ -22,6 +22,10 @@ from sumo_net.network import PedestrianNetwork, lane_edge
 
 #: Walker body length (m): SUMO's pedestrian default, written into the walkers' vType.
 PERSON_LENGTH_M = 0.215
+#: The shuttle's acceleration and deceleration (m/s^2): an assumption for a GEM low-speed
+#: electric vehicle (SUMO's passenger defaults are 2.6 and 4.5); it drives at a constant speed
+#: set by the loop, so these act only at insertion and around crossing pedestrians.
+SHUTTLE_ACCEL_MPS2, SHUTTLE_DECEL_MPS2 = 1.5, 3.0
 
 
 @dataclass(frozen=True)
@@ -148,7 +152,8 @@ def write_routes_file(
         f'speedFactor="normc(1,{w.speed_sd_mps / m:.6g},{w.speed_min_mps / m:.6g},'
         f'{w.speed_max_mps / m:.6g})" maxSpeed="{w.speed_max_mps * 1.01:.6g}"/>',
         f'    <vType id="gem" vClass="passenger" length="{shuttle_length_m:.6g}" '
-        f'maxSpeed="{max(shuttle_speed_mps, 1.0):.6g}" accel="1.5" decel="3" sigma="0" '
+        f'maxSpeed="{max(shuttle_speed_mps, 1.0):.6g}" accel="{SHUTTLE_ACCEL_MPS2:g}" '
+        f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
         'guiShape="passenger/hatchback" color="0,120,255"/>',
     ]
     flows = []

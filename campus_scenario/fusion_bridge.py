@@ -25,6 +25,9 @@ from sumo_net.session import NearbyPersons
 
 #: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
 TRACK_ID_STRIDE = 1_000_000
+#: Persons this far (m) beyond the pipeline's reach are still subscribed: the sensors sit up to
+#: about 1 m from the front bumper and a walker moves about 0.2 m in a step.
+REACH_MARGIN_M = 3.0
 
 
 class FusionBridge:
@@ -54,11 +57,11 @@ class FusionBridge:
         self.batch_s = float(self.config.batch_s)
         #: persons farther than this from the shuttle cannot matter: the pipeline clusters
         #: LIDAR returns (and casts its scans) only to dynamic_means.max_range_m, and cameras
-        #: detect only to camera.max_range_m; + 3 m for sensor mounts and motion in a step
+        #: detect only to camera.max_range_m; plus REACH_MARGIN_M
         c = self.config
         reach = min(c.lidar.max_range_m,
                     max(c.dynamic_means.max_range_m, c.camera.max_range_m))
-        self.candidate_radius_m = float(reach) + 3.0
+        self.candidate_radius_m = float(reach) + REACH_MARGIN_M
 
     def _perception(self, vid: str) -> FusionPerception:
         if vid not in self.perceptions:

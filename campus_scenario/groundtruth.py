@@ -24,6 +24,11 @@ if TYPE_CHECKING:
     from campus_scenario.cosim import Session
 
 
+#: Speed (m/s) assumed when scheduling the next poll of a (nearly) stopped walker, so that it
+#: is still polled at least every lane length / 0.05 m/s.
+MIN_POLL_SPEED_MPS = 0.05
+
+
 @dataclass
 class _Walker:
     road: str
@@ -122,7 +127,7 @@ class TruthRecorder:
             lk = self._walkers[pid].link
             forward = lk < 0 or self._is_forward(road, lk)
         left = (length - pos) if forward else pos
-        v = max(speed, 0.05)
+        v = max(speed, MIN_POLL_SPEED_MPS)
         # first step at which it can be off the lane; at least one step ahead
         due = t + max(self.step_s, np.floor(left / v / self.step_s) * self.step_s)
         heapq.heappush(self._queue, (due, pid))

@@ -1,6 +1,6 @@
 """``campus-mod run``: simulate a scenario and estimate every link three ways.
 
-Outputs in ``--out DIR`` (see DESIGN.md):
+Outputs in ``--out DIR``:
 
 - ``estimates.csv``: every link x {moving_observer, stationary_counter, ground_truth};
 - ``truth.csv``: every link-entry event (person, link, time, speed) and whether the walker
