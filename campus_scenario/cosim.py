@@ -35,6 +35,7 @@ from campus_scenario.groundtruth import TruthRecorder
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.policy import ShuttlePolicy, make_policy
 from campus_scenario.sensing import Perception
+from campus_scenario.signals import StopRequest
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork, lane_edge
 from sumo_net.session import NearbyPersons, SumoSession
@@ -185,6 +186,7 @@ class Session(Protocol):
     time_s: float
 
     def step(self) -> float: ...
+    def person_ids(self) -> np.ndarray: ...
     def departed_person_ids(self) -> tuple[str, ...]: ...
     def arrived_person_ids(self) -> tuple[str, ...]: ...
     def person_road(self, pid: str) -> str: ...
@@ -307,11 +309,14 @@ class CoSimulation:
 
     def run(self, s: Session, n_steps: int,
             progress: Callable[[float, float], None] | None = None,
-            t_end_s: float = 0.0) -> bool:
-        """Step ``n_steps`` times; False when interrupted (Ctrl-C), True when done."""
+            t_end_s: float = 0.0, stop: StopRequest | None = None) -> bool:
+        """Step ``n_steps`` times; False when stopped (``stop`` requested before a step, or
+        Ctrl-C without a handler), True when done."""
         report_every = max(1, round(PROGRESS_EVERY_S / self.truth.step_s))
         try:
             for k in range(n_steps):
+                if stop is not None and stop.signum:
+                    return False
                 t = self.step(s)
                 if progress is not None and (k + 1) % report_every == 0:
                     progress(t, t_end_s)
@@ -327,6 +332,7 @@ def simulate(
     rng: np.random.Generator,
     perception: Perception | None = None,
     progress: Callable[[float, float], None] | None = None,
+    stop: StopRequest | None = None,
 ) -> SimulationResult:
     """Run one co-simulation.
 
@@ -343,11 +349,13 @@ def simulate(
         Default: :class:`OraclePerception` over ``cfg.observer``'s sensing region.
     progress : callable, optional
         Called as ``progress(sim_time_s, duration_s)`` about once per simulated 10 s.
+    stop : StopRequest, optional
+        Checked before every step (see :mod:`campus_scenario.signals`).
 
     Notes
     -----
-    Ctrl-C (KeyboardInterrupt) ends the run cleanly: the result holds what exists, with
-    ``completed = False``.
+    A stop request, or Ctrl-C (KeyboardInterrupt) without a handler, ends the run cleanly at
+    a step boundary: the result holds what exists, with ``completed = False``.
     """
     routes = resolve_routes(net, cfg.demand)
     sumo_seed = int(rng.integers(0, SUMO_SEED_BOUND))
@@ -371,7 +379,7 @@ def simulate(
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
                      seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
-        completed = loop.run(s, n_steps, progress, t_end)
+        completed = loop.run(s, n_steps, progress, t_end, stop)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
     wall = time.perf_counter() - wall0

@@ -139,13 +139,15 @@ class TruthRecorder:
         """Now: for each walker believed on a link, has its back passed the middle of its lane?
 
         The walker's road is read afresh: one that has already left its link (not yet polled)
-        has passed the middle.
+        has passed the middle, and so has one SUMO no longer knows (it arrived at the end of
+        its last link in a step whose arrivals were not recorded, e.g. an interrupted one).
         """
         out: dict[tuple[str, int], bool] = {}
+        known = set(s.person_ids())
         for pid, w in self._walkers.items():
             if w.link < 0:
                 continue
-            if s.person_road(pid) != w.road:
+            if pid not in known or s.person_road(pid) != w.road:
                 out[(pid, w.link)] = True
                 continue
             pos = s.person_lane_position(pid)

@@ -27,8 +27,15 @@ from campus_scenario.cosim import SimulationResult, simulate
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.outputs import method_rows, write_csv
 from campus_scenario.sensing import Perception
+from campus_scenario.signals import StopRequest
 from observer.config import ObserverConfig
-from observer.estimate import EstimateResult, estimate_from_logs
+from observer.estimate import (
+    METHOD,
+    OBSERVATION_COLUMNS,
+    PROFILE_COLUMNS,
+    EstimateResult,
+    estimate_from_logs,
+)
 from observer.geometry import link_geometry
 from observer.logs import read_table
 from sumo_net.errors import InputError
@@ -81,6 +88,19 @@ class PipelineRun:
         return pd.concat([self.observers[key].estimates, self.reference], ignore_index=True)
 
 
+def unobserved(net: PedestrianNetwork, cfg: ObserverConfig) -> EstimateResult:
+    """The moving observer's result when no shuttle drove: every link with count 0,
+    exposure 0 and no estimate (NaN), no windows."""
+    links = list(net.links.values())
+    zero = np.zeros(len(links))
+    rows = method_rows(links, METHOD, zero, zero, cfg.confidence,
+                       observations=np.zeros(len(links), dtype=np.int64))
+    rows[["rate_per_min", "lower_per_min", "upper_per_min"]] = np.nan
+    return EstimateResult(rows, pd.DataFrame(columns=list(OBSERVATION_COLUMNS)),
+                          pd.DataFrame(columns=list(PROFILE_COLUMNS)),
+                          ["no shuttle pose: the run was stopped before the shuttles drove"])
+
+
 def reference_rows(sim: SimulationResult, confidence: float) -> pd.DataFrame:
     """Stationary-counter and ground-truth rows of every link over the measured time."""
     links = list(sim.net.links.values())
@@ -99,7 +119,9 @@ def run_pipeline(
     net: PedestrianNetwork | None = None,
     progress: Callable[[float, float], None] | None = None,
     logs_dir: Path | None = None,
+    logs_shown_as: Path | None = None,
     observer_configs: Mapping[str, ObserverConfig] | None = None,
+    stop: StopRequest | None = None,
 ) -> PipelineRun:
     """Simulate ``cfg`` and estimate every link by every method.
 
@@ -118,15 +140,26 @@ def run_pipeline(
         If given, the tracks and poses are written there as ``tracks.csv`` and ``poses.csv``
         (full precision) and the observer estimates from those files exactly as
         ``campus-mod estimate`` reads logged data; otherwise from memory.
+    logs_shown_as : Path, optional
+        The folder named in messages for those files (default ``logs_dir``), e.g. the final
+        output folder when ``logs_dir`` is a temporary one.
     observer_configs : mapping of str -> ObserverConfig, optional
         Estimate once per configuration (default ``{"": cfg.observer}``; empty: simulate
         only, e.g. to evaluate perception).
+    stop : StopRequest, optional
+        Ends the simulation early when requested (see :mod:`campus_scenario.signals`).
+
+    Raises
+    ------
+    InputError
+        The simulation finished without a single shuttle pose (nothing could be observed).
     """
     net = net or load_network(cfg.map_path(base))
     sim_rng, perception_rng = generators(cfg.seed)
     perception = make_perception(cfg, net, perception_rng)
     t0 = time.perf_counter()
-    sim = simulate(cfg, net, workdir, sim_rng, perception=perception, progress=progress)
+    sim = simulate(cfg, net, workdir, sim_rng, perception=perception, progress=progress,
+                   stop=stop)
     t_sim = time.perf_counter() - t0
 
     tracks, poses = sim.tracks, sim.poses
@@ -138,13 +171,18 @@ def run_pipeline(
     t1 = time.perf_counter()
     if logs_dir is not None:
         tracks, poses = read_table(paths["tracks"]), read_table(paths["poses"])
-        names = {"tracks_name": str(paths["tracks"]), "poses_name": str(paths["poses"])}
+        shown = logs_shown_as or logs_dir
+        names = {"tracks_name": str(shown / "tracks.csv"), "poses_name": str(shown / "poses.csv")}
     configs = dict({"": cfg.observer} if observer_configs is None else observer_configs)
     if configs and len(poses) == 0:
-        raise InputError(f"{names['poses_name']}: the run ended before any shuttle pose")
-    geom = link_geometry(net) if len(configs) > 1 else None
-    observers = {key: estimate_from_logs(net, tracks, poses, ocfg, geometry=geom, **names)
-                 for key, ocfg in configs.items()}
+        if sim.completed:
+            raise InputError(f"{names['poses_name']}: the run ended before any shuttle pose")
+        # stopped before the shuttles drove: nothing was observed, and the result says so
+        observers = {key: unobserved(net, ocfg) for key, ocfg in configs.items()}
+    else:
+        geom = link_geometry(net) if len(configs) > 1 else None
+        observers = {key: estimate_from_logs(net, tracks, poses, ocfg, geometry=geom, **names)
+                     for key, ocfg in configs.items()}
     t_est = time.perf_counter() - t1
     return PipelineRun(sim, observers, reference_rows(sim, cfg.observer.confidence),
                        {"simulation": t_sim, "estimation": t_est})

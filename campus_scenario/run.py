@@ -28,8 +28,10 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult
+from campus_scenario.outdir import output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
 from campus_scenario.pipeline import run_pipeline
+from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
 from sumo_net.network import load_network
 
@@ -72,7 +74,8 @@ def _versions() -> dict[str, str]:
 
 
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
-                 figures: bool | None = None) -> RunOutput:
+                 figures: bool | None = None, stop: StopRequest | None = None,
+                 shown_as: Path | None = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -86,13 +89,20 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         No progress bar.
     figures : bool, optional
         Override ``cfg.output.figures``.
+    stop : StopRequest, optional
+        Ends the simulation early when requested; the outputs are then written for what was
+        simulated, with ``completed = false``.
+    shown_as : Path, optional
+        The folder named in messages and notes (default ``out``), when ``out`` is a temporary
+        folder that will replace it.
     """
     net = load_network(cfg.map_path(base))
     out.mkdir(parents=True, exist_ok=True)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
     try:
         # the observer estimates from tracks.csv and poses.csv, exactly as `estimate` reads them
-        run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out)
+        run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
+                           logs_shown_as=shown_as, stop=stop)
     finally:
         bar.close()
     sim, obs = run.sim, run.observers[""]
@@ -196,17 +206,27 @@ def format_table(summary: dict[str, Any]) -> str:
 
 
 def run_command(args: argparse.Namespace) -> int:
-    """Handler of ``campus-mod run``."""
-    cfg, base = load_scenario(args.scenario)
-    cfg = apply_overrides(cfg, args)
-    out = Path(args.out)
-    res = run_scenario(cfg, base, out, quiet=args.quiet)
+    """Handler of ``campus-mod run``.
+
+    The outputs are written into a temporary folder that replaces ``--out`` when they are
+    complete (:mod:`campus_scenario.outdir`); SIGINT, SIGTERM and SIGHUP end the simulation at
+    the next step and the outputs are written for what was simulated
+    (:mod:`campus_scenario.signals`).
+    """
+    with graceful_stop() as stop:
+        cfg, base = load_scenario(args.scenario)
+        cfg = apply_overrides(cfg, args)
+        out = Path(args.out)
+        with output_folder(out) as tmp:
+            res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out)
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")
     if not res.sim.completed:
-        print("campus-mod: interrupted; wrote what exists (summary.json: completed = false)",
-              file=sys.stderr)
-        return 130
+        how = stop.name or "interrupt"
+        print(f"campus-mod: stopped by {how} after {res.sim.measured_s:.0f} of "
+              f"{cfg.duration_s:.0f} s; wrote what exists to {out}/ (summary.json: "
+              "completed = false); rerun to simulate the whole duration", file=sys.stderr)
+        return stop.exit_code or 130
     return 0
 

@@ -84,6 +84,13 @@ class ScriptedSession:
         return road, pos if road.startswith(":") else pos + speed * (self.time_s - t0)
 
     # -- persons
+    def person_ids(self) -> np.ndarray:
+        return np.array([p for p in self.persons if self._present(p)], dtype=object)
+
+    def _present(self, pid: str) -> bool:
+        _, _, timeline, t_arrive = self.persons[pid]
+        return timeline[0][0] <= self.time_s + 1e-9 < t_arrive
+
     def departed_person_ids(self) -> tuple[str, ...]:
         return self._departed
 
@@ -163,7 +170,7 @@ def test_steering_routes_every_link_end_to_a_successor(mini_net) -> None:
     routes = [c for c in s.calls if c[0] == "route"]
     adds = [c for c in s.calls if c[0] == "add"]
     assert [a[2] for a in adds] == ["gem0", "gem1"] and all(a[1] == 0.0 for a in adds)
-    for _, _, vid, (cur, nxt) in [(c[0], c[1], c[2], c[3]) for c in routes]:
+    for *_, (cur, nxt) in routes:
         # [current, next] with next a drivable successor of the current link
         assert edge_link[nxt] in mini_net.drive_successors[edge_link[cur]]
     # one routing per edge entered: a fake vehicle enters a new edge every EDGE_STEPS + 1

@@ -1,0 +1,96 @@
+"""Output folders that are never half-written, mixed or clobbered.
+
+The rule: a run writes everything into a fresh temporary folder beside the target
+(``.NAME.partial-*``) and, when it has written all it will write (finished or stopped by a
+signal), replaces the target with it. A run that fails leaves the target exactly as it was
+(an earlier run's results stay intact and unmixed) and removes its temporary folder. The
+replacement is two renames (old target aside, new folder in place) followed by deleting the
+old one, so a reader sees either the old results or the new ones.
+
+A lock (``fcntl.flock`` on ``.NAME.lock`` beside the target, released by the kernel if the
+process dies) makes a second run into the same target refuse at once.
+
+Everything is checked before any work starts: the target is a folder or does not exist yet,
+its parent can be created and written.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from sumo_net.errors import InputError
+
+
+def check_target(out: Path) -> Path:
+    """The resolved target folder, or one clear error naming it."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a folder (expected an output folder)")
+    parent = out.resolve().parent
+    for p in [parent, *parent.parents]:
+        if p.exists():
+            if not p.is_dir():
+                raise InputError(f"{out}: {p} is a file, not a folder")
+            break
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{out}: cannot create the folder ({exc.strerror})") from None
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise InputError(f"{out}: {parent} is not writable")
+    return out.resolve()
+
+
+@contextmanager
+def output_folder(out: Path) -> Iterator[Path]:
+    """A fresh folder to write a run's outputs into; on normal exit it replaces ``out``.
+
+    Raises
+    ------
+    InputError
+        The target is unusable, or another run holds its lock.
+    """
+    target = check_target(out)
+    lock_path = target.parent / f".{target.name}.lock"
+    try:
+        lock = open(lock_path, "a+")
+    except OSError as exc:
+        raise InputError(f"{out}: cannot create the lock file ({exc.strerror})") from None
+    try:
+        try:
+            fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise InputError(f"{out}: another campus-mod run is writing this folder; wait for "
+                             "it or choose another --out") from None
+        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
+        os.chmod(tmp, 0o777 & ~_umask())
+        try:
+            yield tmp
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        _replace_folder(tmp, target)
+    finally:
+        lock.close()
+
+
+def _replace_folder(new: Path, target: Path) -> None:
+    old = None
+    if target.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+        os.replace(target, old / target.name)
+    os.replace(new, target)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
