@@ -1,0 +1,123 @@
+"""Signals at random moments keep a run's outputs; output folders are never mixed or clobbered.
+
+Each signal trial starts a real ``campus-mod run`` of a 30-minute scenario in a subprocess and
+sends SIGINT, SIGTERM or SIGHUP after a random delay (anywhere from start-up through the
+warm-up and the loop); every trial must end with its outputs and ``summary.json`` saying
+``completed = false`` (or ``true`` if the run beat the signal), with exit code 128 + the
+signal. ``CAMPUS_SIGNAL_TRIALS`` sets the trials per signal (default 2; 20 for a full check).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import stat
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from campus_scenario.cli import main
+from campus_scenario.outdir import output_folder
+from sumo_net.errors import InputError
+
+ROOT = Path(__file__).resolve().parents[2]
+TRIALS = int(os.environ.get("CAMPUS_SIGNAL_TRIALS", "2"))
+
+
+def _start_run(out: Path, duration: str = "1800") -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "campus_scenario.cli", "run", "--duration",
+                             duration, "--seed", "2", "--quiet", "--out", str(out)], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP])
+def test_signal_at_a_random_moment_keeps_the_outputs(tmp_path: Path, sig: signal.Signals
+                                                     ) -> None:
+    rng = np.random.default_rng(int(sig))
+    for trial in range(TRIALS):
+        out = tmp_path / f"run{trial}"
+        p = _start_run(out)
+        time.sleep(float(rng.uniform(0.5, 6.0)))  # start-up, warm-up or the loop
+        p.send_signal(sig)
+        _, err = p.communicate(timeout=120)
+        s = json.loads((out / "summary.json").read_text())
+        est = pd.read_csv(out / "estimates.csv")
+        assert len(est) == 74 * 3
+        if p.returncode == 0:  # finished before the signal arrived
+            assert s["completed"] is True
+            continue
+        assert p.returncode == 128 + int(sig), err
+        assert s["completed"] is False
+        assert err.count("\n") == 1 and "completed = false" in err and sig.name in err
+        for f in ("truth.csv", "tracks.csv", "poses.csv", "counters.csv"):
+            assert (out / f).is_file()
+
+
+@pytest.mark.sumo
+def test_a_failed_run_leaves_the_earlier_results_intact(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    assert main(["run", "--duration", "60", "--seed", "1", "--quiet", "--out", str(out)]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[shuttle]\nstart_links = ["no->such"]\n')
+    assert main(["run", str(bad), "--duration", "60", "--quiet", "--out", str(out)]) == 2
+    after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    assert after == before
+    assert not [p for p in tmp_path.iterdir() if ".partial-" in p.name]
+
+
+@pytest.mark.sumo
+def test_a_rerun_replaces_the_folder_whole(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    assert main(["run", "--duration", "60", "--seed", "1", "--quiet", "--out", str(out)]) == 0
+    (out / "stale.png").write_text("from an earlier run")
+    assert main(["run", "--duration", "60", "--seed", "1", "--quiet", "--out", str(out)]) == 0
+    assert not (out / "stale.png").exists()
+    mode = stat.S_IMODE((out / "estimates.csv").stat().st_mode)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert mode == 0o666 & ~umask
+
+
+def test_a_second_writer_of_the_same_folder_refuses(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    with output_folder(out) as tmp:
+        (tmp / "a.txt").write_text("first")
+        with pytest.raises(InputError, match="another campus-mod run is writing"):
+            with output_folder(out):
+                pass
+    assert (out / "a.txt").read_text() == "first"
+
+
+@pytest.mark.sumo
+def test_two_concurrent_runs_one_runs_one_refuses(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    first = _start_run(out, "300")
+    time.sleep(1.5)  # holds the lock by now (it is taken before the network is loaded)
+    r = subprocess.run([sys.executable, "-m", "campus_scenario.cli", "run", "--duration", "60",
+                        "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True,
+                       text=True, check=False)
+    assert r.returncode == 2 and "another campus-mod run is writing" in r.stderr
+    assert r.stderr.count("\n") == 1
+    assert first.wait(timeout=120) == 0
+    assert json.loads((out / "summary.json").read_text())["completed"] is True
+
+
+@pytest.mark.parametrize("make", ["file", "under_file"])
+def test_unusable_output_folder_is_one_line_before_any_work(tmp_path: Path, make: str,
+                                                            capsys) -> None:
+    f = tmp_path / "f"
+    f.write_text("x")
+    out = f if make == "file" else f / "sub"
+    assert main(["run", "--quiet", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(f) in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]  # nothing was started
