@@ -131,15 +131,38 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     return RunOutput(sim, obs, est, summary)
 
 
+#: Links with less exposure than this (s) are reported apart from the headline: with about one
+#: expected walker or fewer (1.62 ped/min x 60 s = 1.6), a 0-or-1 count makes their
+#: estimate / truth ratio 0 or several, and averaging such ratios unweighted misleads.
+MIN_HEADLINE_EXPOSURE_S = 60.0
+
+
 def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: float
              ) -> dict[str, dict[str, float]]:
-    """Per method: links estimated, mean estimate / truth, RMSE, CI coverage and width."""
+    """Per method: the exposure-weighted (pooled) estimate / truth and the CI coverage over
+    links with at least :data:`MIN_HEADLINE_EXPOSURE_S` of exposure, those links apart, and
+    the per-link means over every estimated link (the unweighted view)."""
     out: dict[str, dict[str, float]] = {}
+    truth = np.asarray(truth_rate_per_min, dtype=float)
     for method in ("moving_observer", "stationary_counter"):
         g = est[est["method"] == method]
-        st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"],
-                            truth_rate_per_min)
+        st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"], truth)
+        expo = g["exposure_s"].to_numpy(float)
+        enough = expo >= MIN_HEADLINE_EXPOSURE_S
+        lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
+        expected = float((truth[enough] * expo[enough] / 60.0).sum())
         out[method] = {
+            "pooled_ratio_to_truth": (float(g["count"].to_numpy()[enough].sum()) / expected
+                                      if expected > 0 else float("nan")),
+            f"ci{round(confidence * 100)}_coverage_enough_exposure": (
+                float(((lo <= truth) & (truth <= hi))[enough].mean()) if enough.any()
+                else float("nan")),
+            "mean_ci_width_enough_exposure_per_min": (float((hi - lo)[enough].mean())
+                                                      if enough.any() else float("nan")),
+            "links_enough_exposure": int(enough.sum()),
+            "links_low_exposure": int(((expo > 0) & ~enough).sum()),
+            "links_unobserved": int((expo == 0).sum()),
+            "min_headline_exposure_s": MIN_HEADLINE_EXPOSURE_S,
             "links_estimated": st["n"],
             "mean_rate_per_min": st["mean_estimate"],
             "mean_ratio_to_truth": st["mean_ratio"],
@@ -167,6 +190,12 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "versions": _versions(),
         "metrics": headline(est, truth, cfg.observer.confidence),
         "walkers_entered": int(sim.truth["in_window"].sum()),
+        "ground_truth": {
+            "nominal_rate_per_min": float(np.mean(truth)),
+            "realised_rate_per_min": (float(sim.truth_counts().sum())
+                                      / (len(truth) * sim.measured_s / 60.0)
+                                      if sim.measured_s > 0 else float("nan")),
+        },
         "walks_finished": len(sim.walk_speeds_mps),
         "realised_walk_speed_mps": {
             "mean": float(np.mean(sim.walk_speeds_mps)) if len(sim.walk_speeds_mps) else None,
@@ -186,19 +215,27 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
 def format_table(summary: dict[str, Any]) -> str:
     """Headline numbers as a small text table (stdout)."""
     m = summary["metrics"]
-    keys = [("links_estimated", "links estimated", "{:.0f}"),
-            ("mean_ratio_to_truth", "mean estimate / truth", "{:.3f}"),
-            ("rmse_per_min", "RMSE (ped/min)", "{:.3f}"),
-            (next(k for k in m["moving_observer"] if k.endswith("_coverage")),
-             "CI coverage of truth", "{:.2f}"),
-            ("mean_ci_width_per_min", "mean CI width (ped/min)", "{:.3f}"),
+    mo = m["moving_observer"]
+    cov = next(k for k in mo if k.endswith("_coverage_enough_exposure"))
+    keys = [("pooled_ratio_to_truth", "estimate / truth (pooled)", "{:.3f}"),
+            (cov, f"CI coverage of truth ({cov[2:4]}%)", "{:.2f}"),
+            ("mean_ci_width_enough_exposure_per_min", "mean CI width (ped/min)", "{:.3f}"),
+            ("links_enough_exposure", "links in these three rows", "{:.0f}"),
             ("total_count", "pedestrians counted", "{:.0f}"),
             ("total_exposure_s", "exposure (s, all links)", "{:.0f}")]
-    lines = [f"{'':26s}{'moving observer':>17s}{'stationary':>12s}"]
+    lines = [f"{'':28s}{'moving observer':>16s}{'stationary':>12s}"]
     for k, label, fmt in keys:
-        a, b = m["moving_observer"][k], m["stationary_counter"][k]
-        lines.append(f"{label:26s}{fmt.format(a):>17s}{fmt.format(b):>12s}")
-    state = "complete" if summary["completed"] else "INCOMPLETE (interrupted)"
+        a, b = mo[k], m["stationary_counter"][k]
+        lines.append(f"{label:28s}{fmt.format(a):>16s}{fmt.format(b):>12s}")
+    lines.append(f"pooled = sum of counts / sum of truth x exposure over links with >= "
+                 f"{mo['min_headline_exposure_s']:.0f} s of exposure; the moving observer saw "
+                 f"{mo['links_low_exposure']} link(s) for less (left out above) and "
+                 f"{mo['links_unobserved']} not at all")
+    gt = summary["ground_truth"]
+    lines.append(f"ground truth: nominal {gt['nominal_rate_per_min']:.3f} ped/min per link "
+                 f"(the configured rate, estimates.csv), realised "
+                 f"{gt['realised_rate_per_min']:.3f} (entries counted / measured time)")
+    state = "complete" if summary["completed"] else "INCOMPLETE (stopped early)"
     lines.append(f"simulated {summary['simulated_s']:.0f} s ({state}); "
                  f"{summary['walkers_entered']} link entries; "
                  f"{summary['observations']} observation windows")

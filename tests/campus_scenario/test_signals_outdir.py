@@ -38,7 +38,8 @@ def _start_run(out: Path, duration: str = "1800") -> subprocess.Popen:
 
 @pytest.mark.sumo
 @pytest.mark.slow
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP],
+                         ids=lambda s: s.name)
 def test_signal_at_a_random_moment_keeps_the_outputs(tmp_path: Path, sig: signal.Signals
                                                      ) -> None:
     rng = np.random.default_rng(int(sig))
