@@ -8,6 +8,7 @@ Handlers are imported lazily so that ``campus-mod --help`` stays fast.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import typing
 from collections.abc import Sequence
@@ -20,8 +21,18 @@ def _positive_float(text: str) -> float:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"expected a finite positive number, got {text!r}")
+    return v
+
+
+def _seed(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if not 0 <= v <= 2**63 - 1:
+        raise argparse.ArgumentTypeError(f"expected an integer in [0, 2**63 - 1], got {text!r}")
     return v
 
 
@@ -92,7 +103,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", nargs="?", help="scenario TOML (default: the shipped campus study)")
     r.add_argument("--net", help="SUMO .net.xml to use instead of the scenario's map")
     r.add_argument("--duration", type=_positive_float, metavar="S", help="simulated seconds")
-    r.add_argument("--seed", type=int, help="root random seed")
+    r.add_argument("--seed", type=_seed, help="root random seed (integer >= 0)")
     r.add_argument("--perception", choices=["oracle", "fusion"], help="perception pipeline")
     r.add_argument("--vehicles", type=_positive_int, metavar="K", help="number of shuttles")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")

@@ -9,6 +9,7 @@ file (as operators think of them) and per second inside the code.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 import types
 import typing
@@ -20,6 +21,12 @@ from typing import Any, Literal
 from observer.config import ObserverConfig
 from sumo_net.errors import InputError
 
+#: Longest simulated time a scenario may ask for (s): a week. Longer runs are better split into
+#: several seeds; the bound also keeps ``duration_s / step_s`` a sane number of steps.
+MAX_DURATION_S = 7 * 24 * 3600.0
+#: Seeds are non-negative integers below 2**63 (numpy's SeedSequence takes any non-negative
+#: integer; the bound keeps them exact in JSON and in every language that reads summary.json).
+MAX_SEED = 2**63 - 1
 MAPS_DIR = Path(str(resources.files("sumo_net") / "maps"))
 DEFAULT_SCENARIO = Path(str(resources.files("campus_scenario") / "scenarios" / "default.toml"))
 
@@ -232,8 +239,12 @@ class ScenarioConfig:
     output: OutputConfig = field(default_factory=OutputConfig)
 
     def __post_init__(self) -> None:
-        if not self.duration_s > 0:
-            _fail("scenario", f"duration_s must be > 0, got {self.duration_s}")
+        if not 0 < self.duration_s <= MAX_DURATION_S:
+            _fail("scenario", f"duration_s must be in (0, {MAX_DURATION_S:.0f}] s (a week), "
+                  f"got {self.duration_s}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) \
+                or not 0 <= self.seed <= MAX_SEED:
+            _fail("scenario", f"seed must be an integer in [0, 2**63 - 1], got {self.seed!r}")
         if not 0 < self.step_s <= 1:
             _fail("scenario", f"step_s must be in (0, 1], got {self.step_s}")
         if self.warmup_s < 0 or self.warmup_s % 60 != 0:
@@ -277,6 +288,8 @@ def _convert(tp: Any, value: Any, where: str) -> Any:
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             _fail(where, f"expected a number, got {value!r}")
+        if not math.isfinite(value):
+            _fail(where, f"expected a finite number, got {value!r}")
         return float(value)
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
@@ -327,9 +340,14 @@ def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]
     if not p.is_file():
         raise InputError(f"{p}: no such file (expected a scenario .toml)")
     try:
-        data = tomllib.loads(p.read_text())
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{p}: not a text file (expected UTF-8 TOML; byte {exc.start} "
+                         "cannot be decoded)") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{p}: not valid TOML ({exc})") from None
+    except OSError as exc:
+        raise InputError(f"{p}: cannot be read ({exc.strerror})") from None
     flat = dict(data.pop("scenario", {}))
     for k, v in data.items():
         flat[k] = v

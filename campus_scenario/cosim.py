@@ -26,6 +26,7 @@ from campus_scenario.counters import CounterLayout, read_counts, write_counters
 from campus_scenario.demand import (
     PERSON_LENGTH_M,
     Route,
+    check_demand_size,
     link_rates,
     mean_factor,
     resolve_routes,
@@ -358,6 +359,7 @@ def simulate(
     a step boundary: the result holds what exists, with ``completed = False``.
     """
     routes = resolve_routes(net, cfg.demand)
+    check_demand_size(net, routes, cfg.demand, cfg.walkers)
     sumo_seed = int(rng.integers(0, SUMO_SEED_BOUND))
     policy_rng, start_rng = rng.spawn(2)
     starts = start_links(cfg, net, start_rng)

@@ -83,6 +83,33 @@ def _resolve(net: PedestrianNetwork, r: RouteDemand, i: int) -> Route:
                  r.rate_per_min / 60.0)
 
 
+#: Most walkers a scenario may keep in the simulation at once. SUMO's striping model costs about
+#: 1 us per walker per 0.1 s step and the loop's bookkeeping a few hundred bytes per walker, so
+#: this is about 0.2 s of SUMO time per simulated second; a scenario expecting more is refused
+#: before SUMO starts (it would run for days or exhaust memory).
+MAX_WALKERS_ALIVE = 20_000
+
+
+def expected_walkers_alive(net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
+                           walkers: WalkerConfig) -> float:
+    """Walkers in the simulation at the busiest time, by Little's law: sum over routes of
+    rate x peak profile factor x route length / the slowest configured speed."""
+    peak = max((p.factor for p in demand.profile), default=1.0)
+    length = {lk.id: lk.length_m for lk in net.links.values()}
+    return float(sum(r.rate_per_s * peak * sum(length[x] for x in r.links)
+                     for r in routes) / walkers.speed_min_mps)
+
+
+def check_demand_size(net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
+                      walkers: WalkerConfig) -> None:
+    """Refuse demand that would keep more than :data:`MAX_WALKERS_ALIVE` walkers alive."""
+    n = expected_walkers_alive(net, routes, demand, walkers)
+    if n > MAX_WALKERS_ALIVE:
+        raise InputError(f"demand: rates and profile factors would keep about {n:,.0f} walkers "
+                         f"in the simulation at once; at most {MAX_WALKERS_ALIVE:,} are allowed "
+                         "(lower demand.rate_per_min, the route rates or the profile factors)")
+
+
 def link_rates(net: PedestrianNetwork, routes: list[Route]) -> np.ndarray:
     """Base link arrival rates by superposition (paper eq. 2), shape (L,), 1/s."""
     index = {lid: i for i, lid in enumerate(net.link_ids)}

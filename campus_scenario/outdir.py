@@ -7,8 +7,9 @@ signal), replaces the target with it. A run that fails leaves the target exactly
 replacement is two renames (old target aside, new folder in place) followed by deleting the
 old one, so a reader sees either the old results or the new ones.
 
-A lock (``fcntl.flock`` on ``.NAME.lock`` beside the target, released by the kernel if the
-process dies) makes a second run into the same target refuse at once.
+A lock (``fcntl.flock`` on ``.NAME.lock`` beside the target, which exists only while a run
+writes; the kernel releases it if the process dies) makes a second run into the same target
+refuse at once.
 
 Everything is checked before any work starts: the target is a folder or does not exist yet,
 its parent can be created and written.
@@ -57,17 +58,7 @@ def output_folder(out: Path) -> Iterator[Path]:
         The target is unusable, or another run holds its lock.
     """
     target = check_target(out)
-    lock_path = target.parent / f".{target.name}.lock"
-    try:
-        lock = open(lock_path, "a+")
-    except OSError as exc:
-        raise InputError(f"{out}: cannot create the lock file ({exc.strerror})") from None
-    try:
-        try:
-            fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise InputError(f"{out}: another campus-mod run is writing this folder; wait for "
-                             "it or choose another --out") from None
+    with _locked(target.parent / f".{target.name}.lock", out):
         tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
         os.chmod(tmp, 0o777 & ~_umask())
         try:
@@ -76,8 +67,40 @@ def output_folder(out: Path) -> Iterator[Path]:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
         _replace_folder(tmp, target)
+
+
+@contextmanager
+def _locked(path: Path, out: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``path`` (created, and removed again on release).
+
+    A process that opened the file just before its holder removed it would lock a file that
+    no longer has the name; after locking, the name is therefore checked to still be the
+    locked file, else the lock is taken again.
+    """
+    while True:
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+        except OSError as exc:
+            raise InputError(f"{out}: cannot create the lock file {path} ({exc.strerror})"
+                             ) from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            raise InputError(f"{out}: another campus-mod run is writing this folder; wait for "
+                             "it or choose another --out") from None
+        try:
+            same = os.path.samestat(os.fstat(fd), os.stat(path))
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
+        os.close(fd)
+    try:
+        yield
     finally:
-        lock.close()
+        Path(path).unlink(missing_ok=True)
+        os.close(fd)
 
 
 def _replace_folder(new: Path, target: Path) -> None:

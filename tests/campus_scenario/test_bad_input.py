@@ -1,0 +1,66 @@
+"""Bad scenarios and options: one line on stderr naming the field, exit 2, nothing written.
+
+Each case is refused before SUMO starts (a run that would hang or exhaust memory is refused by
+estimating its size up front).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from campus_scenario.cli import main
+
+TOML_CASES = {
+    "non_utf8": (b"\xff\xfe[scenario]\n", "not a text file"),
+    "binary": (bytes(range(256)) * 4, "not a text file"),
+    "seed_negative": (b"[scenario]\nseed = -1\n", "seed must be an integer in [0, 2**63 - 1]"),
+    "seed_huge": (b"[scenario]\nseed = 9223372036854775807\nduration_s = 1e9\n",
+                  "duration_s must be in"),
+    "duration_inf": (b"[scenario]\nduration_s = inf\n", "duration_s: expected a finite number"),
+    "duration_nan": (b"[scenario]\nduration_s = nan\n", "expected a finite number"),
+    "duration_1e9": (b"[scenario]\nduration_s = 1e9\n", "duration_s must be in (0, 604800]"),
+    "rate_inf": (b"[demand]\nrate_per_min = inf\n", "demand.rate_per_min: expected a finite"),
+    "factor_inf": (b"[demand]\nprofile = [{start_s = 0, factor = inf}]\n",
+                   "expected a finite number"),
+    "rate_10000": (b"[demand]\nrate_per_min = 10000\n", "at most 20,000 are allowed"),
+    "peak_factor": (b"[demand]\nrate_per_min = 10\nprofile = [{start_s = 0, factor = 1},"
+                    b" {start_s = 60, factor = 500}]\n", "walkers in the simulation at once"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(TOML_CASES))
+def test_bad_scenario_file(tmp_path: Path, capsys, case: str) -> None:
+    content, message = TOML_CASES[case]
+    f = tmp_path / "s.toml"
+    f.write_bytes(content)
+    out = tmp_path / "out"
+    assert main(["run", str(f), "--quiet", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert "Traceback" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]  # nothing written
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--seed", "-1"], "--seed: expected an integer in [0, 2**63 - 1]"),
+    (["--seed", "x"], "--seed: expected an integer"),
+    (["--duration", "inf"], "--duration: expected a finite positive number"),
+    (["--duration", "nan"], "--duration: expected a finite positive number"),
+    (["--duration", "1e9"], "duration_s must be in (0, 604800]"),
+    (["--vehicles", "0"], "--vehicles: expected an integer >= 1"),
+])
+def test_bad_run_option(tmp_path: Path, capsys, args: list[str], message: str) -> None:
+    out = tmp_path / "out"
+    assert _run(["run", *args, "--quiet", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()
+
+
+def _run(argv: list[str]) -> int:
+    try:
+        return main(argv)
+    except SystemExit as exc:  # argparse's own exit (the project's one-line parser error)
+        return int(exc.code or 0)
