@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import signal
 import time
 import traceback
 from collections.abc import Callable, Sequence
@@ -25,6 +26,8 @@ import pandas as pd
 from campus_scenario.outputs import Progress, atomic_write
 
 Task = dict[str, Any]
+#: How long to try to reach a Dask scheduler before giving up (s).
+DASK_CONNECT_TIMEOUT_S = 10.0
 
 
 @dataclass
@@ -111,9 +114,29 @@ def run_tasks(
     return RunReport(done - len(failed), skipped, failed, time.perf_counter() - t0, interrupted)
 
 
+#: Linux prctl option: the signal a process gets when its parent dies.
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent(parent_pid: int) -> None:
+    """Worker initializer: end this worker when the parent process dies (Linux), so that
+    killing a study never leaves simulations running."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):  # not Linux: the parent still ends workers on exit
+        pass
+    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+        os._exit(1)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; it ends the workers
+
+
 def _run_local(fn, todo: list[Task], workers: int, finish) -> None:
     ctx = mp.get_context("spawn")  # a fresh interpreter per worker: one libsumo each
-    with ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx) as ex:
+    with ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx,
+                             initializer=_die_with_parent, initargs=(os.getpid(),)) as ex:
         pending = {ex.submit(_guarded, fn, t): t for t in todo}
         try:
             while pending:
@@ -126,6 +149,10 @@ def _run_local(fn, todo: list[Task], workers: int, finish) -> None:
                         status, value = "error", f"worker failed: {type(exc).__name__}: {exc}"
                     finish(task, status, value)
         except KeyboardInterrupt:
+            # stop at once: queued runs are cancelled and running ones killed (their results
+            # were not written, so a rerun does them again)
+            for proc in list(getattr(ex, "_processes", {}).values()):
+                proc.kill()
             ex.shutdown(wait=False, cancel_futures=True)
             raise
 
@@ -138,7 +165,14 @@ def _run_dask(fn, todo: list[Task], scheduler: str, finish) -> None:
 
         raise InputError("--scheduler needs dask.distributed: pip install 'campus-mod[dask]'"
                          ) from None
-    with Client(scheduler, timeout="20s") as client:
+    try:
+        client = Client(scheduler, timeout=f"{DASK_CONNECT_TIMEOUT_S:g}s")
+    except (OSError, TimeoutError) as exc:
+        from sumo_net.errors import InputError
+
+        raise InputError(f"--scheduler {scheduler}: cannot reach a Dask scheduler there within "
+                         f"{DASK_CONNECT_TIMEOUT_S:g} s ({type(exc).__name__})") from None
+    with client:
         futures = {}
         for t in todo:
             # pure=False: never merge two runs; a retry of a lost worker re-runs the task

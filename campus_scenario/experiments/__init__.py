@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -36,6 +37,11 @@ def get_experiment(name: str) -> Experiment:
     return getattr(importlib.import_module(module), attr)
 
 
+def default_out(name: str, quick: bool) -> Path:
+    """``experiments/NAME`` (``experiments/NAME-quick`` with ``--quick``)."""
+    return Path("experiments") / (name + ("-quick" if quick else ""))
+
+
 def experiment_task(task: Task) -> pd.DataFrame:
     """Run one task (top level: it is pickled to worker processes or Dask workers)."""
     return get_experiment(task["experiment"]).run(task)
@@ -47,13 +53,15 @@ def run_experiment(name: str, runs: int | None = None, workers: int | None = Non
     """Run (or resume) one experiment and write its table, figures and summary."""
     exp = get_experiment(name)
     n = runs or (min(exp.default_runs, 3) if quick else exp.default_runs)
-    out = out or Path("experiments") / (name + ("-quick" if quick else ""))
+    out = out or default_out(name, quick)
     tasks = exp.tasks(n, quick)
     report = run_tasks(experiment_task, tasks, out / "runs", workers=workers,
                        scheduler=scheduler, label=name, progress=progress)
     where = f"dask {scheduler}" if scheduler else f"{workers or os.cpu_count()} local workers"
     batches = _log_batch(out / "batches.csv", report, where)
     df = collect(out / "runs", tasks)
+    if df.empty and report.interrupted:
+        return out, report  # nothing to report on yet
     if df.empty:
         raise InputError(f"{out / 'runs'}: no run finished (see the *.error.txt files)")
     write_csv(df, out / "results.csv")
@@ -85,15 +93,35 @@ def _log_batch(path: Path, report: Any, where: str) -> pd.DataFrame:
 
 
 
+def _raise_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def experiment_command(args: argparse.Namespace) -> int:
-    """Handler of ``campus-mod experiment``."""
-    out, report = run_experiment(args.name, runs=args.runs, workers=args.workers,
-                                 scheduler=args.scheduler, quick=args.quick,
-                                 out=Path(args.out) if args.out else None)
-    print((out / "summary.md").read_text())
+    """Handler of ``campus-mod experiment``.
+
+    SIGTERM and SIGHUP stop a study like Ctrl-C: running simulations are ended, every run
+    already finished stays in ``OUT/runs/``, and rerunning the same command resumes.
+    """
+    out = Path(args.out) if args.out else default_out(args.name, args.quick)
+    print(f"campus-mod: experiment {args.name}: writing to {out}/", file=sys.stderr,
+          flush=True)
+    saved = {s: signal.signal(s, _raise_interrupt) for s in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        out, report = run_experiment(args.name, runs=args.runs, workers=args.workers,
+                                     scheduler=args.scheduler, quick=args.quick, out=out)
+    finally:
+        for s, h in saved.items():
+            signal.signal(s, h)
+    if (out / "summary.md").is_file():
+        print((out / "summary.md").read_text())
+    if report.interrupted:
+        print(f"campus-mod: interrupted; {report.done} run(s) finished this time are kept in "
+              f"{out / 'runs'}/; rerun the same command to resume", file=sys.stderr)
+        return 130
     if report.failed:
         print(f"campus-mod: {len(report.failed)} run(s) failed; errors in "
               f"{out / 'runs'}/*.error.txt; rerun the same command to retry them",
               file=sys.stderr)
         return 1
-    return 130 if report.interrupted else 0
+    return 0

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -110,3 +111,87 @@ def test_report_assembles_results_doc(tmp_path):
     text = doc.read_text()
     assert "](figures/rates/rates.png)" in text and "Not run yet" in text
     assert (tmp_path / "docs" / "figures" / "rates" / "rates.png").is_file()
+
+
+def _children(pid: int) -> list[int]:
+    """Pids of the live processes whose parent is ``pid`` (from /proc)."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and fields[0] != "Z":
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _start_study(out: Path) -> tuple[subprocess.Popen, list[int]]:
+    cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "network", "--quick",
+           "--runs", "2", "--workers", "2", "--out", str(out)]
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    workers: list[int] = []
+    while time.time() < deadline and len(workers) < 2:
+        time.sleep(0.2)
+        # the pool's worker processes (the resource tracker is a child too)
+        workers = [c for c in _children(p.pid)
+                   if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
+    assert len(workers) == 2, "the study's workers did not start"
+    return p, workers
+
+
+def _gone(pids: list[int], within_s: float = 30.0) -> bool:
+    deadline = time.time() + within_s
+    while time.time() < deadline:
+        if not any(_alive(w) for w in pids):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_interrupting_a_study_ends_its_workers_and_says_how_to_resume(tmp_path, sig):
+    p, workers = _start_study(tmp_path / "net")
+    time.sleep(1.0)
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130
+    assert "rerun the same command to resume" in err
+    assert f"writing to {tmp_path / 'net'}/" in err
+    assert _gone(workers)
+
+
+LONG_STUDY = """
+import sys
+from pathlib import Path
+from campus_scenario.experiments import experiment_task
+from campus_scenario.experiments.base import base_cfg, make_task
+from campus_scenario.runner import run_tasks
+# two day-long runs: a worker left behind would still be simulating long after the test
+tasks = [make_task("network", i, base_cfg(duration_s=86400.0, seed=i)) for i in range(2)]
+run_tasks(experiment_task, tasks, Path(sys.argv[1]), workers=2, progress=False)
+"""
+
+
+def test_killing_the_parent_of_a_study_ends_its_workers(tmp_path):
+    p = subprocess.Popen([sys.executable, "-c", LONG_STUDY, str(tmp_path / "runs")],
+                         cwd=Path(__file__).resolve().parents[2])
+    deadline = time.time() + 60
+    workers: list[int] = []
+    while time.time() < deadline and len(workers) < 2:
+        time.sleep(0.2)
+        workers = [c for c in _children(p.pid)
+                   if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
+    assert len(workers) == 2
+    time.sleep(2.0)  # they are simulating now
+    p.kill()
+    p.wait()
+    assert _gone(workers)
