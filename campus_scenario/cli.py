@@ -163,7 +163,21 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``campus-mod`` console script."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["run"]:
+        # a run records SIGINT/SIGTERM/SIGHUP from its first moment (even while the modules it
+        # needs are still being imported) and ends cleanly at the next simulation step
+        from campus_scenario.signals import graceful_stop
+
+        with graceful_stop() as stop:
+            return _dispatch(argv, stop=stop)
+    return _dispatch(argv)
+
+
+def _dispatch(argv: list[str], **extra: object) -> int:
     args = build_parser().parse_args(argv)
+    for k, v in extra.items():
+        setattr(args, k, v)
     try:
         return int(args.handler(args) or 0)
     except InputError as exc:

@@ -16,6 +16,7 @@ Outputs in ``--out DIR``:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import platform
 import sys
 from dataclasses import dataclass
@@ -250,7 +251,8 @@ def run_command(args: argparse.Namespace) -> int:
     the next step and the outputs are written for what was simulated
     (:mod:`campus_scenario.signals`).
     """
-    with graceful_stop() as stop:
+    with contextlib.ExitStack() as stack:
+        stop = getattr(args, "stop", None) or stack.enter_context(graceful_stop())
         cfg, base = load_scenario(args.scenario)
         cfg = apply_overrides(cfg, args)
         out = Path(args.out)
