@@ -27,6 +27,8 @@ MAX_DURATION_S = 7 * 24 * 3600.0
 #: Seeds are non-negative integers below 2**63 (numpy's SeedSequence takes any non-negative
 #: integer; the bound keeps them exact in JSON and in every language that reads summary.json).
 MAX_SEED = 2**63 - 1
+#: Largest walking group a scenario may configure (persons).
+MAX_GROUP_SIZE = 6
 MAPS_DIR = Path(str(resources.files("sumo_net") / "maps"))
 DEFAULT_SCENARIO = Path(str(resources.files("campus_scenario") / "scenarios" / "default.toml"))
 
@@ -92,16 +94,31 @@ class DemandConfig:
         Route rates; link rates then follow by superposition (paper eq. 2).
     profile : tuple of ProfilePiece
         Time profile multiplying all rates (empty: constant).
+    count_table : str
+        A table of hourly pedestrian counts that sets the profile instead: a shipped name
+        (``"auckland-weekday"``, see :data:`COUNT_TABLES`) or a CSV path (relative to the
+        scenario file) with columns ``hour`` and ``count``. Empty: ``profile`` applies.
+    count_start_hour : int
+        The table hour the measurement starts at (0-23).
+    count_hour_s : float
+        Simulated seconds per table hour (3600: real time; less compresses the day).
     """
 
     rate_per_min: float = 1.62
     links: tuple[str, ...] = ()
     routes: tuple[RouteDemand, ...] = ()
     profile: tuple[ProfilePiece, ...] = ()
+    count_table: str = ""
+    count_start_hour: int = 0
+    count_hour_s: float = 3600.0
 
     def __post_init__(self) -> None:
         if not self.rate_per_min > 0:
             _fail("demand", f"rate_per_min must be > 0, got {self.rate_per_min}")
+        if not 0 <= self.count_start_hour <= 23:
+            _fail("demand", f"count_start_hour must be in 0..23, got {self.count_start_hour}")
+        if not self.count_hour_s > 0:
+            _fail("demand", f"count_hour_s must be > 0, got {self.count_hour_s}")
         starts = [p.start_s for p in self.profile]
         if starts and (starts != sorted(starts) or starts[0] != 0):
             _fail("demand.profile", "pieces must start at start_s = 0 and be in time order")
@@ -109,18 +126,97 @@ class DemandConfig:
 
 @dataclass(frozen=True)
 class WalkerConfig:
-    """Walking speeds: a normal distribution truncated to [min, max] (m/s)."""
+    """The walkers: speeds, groups, paths of different pace, stops.
+
+    The defaults give the plain world (everyone alone, one speed distribution everywhere,
+    nobody stops); each other field makes it more like a real campus.
+
+    Attributes
+    ----------
+    speed_mean_mps, speed_sd_mps, speed_min_mps, speed_max_mps : float
+        Each walker's speed: a normal distribution truncated to [min, max] (m/s). With paths
+        of different pace it is the walker's speed on a path of mean pace; on a path of mean
+        pace ``m`` it walks ``m / speed_mean_mps`` times that (clipped to [min, max]).
+    group_size_probs : tuple of float
+        P(group of 1), P(group of 2), ...: persons arrive in groups whose members depart
+        together on one route, side by side, at one pace. The arrival rates still count
+        persons (groups arrive at rate / mean group size). Default: everyone alone.
+        Field studies report up to 70 % of walkers in groups on commercial streets
+        (Moussaid et al. 2010, PLoS ONE 5(4) e10047).
+    group_spacing_m : float
+        Lateral distance between neighbouring members of a group (m); an assumption (about
+        the 0.7-0.8 m between walkers abreast in Moussaid et al. 2010, Fig. 2).
+    link_pace_sd_mps : float
+        Paths of different pace: each link's mean pace is drawn from N(speed_mean_mps,
+        link_pace_sd_mps) truncated to [min, max] (0: every link has the mean pace).
+    link_pace_classes_mps : tuple of float
+        Paths of different pace by class: each link's mean pace is one of these, drawn
+        uniformly (e.g. slow, ordinary and fast paths); over ``link_pace_sd_mps``.
+    link_pace_mps : dict of str -> float
+        Explicit mean pace of some links (m/s), over the drawn ones.
+    stop_prob : float
+        Probability that a group (or lone walker) stops once on its route: on a link drawn
+        uniformly from its route, at a point drawn uniformly from the middle 60 % of it
+        (but not within 5 % of its centre, where the stationary counter stands).
+    stop_mean_s : float
+        Mean duration of a stop (s); durations are exponential (an assumption: talk, read a
+        map, wait for someone).
+    """
 
     speed_mean_mps: float = 1.5
     speed_sd_mps: float = 0.4
     speed_min_mps: float = 0.75
     speed_max_mps: float = 2.5
+    group_size_probs: tuple[float, ...] = (1.0,)
+    group_spacing_m: float = 0.75
+    link_pace_sd_mps: float = 0.0
+    link_pace_classes_mps: tuple[float, ...] = ()
+    link_pace_mps: dict[str, float] = field(default_factory=dict)
+    stop_prob: float = 0.0
+    stop_mean_s: float = 30.0
 
     def __post_init__(self) -> None:
         if not 0 < self.speed_min_mps < self.speed_mean_mps < self.speed_max_mps:
             _fail("walkers", "need 0 < speed_min_mps < speed_mean_mps < speed_max_mps")
         if not self.speed_sd_mps >= 0:
             _fail("walkers", f"speed_sd_mps must be >= 0, got {self.speed_sd_mps}")
+        p = self.group_size_probs
+        if not 1 <= len(p) <= MAX_GROUP_SIZE or any(not 0 <= x <= 1 for x in p):
+            _fail("walkers", f"group_size_probs must be 1 to {MAX_GROUP_SIZE} probabilities "
+                  f"in [0, 1], got {list(p)}")
+        if abs(sum(p) - 1.0) > 1e-6:
+            _fail("walkers", f"group_size_probs must sum to 1, got {list(p)} "
+                  f"(sum {sum(p):.6g})")
+        if not 0 <= self.group_spacing_m <= 2:
+            _fail("walkers", f"group_spacing_m must be in [0, 2] m, got {self.group_spacing_m}")
+        if not self.link_pace_sd_mps >= 0:
+            _fail("walkers", f"link_pace_sd_mps must be >= 0, got {self.link_pace_sd_mps}")
+        for v in self.link_pace_classes_mps:
+            if not self.speed_min_mps <= v <= self.speed_max_mps:
+                _fail("walkers", f"link_pace_classes_mps: expected paces in "
+                      f"[{self.speed_min_mps}, {self.speed_max_mps}] m/s, got {v}")
+        for k, v in self.link_pace_mps.items():
+            if isinstance(v, bool) or not isinstance(v, int | float) or not (
+                    self.speed_min_mps <= v <= self.speed_max_mps):
+                _fail("walkers.link_pace_mps", f"{k!r}: expected a pace in "
+                      f"[{self.speed_min_mps}, {self.speed_max_mps}] m/s, got {v!r}")
+        if not 0 <= self.stop_prob <= 1:
+            _fail("walkers", f"stop_prob must be in [0, 1], got {self.stop_prob}")
+        if not self.stop_mean_s >= 0:
+            _fail("walkers", f"stop_mean_s must be >= 0 s, got {self.stop_mean_s}")
+
+    @property
+    def mean_group_size(self) -> float:
+        """Expected persons per group."""
+        return sum((k + 1) * p for k, p in enumerate(self.group_size_probs))
+
+    @property
+    def realistic(self) -> bool:
+        """Whether any field departs from the plain world (then walkers are drawn one by one
+        in Python rather than by SUMO's personFlows)."""
+        return (len(self.group_size_probs) > 1 or self.link_pace_sd_mps > 0
+                or bool(self.link_pace_classes_mps) or bool(self.link_pace_mps)
+                or self.stop_prob > 0)
 
 
 @dataclass(frozen=True)
@@ -285,6 +381,11 @@ def _convert(tp: Any, value: Any, where: str) -> Any:
         return value
     if origin in (typing.Union, types.UnionType):
         return value
+    if origin is dict:
+        kt, vt = typing.get_args(tp)
+        if not isinstance(value, dict):
+            _fail(where, f"expected a table, got {type(value).__name__}")
+        return {_convert(kt, k, where): _convert(vt, v, f"{where}.{k}") for k, v in value.items()}
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             _fail(where, f"expected a number, got {value!r}")
@@ -355,6 +456,10 @@ def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]
         cfg = from_mapping(ScenarioConfig, flat)
     except InputError as exc:
         raise InputError(f"{p}: {exc}") from None
+    table = cfg.demand.count_table
+    if table.endswith(".csv") and not Path(table).is_absolute():
+        # a count table's path is relative to the scenario file, like the map's
+        cfg = replace(cfg, demand=replace(cfg.demand, count_table=str(p.parent / table)))
     return cfg, p.parent
 
 

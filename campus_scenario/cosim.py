@@ -21,8 +21,9 @@ from typing import Any, Protocol
 import numpy as np
 import pandas as pd
 
-from campus_scenario.config import ScenarioConfig
+from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.counters import CounterLayout, read_counts, write_counters
+from campus_scenario.crowd import Crowd, count_profile, draw_crowd
 from campus_scenario.demand import (
     PERSON_LENGTH_M,
     Route,
@@ -100,6 +101,7 @@ class SimulationResult:
     perception: Any = None
     truth_polls: int = 0
     walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
+    crowd: Crowd | None = None
 
     @property
     def measured_s(self) -> float:
@@ -117,7 +119,8 @@ def _edge_lane_lengths(net: PedestrianNetwork) -> dict[str, float]:
 
 
 def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[Route],
-                     workdir: Path, sumo_seed: int) -> tuple[Path, Path, Path, CounterLayout]:
+                     workdir: Path, sumo_seed: int, crowd: Crowd | None = None
+                     ) -> tuple[Path, Path, Path, CounterLayout]:
     """Write net copy, routes, counters and a ``.sumocfg`` into ``workdir``.
 
     Returns
@@ -132,7 +135,8 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
     lane_len = _edge_lane_lengths(net)
     rou = workdir / "demand.rou.xml"
     write_routes_file(rou, net, routes, cfg.demand, cfg.walkers, cfg.duration_s,
-                      cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s)
+                      cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s,
+                      crowd=crowd)
     add = workdir / "counters.add.xml"
     layout = write_counters(add, net, net.lane_lengths_m, "counters.out.xml", COUNTER_PERIOD_S)
     opts = dict(zip(SUMO_OPTIONS[::2], SUMO_OPTIONS[1::2], strict=True))
@@ -193,6 +197,7 @@ class Session(Protocol):
     def person_road(self, pid: str) -> str: ...
     def person_lane_position(self, pid: str) -> float: ...
     def person_speed_factor(self, pid: str) -> float: ...
+    def set_person_speed(self, pid: str, speed_mps: float) -> None: ...
     def vehicle_id_list(self) -> tuple[str, ...]: ...
     def vehicle_pose(self, vid: str) -> tuple[float, float, float]: ...
     def vehicle_road(self, vid: str) -> str: ...
@@ -358,18 +363,26 @@ def simulate(
     A stop request, or Ctrl-C (KeyboardInterrupt) without a handler, ends the run cleanly at
     a step boundary: the result holds what exists, with ``completed = False``.
     """
+    if cfg.demand.count_table:  # the profile of the hourly counts over this run
+        cfg = replace(cfg, demand=replace(cfg.demand, profile=count_profile(
+            cfg.demand, cfg.duration_s)))
     routes = resolve_routes(net, cfg.demand)
     check_demand_size(net, routes, cfg.demand, cfg.walkers)
     sumo_seed = int(rng.integers(0, SUMO_SEED_BOUND))
     policy_rng, start_rng = rng.spawn(2)
     starts = start_links(cfg, net, start_rng)
-    net_copy, rou, add, layout = write_sumo_files(cfg, net, routes, workdir, sumo_seed)
+    crowd = None
+    if cfg.walkers.realistic:  # walkers drawn here, one by one (the plain world: personFlows)
+        (crowd_rng,) = rng.spawn(1)
+        crowd = draw_crowd(net, routes, cfg.demand, cfg.walkers, cfg.duration_s, cfg.warmup_s,
+                           crowd_rng)
+    net_copy, rou, add, layout = write_sumo_files(cfg, net, routes, workdir, sumo_seed, crowd)
     lam = link_rates(net, routes) * mean_factor(cfg.demand, cfg.duration_s)
     perception = perception or OraclePerception(cfg.observer,
                                                 cfg.perception.candidate_margin_m)
     policy = make_policy(cfg.shuttle.policy, net)
     truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
-                          PERSON_LENGTH_M)
+                          PERSON_LENGTH_M, crowd=crowd, walkers=cfg.walkers)
     warm = round(cfg.warmup_s / cfg.step_s)
     n_steps = warm + round(cfg.duration_s / cfg.step_s)
     t_start = warm * cfg.step_s
@@ -403,7 +416,7 @@ def simulate(
         tracks=perception.finish(), poses=_poses_frame(loop.poses), completed=completed,
         sim_time_s=sim_time, wall_s=wall, visits=dict(policy.visits),
         person_of_track=perception.person_of_track, truth_polls=truth.polls,
-        walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception,
+        walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
     )
 
 

@@ -17,6 +17,7 @@ import networkx as nx
 import numpy as np
 
 from campus_scenario.config import DemandConfig, RouteDemand, WalkerConfig
+from campus_scenario.crowd import Crowd, person_speed
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork, lane_edge
 
@@ -156,13 +157,56 @@ def walk_edges(net: PedestrianNetwork, route: Route) -> tuple[list[str], bool, b
     return edges, backward[0], backward[-1]
 
 
+def _person_lines(net: PedestrianNetwork, routes: list[Route], walkers: WalkerConfig,
+                  lane_lengths: dict[str, float], crowd: Crowd) -> list[str]:
+    """``<person>`` plans of a drawn crowd (departure order)."""
+    plans = [walk_edges(net, r) for r in routes]
+    index = {lid: i for i, lid in enumerate(net.link_ids)}
+    first_pace = [crowd.link_pace_mps[index[r.links[0]]] for r in routes]
+    lines = []
+    p = crowd.persons
+    for row in zip(p["person"], p["route"], p["depart_s"], p["pace_factor"], p["lateral_m"],
+                   p["stop_link"], p["stop_frac"], p["stop_s"], strict=True):
+        pid, ri, t, f, lat, stop_link, stop_frac, stop_s = row
+        edges, back_first, back_last = plans[ri]
+        depart = lane_lengths[edges[0]] if back_first else 0.0
+        arrive = 0.0 if back_last else lane_lengths[edges[-1]]
+        sf = person_speed(f, first_pace[ri], walkers) / walkers.speed_mean_mps
+        lines.append(f'    <person id={quoteattr(pid)} depart="{t:.3f}" type="walker" '
+                     f'speedFactor="{sf:.6g}" departPos="{depart:.4f}">')
+        lat_attr = f'departPosLat="{lat:.3f}"'
+        if stop_link < 0:
+            lines.append(f'        <walk edges="{" ".join(edges)}" {lat_attr} '
+                         f'arrivalPos="{arrive:.4f}"/>')
+        else:
+            k = routes[ri].links.index(net.link_ids[stop_link])
+            lane = _walk_lane(net, net.link_ids[stop_link])
+            x = stop_frac * lane_lengths[edges[k]]
+            lines.append(f'        <walk edges="{" ".join(edges[:k + 1])}" {lat_attr} '
+                         f'arrivalPos="{x:.4f}"/>')
+            lines.append(f'        <stop lane="{lane}" startPos="{max(0.0, x - 0.5):.4f}" '
+                         f'endPos="{x:.4f}" duration="{stop_s:.3f}" actType="stop"/>')
+            lines.append(f'        <walk edges="{" ".join(edges[k:])}" '
+                         f'arrivalPos="{arrive:.4f}"/>')
+        lines.append("    </person>")
+    return lines
+
+
+def _walk_lane(net: PedestrianNetwork, lid: str) -> str:
+    """The pedestrian lane a link is walked on (see :func:`walk_edges`)."""
+    lk = net.link(lid)
+    return lk.ped_lanes[lk.lane_forward.index(True) if True in lk.lane_forward else 0]
+
+
 def write_routes_file(
     path, net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
     walkers: WalkerConfig, duration_s: float, shuttle_length_m: float,
     shuttle_speed_mps: float, lane_lengths: dict[str, float], warmup_s: float = 0.0,
+    crowd: Crowd | None = None,
 ) -> None:
     """Write the SUMO route file: vTypes of walkers and shuttle, and one personFlow per
-    route and profile piece.
+    route and profile piece (or, given a drawn ``crowd``, its persons one by one: see
+    :mod:`campus_scenario.crowd`).
 
     Profile times count from the end of the warm-up; the warm-up runs at the first piece's
     rate. Walking speed: ``desiredMaxSpeed = mean`` with ``speedFactor = normc(1, sd/mean,
@@ -183,6 +227,11 @@ def write_routes_file(
         f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
         'guiShape="passenger/hatchback" color="0,120,255"/>',
     ]
+    if crowd is not None:
+        lines += _person_lines(net, routes, walkers, lane_lengths, crowd)
+        lines.append("</routes>")
+        path.write_text("\n".join(lines) + "\n")
+        return
     flows = []
     for ri, r in enumerate(routes):
         edges, back_first, back_last = walk_edges(net, r)

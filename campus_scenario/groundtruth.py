@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from campus_scenario.config import WalkerConfig
+from campus_scenario.crowd import Crowd, person_speed
 from sumo_net.network import PedestrianNetwork, lane_edge
 
 if TYPE_CHECKING:
@@ -53,6 +55,11 @@ class TruthRecorder:
         ``speedFactor`` (constant: the striping model runs without dawdling).
     person_length_m : float
         The walkers' vType length (m): an E1 loop counts a walker once its back has passed.
+    crowd : Crowd, optional
+        Drawn walkers with paths of different pace (:mod:`campus_scenario.crowd`): on entering
+        each link after its first, a walker's speed is set to its pace there.
+    walkers : WalkerConfig, optional
+        The speed bounds, with ``crowd``.
     """
 
     net: PedestrianNetwork
@@ -63,8 +70,12 @@ class TruthRecorder:
     entries: list[tuple[str, int, float, float]] = field(default_factory=list)
     exits: list[tuple[str, int, float]] = field(default_factory=list)
     polls: int = 0
+    crowd: Crowd | None = None
+    walkers: WalkerConfig | None = None
 
     def __post_init__(self) -> None:
+        self._factor = self.crowd.pace_factor() if self.crowd is not None else {}
+        paced = self.crowd is not None and len(np.unique(self.crowd.link_pace_mps)) > 1
         # (edge, walked forward) -> link index
         self._edge_link: dict[tuple[str, bool], int] = {}
         for i, lk in enumerate(self.net.links.values()):
@@ -72,6 +83,7 @@ class TruthRecorder:
                 self._edge_link[(lane_edge(lane), fwd)] = i
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
+        self._paced = paced
 
     def step(self, s: Session) -> None:
         """Update after one SUMO step (call once per step)."""
@@ -113,6 +125,12 @@ class TruthRecorder:
         done = pos if forward else length - pos
         entry_t = t - done / speed if speed > 0 else t
         link = self._edge_link.get((road, forward), -1)
+        if self._paced and w is not None and link >= 0 and pid in self._factor:
+            # a new link of its route: the walker takes up that link's pace
+            assert self.crowd is not None and self.walkers is not None
+            speed = person_speed(self._factor[pid], float(self.crowd.link_pace_mps[link]),
+                                 self.walkers)
+            s.set_person_speed(pid, speed)
         self._walkers[pid] = _Walker(road, link, speed, entry_t)
         if link >= 0:
             self.entries.append((pid, link, entry_t, speed))

@@ -9,6 +9,8 @@ Outputs in ``--out DIR``:
   ``campus-mod estimate`` reads (re-estimating them reproduces the moving_observer rows);
 - ``observations.csv``, ``profile.csv``: accepted windows and the sliding-window profile;
 - ``counters.csv``: stationary-counter counts per link and minute;
+- ``walkers.csv``, ``paces.csv`` (realistic walkers only): every drawn walker (group, pace
+  factor, stop) and every link's mean pace (:mod:`campus_scenario.crowd`);
 - ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``;
 - ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` for sumo-gui / ``sumo -c``.
 """
@@ -119,6 +121,10 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         for k in range(sim.counter_per_period.shape[1])])
     per.insert(0, "link", net.link_ids)
     write_csv(per, out / "counters.csv")
+    if sim.crowd is not None:  # the drawn walkers and the links' paces
+        write_csv(sim.crowd.persons, out / "walkers.csv")
+        write_csv(pd.DataFrame({"link": net.link_ids, "pace_mps": sim.crowd.link_pace_mps}),
+                  out / "paces.csv")
 
     summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
                        run.timing_s["estimation"])

@@ -286,6 +286,10 @@ class SumoSession:
         """The speed factor SUMO drew for one person (its speed / the vType's desired speed)."""
         return float(self._sumo.person.getSpeedFactor(pid))
 
+    def set_person_speed(self, pid: str, speed_mps: float) -> None:
+        """Set one person's walking speed (m/s) from now on."""
+        self._sumo.person.setSpeed(pid, float(speed_mps))
+
     def person_values(self, ids: Sequence[str], what: str) -> np.ndarray:
         """One variable for selected persons.
 
