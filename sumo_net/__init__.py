@@ -3,7 +3,18 @@
 Importing this package does not import libsumo; only :mod:`sumo_net.session` does, lazily.
 """
 
+from typing import Any
+
 from sumo_net.errors import InputError
-from sumo_net.network import Link, PedestrianNetwork, load_network
 
 __all__ = ["InputError", "Link", "PedestrianNetwork", "load_network"]
+
+
+def __getattr__(name: str) -> Any:
+    # the network types load shapely and networkx: only when asked for (keeps the command
+    # line's start fast)
+    if name in ("Link", "PedestrianNetwork", "load_network"):
+        from sumo_net import network
+
+        return getattr(network, name)
+    raise AttributeError(f"module 'sumo_net' has no attribute {name!r}")

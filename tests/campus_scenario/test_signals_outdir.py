@@ -46,7 +46,9 @@ def test_signal_at_a_random_moment_keeps_the_outputs(tmp_path: Path, sig: signal
     for trial in range(TRIALS):
         out = tmp_path / f"run{trial}"
         p = _start_run(out)
-        time.sleep(float(rng.uniform(0.5, 6.0)))  # start-up, warm-up or the loop
+        # from 0.3 s (the interpreter has started and the command has installed its handlers:
+        # before that a signal has its default effect) through the warm-up into the loop
+        time.sleep(float(rng.uniform(0.3, 6.0)))
         p.send_signal(sig)
         _, err = p.communicate(timeout=120)
         s = json.loads((out / "summary.json").read_text())
