@@ -14,7 +14,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from campus_scenario.experiments import experiment_task
+from campus_scenario.experiments.core import experiment_task
 from campus_scenario.experiments.network import network_tasks
 from campus_scenario.runner import run_tasks
 

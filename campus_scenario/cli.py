@@ -13,6 +13,7 @@ import sys
 import typing
 from collections.abc import Sequence
 
+from campus_scenario.experiments.registry import STUDIES
 from sumo_net.errors import InputError
 
 
@@ -59,7 +60,7 @@ def _cmd_estimate(args: argparse.Namespace) -> int:
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from campus_scenario.experiments import experiment_command
+    from campus_scenario.experiments.core import experiment_command
 
     return experiment_command(args)
 
@@ -138,7 +139,10 @@ def build_parser() -> argparse.ArgumentParser:
     x = sub.add_parser("experiment", help="run one of the paper's Monte Carlo studies",
                        description="Monte Carlo studies of the paper (section V), in parallel "
                        "processes or on a Dask cluster; rerunning resumes.")
-    x.add_argument("name", choices=["network", "visits", "rates", "roc", "profile"])
+    x.add_argument("name", choices=list(STUDIES))
+    x.add_argument("--scenario", metavar="SCENARIO.toml",
+                   help="the world to study (default: the shipped campus scenario), e.g. "
+                   "campus_scenario/scenarios/realistic.toml")
     x.add_argument("--runs", type=_positive_int, help="Monte Carlo runs")
     x.add_argument("--workers", type=_positive_int, help="local worker processes")
     x.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler address")

@@ -13,8 +13,8 @@ from the run's generator, and written as explicit ``<person>`` plans:
   speed is the person's ``speedFactor``; later links' speeds are set when the walker enters
   them (:class:`campus_scenario.groundtruth.TruthRecorder` sees every entry);
 - stops: with ``stop_prob`` a group stops once, on a link drawn from its route, at a point of
-  the middle 60 % of the lane (not on the stationary counter), for an exponential time of mean ``stop_mean_s`` (a SUMO
-  ``<stop>`` stage between two walks).
+  the middle 60 % of the lane (not on the stationary counter), for an exponential time of
+  mean ``stop_mean_s`` (a SUMO ``<stop>`` stage between two walks).
 """
 
 from __future__ import annotations

@@ -32,7 +32,9 @@ class Experiment:
     default_runs : int
         Monte Carlo runs without ``--runs``.
     tasks : callable
-        ``tasks(runs, quick) -> list of Task``.
+        ``tasks(runs, quick, scenario) -> list of Task``; ``scenario`` is the base scenario
+        (the shipped default when None): its world (map, demand, walkers) is what the study
+        varies from.
     run : callable
         ``run(task) -> DataFrame``: one task's rows (runs in a worker process).
     report : callable
@@ -41,7 +43,7 @@ class Experiment:
 
     name: str
     default_runs: int
-    tasks: Callable[[int, bool], list[Task]]
+    tasks: Callable[[int, bool, ScenarioConfig | None], list[Task]]
     run: Callable[[Task], pd.DataFrame]
     report: Callable[[pd.DataFrame, Path, list[Task], bool], str]
 
@@ -53,9 +55,9 @@ def make_task(exp: str, i: int, cfg: ScenarioConfig, **params: Any) -> Task:
             "config": cfg, "params": params}
 
 
-def base_cfg(**changes: Any) -> ScenarioConfig:
-    """The shipped default scenario with ``changes``."""
-    cfg, _ = load_scenario()
+def base_cfg(scenario: ScenarioConfig | None = None, **changes: Any) -> ScenarioConfig:
+    """``scenario`` (default: the shipped default scenario) with ``changes``."""
+    cfg = scenario if scenario is not None else load_scenario()[0]
     return replace(cfg, **changes)
 
 
@@ -84,6 +86,14 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     df["seed"] = cfg.seed
     df["wall_s"] = run.timing_s["simulation"]
     df["simulated_s"] = sim.measured_s
+    if sim.crowd is not None:  # the realistic world: each link's pace and group share
+        df["link_pace_mps"] = df["link"].map(dict(zip(sim.net.link_ids,
+                                                      sim.crowd.link_pace_mps, strict=True)))
+        size = dict(zip(sim.crowd.persons["person"], sim.crowd.persons["group_size"],
+                        strict=True))
+        t = sim.truth[sim.truth["in_window"]]
+        share = (t["person"].map(size) > 1).groupby(t["link"]).mean()
+        df["group_share"] = df["link"].map(share)
     for k, v in (extra or {}).items():
         df[k] = v
     if links:
@@ -96,6 +106,30 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     profiles = [run.observers[avg].profile.assign(speed_average=avg) for avg in SPEED_AVERAGES]
     return {"estimates": df, "profile": pd.concat(profiles, ignore_index=True),
             "counters": per}
+
+
+def world_text(cfg: ScenarioConfig) -> str:
+    """One sentence on a scenario's demand and walkers."""
+    d, w = cfg.demand, cfg.walkers
+    demand = f"every link {d.rate_per_min:g} ped/min on average"
+    if d.count_table:
+        demand += (f", following the hourly counts `{Path(d.count_table).name}` from hour "
+                   f"{d.count_start_hour} ({d.count_hour_s:g} s per hour)")
+    elif d.profile:
+        demand += f", a {len(d.profile)}-piece profile"
+    if not w.realistic:
+        return demand + "; walkers alone, one speed distribution, no stops."
+    bits = []
+    if len(w.group_size_probs) > 1:
+        bits.append(f"groups of 1..{len(w.group_size_probs)} with probabilities "
+                    f"{list(w.group_size_probs)}")
+    if w.link_pace_classes_mps:
+        bits.append(f"link paces drawn from {list(w.link_pace_classes_mps)} m/s")
+    elif w.link_pace_sd_mps:
+        bits.append(f"link paces ~ N({w.speed_mean_mps:g}, {w.link_pace_sd_mps:g}) m/s")
+    if w.stop_prob:
+        bits.append(f"{w.stop_prob:.0%} of groups stop once (mean {w.stop_mean_s:g} s)")
+    return demand + "; " + "; ".join(bits) + "."
 
 
 def method_label(method: str, avg: str) -> str:
@@ -122,10 +156,18 @@ def metrics(df: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
                     "link_runs": st["n"], "missing": st["missing"],
                     "mean_estimate_per_min": st["mean_estimate"],
                     "bias_per_min": st["bias"], "mean_ratio": st["mean_ratio"],
+                    "pooled_ratio": _pooled_ratio(g),
                     "ratio_se": st["ratio_se"], "rmse_per_min": st["rmse"],
                     "coverage_90": st["coverage"],
                     "mean_ci_width_per_min": st["mean_ci_width"]})
     return pd.DataFrame(out)
+
+
+def _pooled_ratio(g: pd.DataFrame) -> float:
+    """Sum of counts over the sum of truth x exposure: the exposure-weighted estimate /
+    truth (short exposures weigh little, unlike in the per-link mean ratio)."""
+    expected = float((g["truth_per_min"] * g["exposure_s"]).sum() / 60.0)
+    return float(g["count"].sum()) / expected if expected > 0 else float("nan")
 
 
 def md_table(df: pd.DataFrame, floatfmt: str = "{:.3f}") -> str:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from campus_scenario.config import ScenarioConfig
 from campus_scenario.experiments.base import (
     Experiment,
     base_cfg,
@@ -18,14 +19,16 @@ from campus_scenario.experiments.base import (
     pyplot,
     save_figure,
     simulate_and_estimate,
+    world_text,
 )
 from campus_scenario.runner import Task
 
 
-def network_tasks(runs: int, quick: bool) -> list[Task]:
-    """``runs`` seeds of the default campus (1 h; 10 min with ``quick``)."""
+def network_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
+                  ) -> list[Task]:
+    """``runs`` seeds of the scenario (1 h; 10 min with ``quick``)."""
     dur = 600.0 if quick else 3600.0
-    return [make_task("network", i, base_cfg(duration_s=dur, seed=1000 + i))
+    return [make_task("network", i, base_cfg(scenario, duration_s=dur, seed=1000 + i))
             for i in range(runs)]
 
 
@@ -70,10 +73,20 @@ def report_network(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
     plt.close(fig)
     walls = df.drop_duplicates("run")
     per_hour = float((walls["wall_s"] / (walls["simulated_s"] / 3600)).median())
-    return "\n\n".join([
+    cfg = tasks[0]["config"]
+    parts = [
         f"## network (Fig. 7)\n\n{walls.shape[0]} runs of {walls['simulated_s'].max():.0f} s "
-        f"on the default campus, every link {df['truth_per_min'].max():.2f} ped/min.",
-        md_table(m),
+        f"of scenario `{cfg.name}` on map `{cfg.map}`: {world_text(cfg)}",
+        md_table(m)]
+    if "link_pace_mps" in df:
+        parts += ["By the link's mean pace (m/s):", md_table(metrics(df, by=["link_pace_mps"])),
+                  "By the share of the link's walkers in groups (above or below the median "
+                  "over link-runs):",
+                  md_table(metrics(df.assign(group_heavy=df["group_share"]
+                                             > df["group_share"].median()),
+                                   by=["group_heavy"]))]
+    return "\n\n".join([
+        *parts,
         f"Moving-observer / stationary-counter mean CI width ratio: {width_ratio:.2f}. "
         f"Wall time per simulated hour (one core, median over runs): {per_hour:.1f} s.",
         "![network](network.png)",

@@ -17,6 +17,7 @@ from campus_scenario.config import (
     load_scenario,
     replace,
 )
+from campus_scenario.crowd import count_profile
 from campus_scenario.experiments.base import (
     Experiment,
     base_cfg,
@@ -34,17 +35,29 @@ NOON_PEAK = (0.6, 0.8, 1.0, 1.6, 2.4, 1.6, 1.0, 0.8, 0.6)
 PROFILE_LINKS = ("20->22", "22->20", "5->11", "11->5", "14->15", "15->14")
 
 
-def profile_tasks(runs: int, quick: bool) -> list[Task]:
-    piece_s = 120.0 if quick else 600.0
-    prof = tuple(ProfilePiece(start_s=k * piece_s, factor=f) for k, f in enumerate(NOON_PEAK))
-    dur = piece_s * len(NOON_PEAK)
-    cfg0, _ = load_scenario()
+def profile_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
+                  ) -> list[Task]:
+    """``runs`` seeds of the noon peak on the default campus or, for a ``scenario`` whose
+    demand follows a count table, of that scenario's day."""
+    cfg0 = scenario if scenario is not None else load_scenario()[0]
     obs = replace(cfg0.observer, profile_window_s=600.0 if not quick else 240.0,
                   profile_step_s=60.0)
-    return [make_task("profile", i, base_cfg(name="noon-peak", duration_s=dur,
-                                          seed=4000 + i,
-                                          demand=DemandConfig(rate_per_min=1.62, profile=prof),
-                                          observer=obs))
+    if cfg0.demand.count_table:
+        d = cfg0.demand
+        if quick:
+            d = replace(d, count_hour_s=d.count_hour_s / 5)
+        dur = cfg0.duration_s / 5 if quick else cfg0.duration_s
+        demand = replace(d, profile=count_profile(d, dur), count_table="")
+        name = f"{cfg0.name}-counts"
+    else:
+        piece_s = 120.0 if quick else 600.0
+        prof = tuple(ProfilePiece(start_s=k * piece_s, factor=f)
+                     for k, f in enumerate(NOON_PEAK))
+        dur = piece_s * len(NOON_PEAK)
+        demand = DemandConfig(rate_per_min=1.62, profile=prof)
+        name = "noon-peak"
+    return [make_task("profile", i, base_cfg(scenario, name=name, duration_s=dur,
+                                          seed=4000 + i, demand=demand, observer=obs))
             for i in range(runs)]
 
 

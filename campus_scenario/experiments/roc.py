@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from campus_scenario.config import load_scenario, replace
+from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.experiments.base import Experiment, md_table, pyplot, save_figure
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.runner import Task
@@ -47,9 +47,10 @@ def _fusion_table(setting: str) -> dict:
     return table
 
 
-def roc_tasks(runs: int, quick: bool) -> list[Task]:
-    """One task per (calibration setting, run)."""
-    cfg0, _ = load_scenario()
+def roc_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None) -> list[Task]:
+    """One task per (calibration setting, run), in the world of ``scenario`` (default: the
+    shipped one)."""
+    cfg0 = scenario if scenario is not None else load_scenario()[0]
     settings = ("yaw2deg",) if quick else SETTINGS
     out = []
     for setting in settings:

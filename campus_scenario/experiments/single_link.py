@@ -41,9 +41,11 @@ def loop_period_s(speed_mps: float) -> float:
         / speed_mps
 
 
-def loop_cfg(seed: int, rate_per_min: float, traversals: int) -> ScenarioConfig:
-    """The loop map with demand on ``1->2``/``2->1`` for ``traversals`` rounds."""
-    cfg, _ = load_scenario()
+def loop_cfg(seed: int, rate_per_min: float, traversals: int,
+             scenario: ScenarioConfig | None = None) -> ScenarioConfig:
+    """The loop map with demand on ``1->2``/``2->1`` for ``traversals`` rounds (the walkers
+    and shuttle of ``scenario``, default the shipped one)."""
+    cfg = scenario if scenario is not None else load_scenario()[0]
     period = loop_period_s(cfg.shuttle.speed_mps)
     return replace(
         cfg, name="loop", map="loop", seed=seed,
@@ -53,21 +55,25 @@ def loop_cfg(seed: int, rate_per_min: float, traversals: int) -> ScenarioConfig:
     )
 
 
-def visits_tasks(runs: int, quick: bool) -> list[Task]:
+def visits_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
+                 ) -> list[Task]:
     """``runs`` seeds per number of traversals."""
     ks = (1, 5) if quick else VISITS
-    tasks = [make_task("visits", i, loop_cfg(2000 + 100 * i + k, 1.62, k), traversals=k)
+    tasks = [make_task("visits", i, loop_cfg(2000 + 100 * i + k, 1.62, k, scenario),
+                       traversals=k)
              for k in ks for i in range(runs)]
     for t in tasks:  # the rows carry the planned traversals (``traversals``: the realised)
         t["params"] = {"traversals_set": t["params"]["traversals"]}
     return tasks
 
 
-def rates_tasks(runs: int, quick: bool) -> list[Task]:
+def rates_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
+                ) -> list[Task]:
     """``runs`` seeds per true rate."""
     rs = (0.5, 4.0) if quick else RATES
     k = 3 if quick else 10
-    return [make_task("rates", i, loop_cfg(3000 + 100 * i + int(r * 100), r, k), rate=r)
+    return [make_task("rates", i, loop_cfg(3000 + 100 * i + int(r * 100), r, k, scenario),
+                      rate=r)
             for r in rs for i in range(runs)]
 
 
