@@ -70,6 +70,12 @@ def _cmd_net_build(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_net_import(args: argparse.Namespace) -> int:
+    from sumo_net.osm import net_import_command
+
+    return net_import_command(args)
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with the project's error contract: one line on stderr, exit 2."""
 
@@ -147,6 +153,14 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a directory of *.nod.xml/*.edg.xml[/*.poly.xml] or the files")
     nb.add_argument("-o", "--output", required=True, metavar="FILE.net.xml")
     nb.set_defaults(handler=_cmd_net_build)
+    nm = nsub.add_parser("import", help="OpenStreetMap extract -> pedestrian .net.xml + buildings")
+    nm.add_argument("map", metavar="MAP.osm|MAP.osm.gz|MAP.osm.pbf")
+    nm.add_argument("--bbox", metavar="W,S,E,N", help="crop to this box (degrees)")
+    nm.add_argument("-o", "--output", required=True, metavar="DIR|FILE.net.xml")
+    nm.add_argument("--node-rule", choices=["auto", "junctions", "decisions"])
+    nm.set_defaults(handler=_cmd_net_import)
+    ni.add_argument("--node-rule", choices=["auto", "junctions", "decisions"],
+                    help="which junctions are nodes (default auto: decisions for OSM imports)")
     return p
 
 

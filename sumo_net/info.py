@@ -22,7 +22,10 @@ def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
     -------
     dict
         ``nodes``, ``links``, ``paths``, ``total_path_length_m``, ``path_length_m``
-        (min/median/max), ``short_links`` (< 50 m), ``drivable_links``,
+        (min/median/max), ``short_links`` (< 50 m), ``node_rule`` (which junctions are
+        nodes, see :mod:`sumo_net.network`), ``junction_clusters`` (nodes standing for
+        several junctions), ``drive_links`` (the shuttle's links, in its largest strongly
+        connected component), ``drivable_links`` (walking links it can drive along),
         ``walker_components``, ``shuttle_components``, ``buildings``, ``warnings``.
     """
     lengths = net.lengths_m
@@ -41,6 +44,9 @@ def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
             "max": round(float(lengths.max()), 2),
         },
         "short_links": int(np.sum(lengths < 50.0)),
+        "node_rule": net.node_rule,
+        "junction_clusters": sum(len(js) > 1 for js in net.node_junctions.values()),
+        "drive_links": len(net.drive_links),
         "drivable_links": len(net.links) - len(undrivable),
         "undrivable_links": undrivable,
         "walker_components": len(walker),
@@ -57,7 +63,9 @@ def format_summary(s: dict[str, Any]) -> str:
     pl = s["path_length_m"]
     lines = [
         f"network            {s['file']}",
-        f"nodes              {s['nodes']}",
+        f"nodes              {s['nodes']} (node rule: {s['node_rule']}"
+        + (f"; {s['junction_clusters']} are junction clusters)" if s["junction_clusters"]
+           else ")"),
         f"directed links     {s['links']} ({s['paths']} paths)",
         f"total path length  {s['total_path_length_m']:.1f} m",
         f"link length        min {pl['min']:.1f} m, median {pl['median']:.1f} m, "
@@ -65,7 +73,8 @@ def format_summary(s: dict[str, Any]) -> str:
         f"drivable links     {s['drivable_links']} of {s['links']}",
         f"walkers            {s['walker_components']} strongly connected component(s)"
         + (" - strongly connected" if s["walker_strongly_connected"] else ""),
-        f"shuttle            {s['shuttle_components']} strongly connected component(s)"
+        f"shuttle            {s['drive_links']} drive links, "
+        f"{s['shuttle_components']} strongly connected component(s)"
         + (" - strongly connected" if s["shuttle_strongly_connected"] else ""),
         f"buildings          {s['buildings']}",
     ]
@@ -79,7 +88,8 @@ def format_summary(s: dict[str, Any]) -> str:
 
 def net_info_command(args: argparse.Namespace) -> int:
     """Handler of ``campus-mod net info``."""
-    net = load_network(args.net, poly_path=args.poly)
+    net = load_network(args.net, poly_path=args.poly,
+                       node_rule=getattr(args, "node_rule", None) or "auto")
     s = network_summary(net)
     print(json.dumps(s, indent=2) if args.json else format_summary(s))
     return 0

@@ -1,25 +1,70 @@
 """SUMO ``.net.xml`` -> the paper's pedestrian network graph (section IV-A).
 
-A *node* is a SUMO junction that ends at least one pedestrian path. A *path* is the set of
-normal SUMO edges between the same two junctions whose lanes carry walkers: a footpath edge
-(``allow="pedestrian"``), or a road pair ``A->B`` / ``B->A`` with sidewalks. Every path gives
-exactly two directed *links*, ``A->B`` and ``B->A`` (walkers use a footpath or sidewalk in both
-directions). Walkingareas, crossings and internal edges are not links.
+Pieces
+    A *piece* is one walkable SUMO way between two junctions: a footpath edge
+    (``allow="pedestrian"``), or a road pair ``A->B`` / ``B->A`` with sidewalks. Two reverse
+    edges form one pair when their raw shapes (the geometry netconvert built them from) agree
+    within :data:`PAIR_TOLERANCE_M`; any other edges between the same two junctions are
+    *parallel* pieces and stay apart (two different ways of an OpenStreetMap import).
 
-Link geometry rule: the centre line of the path's pedestrian lanes, i.e. the pointwise mean
-(at equal normalised arclength) of every pedestrian lane's shape oriented ``FROM->TO``. For a
-footpath that is the lane itself; for a straight road pair it is the road's centre line, and
-its length equals the sidewalk lanes' length; on a curve it is the mean of the inner and outer
-sidewalk. Like SUMO's lanes, it starts and ends where the junction's walkingarea ends, so
-arclength 0 is the point where a walker enters the link.
+Nodes (the node rule, :data:`NODE_RULES`, a parameter of :func:`load_network`)
+    ``"junctions"``: every junction the author placed is a node and every piece is a path
+    (hand-drawn and netedit-authored maps; the default for them).
+    ``"decisions"``: nodes are decision points, as in the paper. First, junctions joined by a
+    *glue* piece (SUMO lane shorter than ``glue_m``, i.e. squeezed between the junction shapes
+    netconvert builds around crossings and walkingareas) form one junction cluster. A cluster
+    with exactly two piece ends (degree 2 in the walking graph, glue not counted) only joins two
+    pieces of one path and is merged into that path; every other cluster (a branch, a dead end)
+    is a node. A path that would start and end at the same node keeps its middle junction as a
+    node. The default for OpenStreetMap imports (detected from the ``highway.*`` /
+    ``railway.*`` edge types netconvert's OSM typemaps give).
+
+A node's id is its junction's id; for a cluster the natural-sort smallest junction id of the
+cluster, its position the mean of the cluster's junctions.
+
+Paths and links
+    A *path* is the chain of pieces (and the junctions and clusters merged into it) between two
+    nodes; it gives exactly two directed *links* ``A->B`` and ``B->A`` (walkers use footpaths
+    and sidewalks in both directions). Walkingareas, crossings and internal edges are not links.
+
+Link ids (suffix rule)
+    ``FROM->TO`` with node ids. When several paths join the same two nodes, they are sorted by
+    length (rounded to 1 cm; ties by their first SUMO edge id, natural order): the shortest
+    keeps ``FROM->TO``, the k-th (k >= 2) is ``FROM->TO~k``, and its reverse link is
+    ``TO->FROM~k``. So ``FROM->TO`` is always the shortest link between two nodes.
+
+Link geometry rule
+    Each piece's centre line is the centre line of its pedestrian lanes: the pointwise mean (at
+    equal normalised arclength) of every pedestrian lane's shape oriented along the piece. For a
+    footpath that is the lane itself; for a straight road pair it is the road's centre line and
+    its length equals the sidewalk lanes' length. A link's geometry is its pieces' centre lines
+    joined end to start; the straight joins cross the walkingareas (and crossings) of the merged
+    junctions. Its length is the sum of its chain (:attr:`Link.pieces`: path pieces plus
+    joins). Like SUMO's lanes, a link starts and ends where the end nodes' walkingareas end, so
+    arclength 0 is the point where a walker enters the link.
+
+Shuttle network
+    *Drive links* (:class:`DriveLink`) are chains of SUMO edges with a lane for the shuttle's
+    vehicle class, between drive decision points (``"junctions"``: every edge is a drive link;
+    ``"decisions"``: edges are chained through junctions where the shuttle has exactly one way
+    on and one way in, U-turns aside). A drive link that runs along the same edges as a walking
+    link has that link's id; the others (roads without sidewalks) get ids from the same
+    ``FROM->TO~k`` namespace. Only the largest strongly connected set of drive links is kept
+    for the shuttle (it could get stuck anywhere else; when several components share the
+    largest size, e.g. the two directions of a one-way circuit, all of them are kept); the rest
+    are listed in the warnings.
 """
 
 from __future__ import annotations
 
+import itertools
+import re
 import xml.etree.ElementTree as ET
+from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, Literal
 
 import networkx as nx
 import numpy as np
@@ -31,6 +76,42 @@ from sumo_net.errors import InputError
 #: SUMO vehicle class the shuttle drives as (a GEM is a small passenger vehicle).
 SHUTTLE_VCLASS = "passenger"
 
+#: Node rules of :func:`load_network` (see the module notes).
+NODE_RULES: tuple[str, ...] = ("junctions", "decisions")
+NodeRule = Literal["auto", "junctions", "decisions"]
+
+#: Two reverse edges are one road pair when their raw shapes are this close (Hausdorff, m).
+#: netconvert gives both directions of a two-way way the same raw shape, so 1 m only absorbs
+#: rounding and hand-placed shapes; distinct ways are further apart.
+PAIR_TOLERANCE_M = 1.0
+
+#: Default glue length (m) of the "decisions" rule: a pedestrian lane this short is squeezed
+#: between two junction shapes (netconvert clamps such lanes to 0.1-0.2 m). Assumption: below
+#: one walking stride (~0.7 m) no walker can stand on a lane between two walkingareas.
+GLUE_M = 1.0
+
+
+@dataclass(frozen=True)
+class LinkPiece:
+    """One step of a link's chain, in the link's direction.
+
+    Attributes
+    ----------
+    kind : str
+        ``"path"`` (SUMO edges carrying walkers) or ``"join"`` (the straight walk across a
+        merged junction's walkingarea / crossing between two path pieces).
+    ids : tuple of str
+        SUMO edge ids of a path piece (1 for a footpath, 2 for a road pair); the junction id(s)
+        of a join.
+    start_m, length_m : float
+        Where the step starts on the link's geometry and how long it is (m).
+    """
+
+    kind: str
+    ids: tuple[str, ...]
+    start_m: float
+    length_m: float
+
 
 @dataclass(frozen=True)
 class Link:
@@ -39,19 +120,20 @@ class Link:
     Attributes
     ----------
     id : str
-        ``"FROM->TO"`` with SUMO junction ids.
+        ``"FROM->TO"`` with node (junction) ids, ``"FROM->TO~k"`` for the k-th parallel path.
     from_node, to_node : str
-        SUMO junction ids.
+        Node ids.
     geometry : shapely.LineString
         Path centre line in the map frame (m), oriented FROM -> TO.
     length_m : float
-        Length of ``geometry`` (m).
+        Length of ``geometry`` (m) = the sum of :attr:`pieces`' lengths.
     ped_lanes : tuple of str
-        SUMO lane ids that carry this link's walkers (both directions of a path share them).
+        SUMO lane ids that carry this link's walkers, in chain order FROM -> TO (both directions
+        of a path share them; on a road pair the lanes of both sidewalks).
     ped_edges : tuple of str
-        SUMO edge ids of ``ped_lanes``.
+        SUMO edge ids of ``ped_lanes`` (each once, in chain order).
     drive_edge : str or None
-        SUMO edge the shuttle drives along FROM -> TO, or None if it cannot drive this link.
+        First SUMO edge of :attr:`drive_edges`, or None if the shuttle cannot drive this link.
     lane_forward : tuple of bool
         For each of ``ped_lanes``: True when its edge runs FROM -> TO (walkers of this link
         walk it forward), False when it runs TO -> FROM (they walk it backward).
@@ -59,6 +141,18 @@ class Link:
         How far from ``geometry`` walkers can be: the outer edge of the farthest pedestrian
         lane (m; e.g. 5.2 for 2 m sidewalks beside a 3.2 m road lane each side). 0 when
         unknown (synthetic networks).
+    pieces : tuple of LinkPiece
+        The chain FROM -> TO: path pieces and the joins between them. Empty for synthetic
+        links (then the link is one piece of length ``length_m``).
+    lane_piece : tuple of int
+        For each of ``ped_lanes``: index into :attr:`pieces` of the piece it belongs to.
+    walk_path : tuple of (str, bool)
+        The SUMO edges one walker of this link walks, in order, with True where it walks the
+        edge forward (the edge runs FROM -> TO; a sidewalk on the right where there is one).
+    drive_edges : tuple of str
+        SUMO edges the shuttle drives along this link FROM -> TO (every piece has one), or ().
+    via_junctions : tuple of str
+        SUMO junctions inside the link (merged degree-2 junctions and clusters), in order.
     """
 
     id: str
@@ -71,6 +165,11 @@ class Link:
     drive_edge: str | None = None
     lane_forward: tuple[bool, ...] = ()
     walk_halfwidth_m: float = 0.0
+    pieces: tuple[LinkPiece, ...] = field(default=(), repr=False)
+    lane_piece: tuple[int, ...] = ()
+    walk_path: tuple[tuple[str, bool], ...] = ()
+    drive_edges: tuple[str, ...] = ()
+    via_junctions: tuple[str, ...] = ()
 
     @property
     def drivable(self) -> bool:
@@ -78,15 +177,47 @@ class Link:
         return self.drive_edge is not None
 
     @property
+    def suffix(self) -> str:
+        """``"~k"`` of a parallel path's links, else ``""``."""
+        i = self.id.rfind("~")
+        return self.id[i:] if i > self.id.rfind("->") else ""
+
+    @property
     def reverse_id(self) -> str:
-        """Id of the opposite link ``TO->FROM``."""
-        return link_id(self.to_node, self.from_node)
+        """Id of the opposite link ``TO->FROM`` (same path)."""
+        return link_id(self.to_node, self.from_node) + self.suffix
 
     @property
     def path_id(self) -> str:
-        """Undirected path id ``A--B`` with the two junction ids sorted."""
+        """Undirected path id ``A--B`` (``A--B~k``) with the two node ids sorted."""
         a, b = sorted((self.from_node, self.to_node))
-        return f"{a}--{b}"
+        return f"{a}--{b}{self.suffix}"
+
+
+@dataclass(frozen=True)
+class DriveLink:
+    """One directed link of the shuttle's network: a chain of SUMO edges.
+
+    Attributes
+    ----------
+    id : str
+        ``FROM->TO`` (``~k``): the walking link's id where it drives along one.
+    from_node, to_node : str
+        SUMO junction ids of its ends.
+    edges : tuple of str
+        SUMO edge ids in driving order.
+    length_m : float
+        Sum of the edges' lane lengths (m; junction interiors not counted).
+    link : str or None
+        Id of the walking link it drives along, if any.
+    """
+
+    id: str
+    from_node: str
+    to_node: str
+    edges: tuple[str, ...]
+    length_m: float
+    link: str | None = None
 
 
 def lane_edge(lane_id: str) -> str:
@@ -105,20 +236,27 @@ class PedestrianNetwork:
     Parameters
     ----------
     nodes : mapping of str to (float, float)
-        Junction id -> map-frame position (m).
+        Node id -> map-frame position (m).
     links : sequence of Link
         Directed links; their order is the network's link order everywhere (arrays, CSV rows).
     buildings : sequence of shapely.Polygon, optional
         Static obstacles (m) that occlude sensors.
     drive_successors : mapping of str to tuple of str, optional
-        Link id -> drivable link ids the shuttle may take next at the link's end. Defaults to
+        Drive link id -> drive link ids the shuttle may take next at its end. Defaults to
         every drivable link leaving ``TO`` except the U-turn, which is allowed only at a dead end.
     source : Path, optional
         File the network was read from.
-    lane_lengths_m : mapping of str to float, optional
-        SUMO pedestrian lane id -> lane length (m).
     warnings : sequence of str, optional
         Problems found while reading (shown by ``campus-mod net info``).
+    lane_lengths_m : mapping of str to float, optional
+        SUMO pedestrian lane id -> lane length (m), every pedestrian lane of the network
+        (also those inside node clusters, which belong to no link).
+    drive_links : sequence of DriveLink, optional
+        The shuttle's links. Default: one per drivable link, with the link's id and edges.
+    node_rule : str
+        Which node rule built the network (:data:`NODE_RULES`, or ``"synthetic"``).
+    node_junctions : mapping of str to tuple of str, optional
+        Node id -> the SUMO junctions it stands for (more than one for a cluster).
     """
 
     def __init__(
@@ -130,6 +268,9 @@ class PedestrianNetwork:
         source: Path | None = None,
         warnings: Sequence[str] = (),
         lane_lengths_m: Mapping[str, float] | None = None,
+        drive_links: Sequence[DriveLink] | None = None,
+        node_rule: str = "synthetic",
+        node_junctions: Mapping[str, tuple[str, ...]] | None = None,
     ) -> None:
         self.nodes: dict[str, tuple[float, float]] = {
             k: (float(v[0]), float(v[1])) for k, v in nodes.items()
@@ -145,18 +286,44 @@ class PedestrianNetwork:
         self.buildings: tuple[Polygon, ...] = tuple(buildings)
         self.source = source
         self.warnings: list[str] = list(warnings)
+        self.node_rule = node_rule
+        #: Node id -> SUMO junction ids it stands for.
+        self.node_junctions: dict[str, tuple[str, ...]] = {
+            n: tuple((node_junctions or {}).get(n, (n,))) for n in self.nodes}
         #: SUMO pedestrian lane id -> SUMO's lane length (m); empty for synthetic networks.
         self.lane_lengths_m: dict[str, float] = dict(lane_lengths_m or {})
+        #: Node graph: an arc FROM -> TO per node pair, attribute ``link`` = the shortest link
+        #: between them (the unsuffixed one), ``links`` = all parallel links, ``length_m``.
         self.graph = nx.DiGraph()
         for n, xy in self.nodes.items():
             self.graph.add_node(n, xy=xy)
+        #: Node id -> graph of the glue pieces inside its junction cluster, and (link id,
+        #: "from" | "to") -> the SUMO junction where the link starts / ends (filled by
+        #: :func:`load_network`; used by :meth:`walk_edges`).
+        self._glue: dict[str, nx.Graph] = {}
+        self._link_end_junction: dict[tuple[str, str], str] = {}
+        self._out: dict[str, list[Link]] = defaultdict(list)
         for lk in self.links.values():
-            self.graph.add_edge(lk.from_node, lk.to_node, link=lk, length_m=lk.length_m)
+            self._out[lk.from_node].append(lk)
+            if self.graph.has_edge(lk.from_node, lk.to_node):
+                data = self.graph.edges[lk.from_node, lk.to_node]
+                data["links"].append(lk)
+                if lk.length_m < data["length_m"]:
+                    data.update(link=lk, length_m=lk.length_m)
+            else:
+                self.graph.add_edge(lk.from_node, lk.to_node, link=lk, links=[lk],
+                                    length_m=lk.length_m)
+        if drive_links is None:
+            drive_links = [
+                DriveLink(lk.id, lk.from_node, lk.to_node, lk.drive_edges or (lk.drive_edge,),
+                          lk.length_m, lk.id)
+                for lk in self.links.values() if lk.drivable]
+        self.drive_links: dict[str, DriveLink] = {d.id: d for d in drive_links}
         if drive_successors is None:
             drive_successors = self._default_drive_successors()
+        #: Drive link id -> drive link ids the shuttle may take at its end.
         self.drive_successors: dict[str, tuple[str, ...]] = {
-            lid: tuple(drive_successors.get(lid, ())) for lid, lk in self.links.items()
-            if lk.drivable
+            lid: tuple(drive_successors.get(lid, ())) for lid in self.drive_links
         }
 
     # -- construction helpers -------------------------------------------------------------
@@ -197,28 +364,27 @@ class PedestrianNetwork:
                         id=link_id(f, t), from_node=f, to_node=t, geometry=geom,
                         length_m=float(geom.length), ped_lanes=(), ped_edges=(),
                         drive_edge=f"{f}to{t}" if can else None,
+                        drive_edges=(f"{f}to{t}",) if can else (),
                     )
                 )
         return cls(nodes, links, buildings=buildings)
 
     def _default_drive_successors(self) -> dict[str, tuple[str, ...]]:
         out: dict[str, tuple[str, ...]] = {}
-        for lk in self.links.values():
-            if not lk.drivable:
-                continue
-            nxt = [
-                self.graph.edges[lk.to_node, m]["link"].id
-                for m in self.graph.successors(lk.to_node)
-                if self.graph.edges[lk.to_node, m]["link"].drivable
-            ]
-            forward = [x for x in nxt if x != lk.reverse_id]
-            out[lk.id] = tuple(forward if forward else nxt)
+        starts: dict[str, list[DriveLink]] = defaultdict(list)
+        for d in self.drive_links.values():
+            starts[d.from_node].append(d)
+        for d in self.drive_links.values():
+            nxt = [x.id for x in starts[d.to_node]]
+            rev = self.links[d.link].reverse_id if d.link in self.links else None
+            forward = [x for x in nxt if x != rev]
+            out[d.id] = tuple(forward if forward else nxt)
         return out
 
     # -- queries ------------------------------------------------------------------------------
     @property
     def node_ids(self) -> list[str]:
-        """Junction ids in network order."""
+        """Node ids in network order."""
         return list(self.nodes)
 
     @property
@@ -233,17 +399,24 @@ class PedestrianNetwork:
         except KeyError:
             raise KeyError(f"unknown link {lid!r}") from None
 
+    def drive_link(self, did: str) -> DriveLink:
+        """The drive link with id ``did``."""
+        try:
+            return self.drive_links[did]
+        except KeyError:
+            raise KeyError(f"unknown drive link {did!r}") from None
+
     def node_xy(self, node: str) -> np.ndarray:
         """Position of a node, shape (2,), m."""
         return np.asarray(self.nodes[node], dtype=float)
 
     def links_from(self, node: str) -> list[Link]:
-        """Links that start at ``node``."""
-        return [self.graph.edges[node, m]["link"] for m in self.graph.successors(node)]
+        """Links that start at ``node`` (parallel links included)."""
+        return list(self._out.get(node, ()))
 
     @property
     def drivable_links(self) -> list[Link]:
-        """Links the shuttle can drive."""
+        """Walking links the shuttle can drive along (in its strongly connected component)."""
         return [lk for lk in self.links.values() if lk.drivable]
 
     @property
@@ -269,7 +442,7 @@ class PedestrianNetwork:
         return [set(c) for c in nx.strongly_connected_components(self.graph)]
 
     def shuttle_graph(self) -> nx.DiGraph:
-        """Line graph of drivable links: an arc a -> b when the shuttle may take b after a."""
+        """Line graph of drive links: an arc a -> b when the shuttle may take b after a."""
         g = nx.DiGraph()
         g.add_nodes_from(self.drive_successors)
         for a, succ in self.drive_successors.items():
@@ -277,18 +450,75 @@ class PedestrianNetwork:
         return g
 
     def shuttle_components(self) -> list[set[str]]:
-        """Strongly connected components (sets of link ids) of the shuttle's line graph."""
+        """Strongly connected components (sets of drive link ids) of the shuttle's line graph."""
         return [set(c) for c in nx.strongly_connected_components(self.shuttle_graph())]
 
     def isolated_nodes(self) -> list[str]:
-        """Junctions with no link."""
+        """Nodes with no link."""
         return [n for n in self.nodes if self.graph.degree(n) == 0]
+
+    def walk_edges(self, link_ids: Sequence[str]) -> tuple[list[str], bool, bool]:
+        """SUMO edges a walker following ``link_ids`` walks, and whether the first / last
+        edge is walked backward.
+
+        Each link contributes its :attr:`Link.walk_path`; between two links that meet in a
+        node cluster at different junctions, the shortest chain of the cluster's glue edges is
+        inserted (SUMO walks must list connected edges).
+
+        Raises
+        ------
+        ValueError
+            Empty route or links that are not consecutive.
+        """
+        if not link_ids:
+            raise ValueError("empty route")
+        edges: list[str] = []
+        fwd: list[bool] = []
+        prev: Link | None = None
+        for lid in link_ids:
+            lk = self.link(lid)
+            if prev is not None:
+                if prev.to_node != lk.from_node:
+                    raise ValueError(f"{prev.id} does not lead to {lid}")
+                for e, f in self._node_glue(prev, lk):
+                    edges.append(e)
+                    fwd.append(f)
+            path = lk.walk_path or _fallback_walk_path(lk)
+            for e, f in path:
+                edges.append(e)
+                fwd.append(f)
+            prev = lk
+        return edges, not fwd[0], not fwd[-1]
+
+    def _node_glue(self, a: Link, b: Link) -> list[tuple[str, bool]]:
+        if a.to_node not in self._glue:
+            return []
+        g, end_j = self._glue[a.to_node], self._link_end_junction
+        ja, jb = end_j.get((a.id, "to")), end_j.get((b.id, "from"))
+        if ja is None or jb is None or ja == jb:
+            return []
+        try:
+            js = nx.shortest_path(g, ja, jb, weight="length_m")
+        except (nx.NetworkXNoPath, nx.NodeNotFound):
+            return []
+        out = []
+        for u, v in itertools.pairwise(js):
+            e, edge_from = g.edges[u, v]["edge"], g.edges[u, v]["from"]
+            out.append((e, edge_from == u))
+        return out
 
     def __repr__(self) -> str:
         return (
             f"PedestrianNetwork({len(self.nodes)} nodes, {len(self.links)} links, "
             f"{len(self.buildings)} buildings)"
         )
+
+
+def _fallback_walk_path(lk: Link) -> tuple[tuple[str, bool], ...]:
+    if not lk.ped_lanes:
+        return ()
+    k = lk.lane_forward.index(True) if True in lk.lane_forward else 0
+    return ((lane_edge(lk.ped_lanes[k]), lk.lane_forward[k]),)
 
 
 # -- loading ------------------------------------------------------------------------------------
@@ -326,8 +556,41 @@ def _centre_line(lines: list[np.ndarray]) -> np.ndarray:
     return pts[keep]
 
 
-def read_buildings(path: Path) -> list[Polygon]:
-    """Read building polygons from a SUMO ``.poly.xml``.
+def is_building_type(poly_type: str) -> bool:
+    """Whether a SUMO polygon ``type`` is a building (an occluder).
+
+    Untyped polygons (hand-written files) count as buildings; otherwise the type must be
+    ``building`` or start with ``building.`` / ``building:`` (polyconvert's OSM types, e.g.
+    ``building.university`` with ``--osm.keep-full-type``). Parks, land use, water ... are not.
+    """
+    t = poly_type.strip()
+    return t == "" or t == "building" or t.startswith(("building.", "building:"))
+
+
+@dataclass
+class BuildingReport:
+    """What :func:`read_building_polygons` kept and why it dropped the rest."""
+
+    kept: list[Polygon] = field(default_factory=list)
+    kept_ids: list[str] = field(default_factory=list)
+    degenerate: list[str] = field(default_factory=list)
+    not_buildings: int = 0
+
+    def warnings(self, path: Path) -> list[str]:
+        """Lines for ``net info``."""
+        out = []
+        if self.degenerate:
+            ids = ", ".join(self.degenerate[:5]) + (" ..." if len(self.degenerate) > 5 else "")
+            out.append(f"{path.name}: {len(self.degenerate)} degenerate building outline(s) "
+                       f"dropped (< 3 distinct points or zero area: {ids})")
+        if self.not_buildings:
+            out.append(f"{path.name}: {self.not_buildings} polygon(s) that are not buildings "
+                       "ignored (not occluders)")
+        return out
+
+
+def read_building_polygons(path: Path) -> BuildingReport:
+    """Read the building polygons of a SUMO ``.poly.xml``, dropping what cannot occlude.
 
     Parameters
     ----------
@@ -336,8 +599,16 @@ def read_buildings(path: Path) -> list[Polygon]:
 
     Returns
     -------
-    list of shapely.Polygon
-        One per ``<poly>`` with at least three points (open outlines are closed).
+    BuildingReport
+        Buildings (:func:`is_building_type`) with at least three distinct points and a
+        positive area, as valid polygons (open outlines are closed, self-intersecting ones
+        repaired by ``shapely.make_valid``); the ids of dropped degenerate outlines; how many
+        other polygons (parks, land use) were skipped.
+
+    Raises
+    ------
+    InputError
+        Missing or unreadable file, a shape that is not ``x,y`` numbers.
     """
     if not path.is_file():
         raise InputError(f"{path}: no such file (expected a SUMO .poly.xml)")
@@ -349,29 +620,450 @@ def read_buildings(path: Path) -> list[Polygon]:
         raise InputError(
             f"{path}: not a SUMO polygon file (root element <{root.tag}>, expected <additional>)"
         )
-    polys: list[Polygon] = []
+    rep = BuildingReport()
     for el in root.iter("poly"):
         pid = el.get("id", "?")
+        if not is_building_type(el.get("type", "")):
+            rep.not_buildings += 1
+            continue
         try:
             pts = [tuple(float(c) for c in p.split(",")[:2]) for p in el.get("shape", "").split()]
         except ValueError:
             raise InputError(
                 f"{path}: poly {pid!r} field 'shape': expected 'x,y x,y ...' numbers"
             ) from None
-        if len(pts) < 3:
-            raise InputError(f"{path}: poly {pid!r} field 'shape': expected at least 3 points")
+        if len(set(pts)) < 3 or any(len(p) != 2 for p in pts):
+            rep.degenerate.append(pid)
+            continue
         poly = shapely.make_valid(Polygon(pts))
-        if poly.geom_type == "Polygon" and not poly.is_empty:
-            polys.append(poly)
+        parts = [poly] if poly.geom_type == "Polygon" else [
+            g for g in getattr(poly, "geoms", []) if g.geom_type == "Polygon"]
+        parts = [g for g in parts if not g.is_empty and g.area > 0.0]
+        if not parts:
+            rep.degenerate.append(pid)
+            continue
+        rep.kept.extend(parts)
+        rep.kept_ids.extend([pid] * len(parts))
+    return rep
+
+
+def read_buildings(path: Path) -> list[Polygon]:
+    """Building polygons of a SUMO ``.poly.xml`` (see :func:`read_building_polygons`)."""
+    return read_building_polygons(path).kept
+
+
+def clean_buildings(path: Path) -> tuple[int, int]:
+    """Rewrite a ``.poly.xml`` in place with only its usable building polygons.
+
+    Returns
+    -------
+    kept, dropped : int
+        Building ``<poly>`` elements kept, and degenerate ones dropped (other polygon types are
+        removed too but not counted as dropped buildings).
+    """
+    rep = read_building_polygons(path)
+    tree = ET.parse(path)
+    root = tree.getroot()
+    bad = set(rep.degenerate)
+    kept = 0
+    for el in list(root):
+        if el.tag != "poly":
+            continue
+        if el.get("id", "?") in bad or not is_building_type(el.get("type", "")):
+            root.remove(el)
         else:
-            polys.extend(g for g in getattr(poly, "geoms", []) if g.geom_type == "Polygon")
-    return polys
+            kept += 1
+    ET.indent(tree)
+    tree.write(path, encoding="UTF-8", xml_declaration=True)
+    return kept, len(rep.degenerate)
+
+
+def detect_node_rule(net: Any) -> str:
+    """The default node rule of a sumolib network: ``"decisions"`` for an OpenStreetMap import
+    (edge types ``highway.*``, ``railway.*``, ``cycleway.*`` from netconvert's OSM typemaps),
+    else ``"junctions"`` (authored maps, whose junctions are the author's nodes)."""
+    for e in net.getEdges(withInternal=False):
+        t = e.getType() or ""
+        if t.startswith(("highway.", "railway.", "cycleway.")):
+            return "decisions"
+    return "junctions"
+
+
+@dataclass
+class _Piece:
+    """One walkable way between junctions ``a`` and ``b`` (a < b, string order)."""
+
+    a: str
+    b: str
+    edges: list[Any]  # sumolib edges with pedestrian lanes, in file order
+    lanes: list[tuple[str, bool]]  # (lane id, edge runs a -> b)
+    centre: LineString  # oriented a -> b
+    halfwidth: float
+    lane_len_max: float
+    drive: dict[tuple[str, str], str]  # (from, to) -> edge id the shuttle drives
+    glue: bool = False
+
+
+def _same_way(e: Any, f: Any) -> bool:
+    """Whether reverse edges e and f are the two directions of one way."""
+    ie, jf = e.getID(), f.getID()
+    if ie == "-" + jf or jf == "-" + ie:
+        return True
+    return LineString(e.getRawShape()).hausdorff_distance(
+        LineString(f.getRawShape())) <= PAIR_TOLERANCE_M
+
+
+def _pieces(net: Any, vclass: str, warnings: list[str]) -> tuple[list[_Piece], list[Any]]:
+    groups: dict[tuple[str, str], list[tuple[Any, list]]] = {}
+    drive_edges: list[Any] = []
+    no_ped: list[str] = []
+    for e in net.getEdges(withInternal=False):
+        if e.getFunction() not in ("", "normal"):
+            continue
+        a, b = e.getFromNode().getID(), e.getToNode().getID()
+        if a == b:
+            warnings.append(f"edge {e.getID()} is a loop at junction {a}; ignored")
+            continue
+        ped = [ln for ln in e.getLanes() if "pedestrian" in ln.getPermissions()]
+        if any(vclass in ln.getPermissions() for ln in e.getLanes()):
+            drive_edges.append(e)
+            if not ped:
+                no_ped.append(e.getID())
+        groups.setdefault(tuple(sorted((a, b))), []).append((e, ped))
+    pieces: list[_Piece] = []
+    for (a, b), members in groups.items():
+        walk = [(e, ped) for e, ped in members if ped]
+        if not walk:
+            continue
+        used: set[int] = set()
+        for i, (e, _ped) in enumerate(walk):
+            if i in used:
+                continue
+            used.add(i)
+            part = [walk[i]]
+            for j in range(i + 1, len(walk)):
+                f = walk[j][0]
+                if j not in used and f.getFromNode() is e.getToNode() and _same_way(e, f):
+                    used.add(j)
+                    part.append(walk[j])
+                    break
+            pieces.append(_make_piece(a, b, part, members, vclass))
+    if no_ped:
+        warnings.extend(f"edge {x} has no pedestrian lane; not a link" for x in no_ped)
+    return pieces, drive_edges
+
+
+def _make_piece(a: str, b: str, part: list[tuple[Any, list]], members: list[tuple[Any, list]],
+                vclass: str) -> _Piece:
+    shapes: list[np.ndarray] = []
+    lanes: list[tuple[str, bool]] = []
+    widths: list[float] = []
+    lengths: list[float] = []
+    for _e, ped in part:
+        for ln in ped:
+            widths.append(float(ln.getWidth()))
+            lengths.append(float(ln.getLength()))
+    for e, ped in part:
+        for ln in ped:
+            pts = np.asarray(ln.getShape(), dtype=float)[:, :2]
+            fwd = e.getFromNode().getID() == a
+            if not fwd:
+                pts = pts[::-1]
+            shapes.append(pts)
+            lanes.append((ln.getID(), fwd))
+    geom = LineString(_centre_line(shapes))
+    halfwidth = max(
+        float(geom.distance(LineString(sh).interpolate(0.5, normalized=True))) + w / 2.0
+        for sh, w in zip(shapes, widths, strict=True)
+    )
+    drive: dict[tuple[str, str], str] = {}
+    for e, _ped in part:
+        if any(vclass in ln.getPermissions() for ln in e.getLanes()):
+            drive.setdefault((e.getFromNode().getID(), e.getToNode().getID()), e.getID())
+    # a reverse road edge without sidewalk still lets the shuttle drive the way back
+    for f, ped in members:
+        key = (f.getFromNode().getID(), f.getToNode().getID())
+        if ped or key in drive or not any(vclass in ln.getPermissions() for ln in f.getLanes()):
+            continue
+        if any(_same_way(e, f) for e, _p in part):
+            drive[key] = f.getID()
+    return _Piece(a, b, [e for e, _p in part], lanes, geom, halfwidth, max(lengths), drive)
+
+
+class _UnionFind:
+    def __init__(self) -> None:
+        self.parent: dict[str, str] = {}
+
+    def find(self, x: str) -> str:
+        p = self.parent.setdefault(x, x)
+        while p != self.parent[p]:
+            self.parent[p] = self.parent[self.parent[p]]
+            p = self.parent[p]
+        self.parent[x] = p
+        return p
+
+    def union(self, x: str, y: str) -> None:
+        rx, ry = self.find(x), self.find(y)
+        if rx != ry:
+            self.parent[ry] = rx
+
+
+@dataclass
+class _Chain:
+    """A path between two node clusters: pieces with their traversal direction."""
+
+    steps: list[tuple[int, bool]]  # (piece index, traversed a -> b)
+    start: str  # node cluster of the first step's start
+    end: str
+
+
+def _walk_chains(pieces: list[_Piece], cluster_of: dict[str, str], node_set: set[str],
+                 glue_graphs: dict[str, nx.Graph]) -> tuple[list[_Chain], list[list[int]]]:
+    """Follow pieces from node clusters through degree-2 clusters; also return rings (piece
+    index lists of cycles that touch no node)."""
+    ends: dict[str, list[tuple[int, bool]]] = defaultdict(list)  # cluster -> (piece, leaves a)
+    for i, p in enumerate(pieces):
+        if p.glue:
+            continue
+        ends[cluster_of[p.a]].append((i, True))
+        ends[cluster_of[p.b]].append((i, False))
+    used: set[int] = set()
+    chains: list[_Chain] = []
+
+    def follow(start: str, i: int, from_a: bool) -> _Chain:
+        steps: list[tuple[int, bool]] = []
+        cur_piece, cur_fwd = i, from_a
+        while True:
+            used.add(cur_piece)
+            p = pieces[cur_piece]
+            exit_j = p.b if cur_fwd else p.a
+            c = cluster_of[exit_j]
+            steps.append((cur_piece, cur_fwd))
+            if c in node_set:
+                return _Chain(steps, start, c)
+            others = [(k, f) for k, f in ends[c] if k != cur_piece or (
+                f != (not cur_fwd))]
+            # the other piece end at this degree-2 cluster
+            nxt = [(k, f) for k, f in others if k not in used]
+            if not nxt:  # closed ring back into itself
+                return _Chain(steps, start, c)
+            k, f = nxt[0]
+            enter_j = pieces[k].a if f else pieces[k].b
+            if enter_j != exit_j:
+                g = glue_graphs[c]
+                js = nx.shortest_path(g, exit_j, enter_j, weight="length_m")
+                for u, v in itertools.pairwise(js):
+                    gi = g.edges[u, v]["piece"]
+                    steps.append((gi, pieces[gi].a == u))
+            cur_piece, cur_fwd = k, f
+
+    for c in sorted(node_set, key=_natural_key):
+        for i, from_a in ends.get(c, []):
+            if i in used:
+                continue
+            chains.append(follow(c, i, from_a))
+    rings: list[list[int]] = []
+    for i, p in enumerate(pieces):
+        if not p.glue and i not in used:
+            ch = follow(cluster_of[p.a], i, True)
+            rings.append([k for k, _f in ch.steps if not pieces[k].glue])
+    return chains, rings
+
+
+def _compose(pieces: list[_Piece], chain: _Chain, node_of_cluster: dict[str, str],
+             cluster_of: dict[str, str]) -> dict[str, Any]:
+    """Geometry and lane attributes of a chain in its own direction start -> end."""
+    coords: list[np.ndarray] = []
+    steps: list[LinkPiece] = []
+    lanes: list[str] = []
+    lane_fwd: list[bool] = []
+    lane_piece: list[int] = []
+    edges: list[str] = []
+    walk: list[tuple[str, bool]] = []
+    via: list[str] = []
+    s = 0.0
+    single = len(chain.steps) == 1
+    for n, (i, along) in enumerate(chain.steps):
+        p = pieces[i]
+        line = np.asarray(p.centre.coords, dtype=float)
+        if not along:
+            line = line[::-1]
+        if n > 0:
+            j = p.a if along else p.b
+            gap = float(np.hypot(*(line[0] - coords[-1][-1])))
+            steps.append(LinkPiece("join", (j,), s, gap))
+            s += gap
+            via.append(j)
+        seg = float(LineString(line).length) if len(line) > 1 else 0.0
+        steps.append(LinkPiece("path", tuple(e.getID() for e in p.edges), s, seg))
+        s += seg
+        coords.append(line)
+        k_piece = len(steps) - 1
+        for lane, fwd in p.lanes:
+            lanes.append(lane)
+            lane_fwd.append(fwd if along else not fwd)
+            lane_piece.append(k_piece)
+        for e in p.edges:
+            if e.getID() not in edges:
+                edges.append(e.getID())
+        walk.append([(lane_edge(ln), f if along else not f) for ln, f in p.lanes])
+    if single:
+        geom = pieces[chain.steps[0][0]].centre
+        if not chain.steps[0][1]:
+            geom = geom.reverse()
+    else:
+        pts = np.vstack(coords)
+        keep = np.concatenate([[True], np.hypot(*np.diff(pts, axis=0).T) > 1e-9])
+        pts = pts[keep]
+        geom = LineString(pts if len(pts) > 1 else np.vstack([pts, pts + 1e-6]))
+    return {"geometry": geom, "pieces": tuple(steps), "lanes": lanes, "lane_fwd": lane_fwd,
+            "lane_piece": lane_piece, "edges": edges, "walk_opts": walk,
+            "walk": _pick_walk(walk), "via": via,
+            "halfwidth": max(pieces[i].halfwidth for i, _a in chain.steps)}
+
+
+def _pick_walk(opts: list[list[tuple[str, bool]]]) -> list[tuple[str, bool]]:
+    """Per piece, the lane walked forward if there is one (the sidewalk on the right)."""
+    return [next((x for x in o if x[1]), o[0]) for o in opts]
+
+
+def _reverse_attrs(d: dict[str, Any]) -> dict[str, Any]:
+    total = float(d["geometry"].length)
+    steps = tuple(LinkPiece(p.kind, p.ids, max(0.0, total - p.start_m - p.length_m), p.length_m)
+                  for p in reversed(d["pieces"]))
+    n = len(d["pieces"])
+    return {"geometry": d["geometry"].reverse(), "pieces": steps, "lanes": d["lanes"],
+            "lane_fwd": [not f for f in d["lane_fwd"]],
+            "lane_piece": [n - 1 - k for k in d["lane_piece"]], "edges": d["edges"],
+            "walk_opts": [[(e, not f) for e, f in opts] for opts in reversed(d["walk_opts"])],
+            "walk": _pick_walk([[(e, not f) for e, f in opts]
+                                for opts in reversed(d["walk_opts"])]),
+            "via": list(reversed(d["via"])), "halfwidth": d["halfwidth"]}
+
+
+def _chain_drive(pieces: list[_Piece], chain: _Chain, forward: bool) -> tuple[str, ...]:
+    out: list[str] = []
+    steps = chain.steps if forward else list(reversed(chain.steps))
+    for i, along in steps:
+        p = pieces[i]
+        go_ab = along == forward
+        e = p.drive.get((p.a, p.b) if go_ab else (p.b, p.a))
+        if e is None:
+            return ()
+        out.append(e)
+    return tuple(out)
+
+
+def _collapse(warnings: list[str], limit: int = 10) -> list[str]:
+    """Keep at most ``limit`` warnings of each kind; summarise the rest in one line."""
+    kinds: dict[str, list[str]] = defaultdict(list)
+    order: list[str] = []
+    for w in warnings:
+        k = re.sub(r"\S*\d\S*", "#", w)
+        if k not in kinds:
+            order.append(k)
+        kinds[k].append(w)
+    out: list[str] = []
+    for k in order:
+        ws = kinds[k]
+        out.extend(ws[:limit])
+        if len(ws) > limit:
+            out.append(f"... and {len(ws) - limit} more like: {ws[0]}")
+    return out
+
+
+def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link],
+                   warnings: list[str]) -> tuple[list[DriveLink], dict[str, tuple[str, ...]],
+                                                 set[str]]:
+    """Drive links (chains of drive edges), their successors (restricted to the largest
+    strongly connected component) and the edge ids of the kept drive links."""
+    ids = {e.getID() for e in drive_edges}
+    by_id = {e.getID(): e for e in drive_edges}
+
+    def is_reverse(e: Any, f: Any) -> bool:
+        return f.getToNode() is e.getFromNode() and _same_way(e, f)
+
+    out_e: dict[str, list[str]] = {}
+    in_e: dict[str, list[str]] = defaultdict(list)
+    for e in drive_edges:
+        nxt = [f.getID() for f in e.getOutgoing() if f.getID() in ids]
+        out_e[e.getID()] = nxt
+        for f in nxt:
+            in_e[f].append(e.getID())
+    cont: dict[str, str] = {}
+    if rule == "decisions":
+        for e in drive_edges:
+            fw = [f for f in out_e[e.getID()] if not is_reverse(e, by_id[f])]
+            if len(fw) == 1:
+                f = fw[0]
+                back = [g for g in in_e[f] if not is_reverse(by_id[f], by_id[g])]
+                if back == [e.getID()] and f != e.getID():
+                    cont[e.getID()] = f
+    has_pred = set(cont.values())
+    chains: list[list[str]] = []
+    seen: set[str] = set()
+    order = sorted(ids, key=_natural_key)
+    for start in [x for x in order if x not in has_pred] + order:
+        if start in seen:
+            continue
+        ch = [start]
+        seen.add(start)
+        while ch[-1] in cont and cont[ch[-1]] not in seen:
+            ch.append(cont[ch[-1]])
+            seen.add(ch[-1])
+        chains.append(ch)
+    by_edges = {lk.drive_edges: lk.id for lk in links if lk.drive_edges}
+    taken = {lk.id for lk in links}
+    dls: list[DriveLink] = []
+    for ch in chains:
+        es = tuple(ch)
+        a, b = by_id[es[0]].getFromNode().getID(), by_id[es[-1]].getToNode().getID()
+        lid = by_edges.get(es)
+        walk = lid
+        if lid is None:
+            lid, k = link_id(a, b), 1
+            while lid in taken:
+                k += 1
+                lid = f"{link_id(a, b)}~{k}"
+        taken.add(lid)
+        length = float(sum(by_id[x].getLength() for x in es))
+        dls.append(DriveLink(lid, a, b, es, length, walk))
+    first = {d.edges[0]: d.id for d in dls}
+    succ: dict[str, tuple[str, ...]] = {}
+    for d in dls:
+        nxt = []
+        for f in out_e[d.edges[-1]]:
+            s = first.get(f)
+            if s is not None and s not in nxt:
+                nxt.append(s)
+        succ[d.id] = tuple(sorted(nxt, key=_natural_key))
+    g = nx.DiGraph()
+    g.add_nodes_from(succ)
+    for a, ss in succ.items():
+        g.add_edges_from((a, b) for b in ss)
+    comps = sorted(nx.strongly_connected_components(g),
+                   key=lambda c: (-len(c), min(_natural_key(x) for x in c)))
+    # every component of the largest size (a one-way circuit has two, one per direction)
+    keep = set().union(*(c for c in comps if len(c) == len(comps[0]))) if comps else set()
+    dropped = [d.id for d in dls if d.id not in keep]
+    if dropped:
+        warnings.append(
+            f"{len(dropped)} of {len(dls)} drive link(s) outside the shuttle's largest strongly "
+            f"connected component (dead ends, one-way stubs at the map edge); the shuttle "
+            f"does not use them: {', '.join(sorted(dropped, key=_natural_key)[:8])}"
+            + (" ..." if len(dropped) > 8 else ""))
+    kept = [d for d in dls if d.id in keep]
+    succ = {d.id: tuple(x for x in succ[d.id] if x in keep) for d in kept}
+    kept_edges = {e for d in kept for e in d.edges}
+    return kept, succ, kept_edges
 
 
 def load_network(
     net_path: str | Path,
     poly_path: str | Path | None = None,
     vclass: str = SHUTTLE_VCLASS,
+    node_rule: NodeRule = "auto",
+    glue_m: float = GLUE_M,
 ) -> PedestrianNetwork:
     """Read any SUMO network (netconvert- or netedit-written) as a :class:`PedestrianNetwork`.
 
@@ -382,121 +1074,210 @@ def load_network(
     poly_path : str or Path, optional
         Buildings. Default: ``X.poly.xml`` beside ``X.net.xml`` if it exists, else none.
     vclass : str
-        SUMO vehicle class of the shuttle; a link is drivable when an edge ``FROM->TO``
-        has a lane that allows it.
+        SUMO vehicle class of the shuttle; an edge is drivable when a lane allows it.
+    node_rule : {"auto", "junctions", "decisions"}
+        Which junctions are nodes (module notes). ``"auto"``: ``"decisions"`` for an
+        OpenStreetMap import, ``"junctions"`` otherwise (:func:`detect_node_rule`).
+    glue_m : float
+        ``"decisions"`` only: pedestrian lanes shorter than this (m) join their junctions into
+        one cluster.
 
     Raises
     ------
     InputError
-        Missing file, not a SUMO net, no pedestrian lanes, unreadable polygon file.
+        Missing file, not a SUMO net, no pedestrian lanes, unreadable polygon file, unknown
+        node rule.
     """
     import sumolib  # local: keeps `import sumo_net` light
 
     net_path = Path(net_path)
+    if node_rule not in ("auto", *NODE_RULES):
+        raise InputError(f"node_rule {node_rule!r}: expected one of auto, "
+                         f"{', '.join(NODE_RULES)}")
     _check_is_net(net_path)
     try:
         net = sumolib.net.readNet(str(net_path))
     except Exception as exc:  # sumolib raises assorted SAX/attribute errors on bad nets
         raise InputError(f"{net_path}: not a readable SUMO network ({exc})") from None
+    rule = detect_node_rule(net) if node_rule == "auto" else node_rule
 
-    groups: dict[tuple[str, str], list] = {}
-    drive: dict[tuple[str, str], str] = {}
     warnings: list[str] = []
-    for e in net.getEdges(withInternal=False):
-        if e.getFunction() not in ("", "normal"):
-            continue
-        a, b = e.getFromNode().getID(), e.getToNode().getID()
-        if a == b:
-            warnings.append(f"edge {e.getID()} is a loop at junction {a}; ignored")
-            continue
-        ped = [ln for ln in e.getLanes() if "pedestrian" in ln.getPermissions()]
-        if any(vclass in ln.getPermissions() for ln in e.getLanes()):
-            drive.setdefault((a, b), e.getID())
-        if ped:
-            groups.setdefault(tuple(sorted((a, b))), []).append((e, ped))
-        elif (a, b) in drive and drive[(a, b)] == e.getID():
-            warnings.append(f"edge {e.getID()} has no pedestrian lane; not a link")
-    if not groups:
+    pieces, drive_edges = _pieces(net, vclass, warnings)
+    if not pieces:
         raise InputError(f"{net_path}: the network has no pedestrian lanes (no lane allows "
                          "'pedestrian'; add sidewalks or footpaths)")
-
-    used: set[str] = set()
-    links: list[Link] = []
     lane_len: dict[str, float] = {}
-    for (a, b), members in groups.items():
-        shapes: list[np.ndarray] = []
-        lanes: list[str] = []
-        widths: list[float] = []
-        for _e, ped in members:
-            for ln in ped:
-                lane_len[ln.getID()] = float(ln.getLength())
-                widths.append(float(ln.getWidth()))
-        edges: list[str] = []
-        fwd: list[bool] = []
-        for e, ped in members:
-            edges.append(e.getID())
-            for ln in ped:
-                pts = np.asarray(ln.getShape(), dtype=float)[:, :2]
-                fwd.append(e.getFromNode().getID() == a)
-                if not fwd[-1]:
-                    pts = pts[::-1]
-                shapes.append(pts)
-                lanes.append(ln.getID())
-        centre = _centre_line(shapes)
-        geom = LineString(centre)
-        halfwidth = max(
-            float(geom.distance(LineString(sh).interpolate(0.5, normalized=True))) + w / 2.0
-            for sh, w in zip(shapes, widths, strict=True)
-        )
-        used.update((a, b))
-        for f, t, g, forward in ((a, b, geom, fwd), (b, a, geom.reverse(), [not x for x in fwd])):
-            links.append(
-                Link(
-                    id=link_id(f, t), from_node=f, to_node=t, geometry=g,
-                    length_m=float(g.length), ped_lanes=tuple(lanes), ped_edges=tuple(edges),
-                    drive_edge=drive.get((f, t)), lane_forward=tuple(forward),
-                    walk_halfwidth_m=round(halfwidth, 3),
-                )
-            )
+    for p in pieces:
+        for e in p.edges:
+            for ln in e.getLanes():
+                if "pedestrian" in ln.getPermissions():
+                    lane_len[ln.getID()] = float(ln.getLength())
+
+    # clusters and nodes
+    uf = _UnionFind()
+    for p in pieces:
+        uf.find(p.a)
+        uf.find(p.b)
+        if rule == "decisions" and p.lane_len_max < glue_m:
+            p.glue = True
+            uf.union(p.a, p.b)
+    cluster_of = {j: uf.find(j) for j in list(uf.parent)}
+    members: dict[str, list[str]] = defaultdict(list)
+    for j, c in cluster_of.items():
+        members[c].append(j)
+    degree: dict[str, int] = defaultdict(int)
+    for p in pieces:
+        if not p.glue:
+            degree[cluster_of[p.a]] += 1
+            degree[cluster_of[p.b]] += 1
+    glue_graphs: dict[str, nx.Graph] = defaultdict(nx.Graph)
+    for i, p in enumerate(pieces):
+        if p.glue:
+            g = glue_graphs[cluster_of[p.a]]
+            length = float(p.centre.length)
+            if not g.has_edge(p.a, p.b) or g.edges[p.a, p.b]["length_m"] > length:
+                g.add_edge(p.a, p.b, piece=i, length_m=length)
+    if rule == "junctions":
+        node_set = set(members)
+    else:
+        node_set = {c for c in members if degree[c] != 2}
+    while True:
+        chains, rings = _walk_chains(pieces, cluster_of, node_set, glue_graphs)
+        promote: set[str] = set()
+        for ch in chains:
+            if ch.start != ch.end:
+                continue
+            # a path from a node back to itself: its middle junction becomes a node
+            inner = [cluster_of[pieces[i].b if along else pieces[i].a]
+                     for i, along in ch.steps[:-1]]
+            inner = [c for c in dict.fromkeys(inner) if c not in node_set]
+            if inner:
+                promote.add(inner[len(inner) // 2])
+        for ring in rings:
+            promote.add(cluster_of[pieces[ring[0]].a])
+        if not promote:
+            break
+        node_set |= promote
+    node_of_cluster = {c: min(members[c], key=_natural_key) for c in node_set}
+
+    # links
+    links: list[Link] = []
+    by_pair: dict[tuple[str, ...], list[tuple[str, str, _Chain, dict[str, Any]]]] = \
+        defaultdict(list)
+    for ch in chains:
+        a, b = node_of_cluster[ch.start], node_of_cluster[ch.end]
+        if a == b:
+            # both ends in one junction cluster: a way inside the node, walked as glue
+            for i, _along in ch.steps:
+                p = pieces[i]
+                g = glue_graphs[cluster_of[p.a]]
+                if cluster_of[p.a] == cluster_of[p.b] and not g.has_edge(p.a, p.b):
+                    g.add_edge(p.a, p.b, piece=i, length_m=float(p.centre.length))
+            if rule == "junctions":
+                warnings.append(f"path of edge {pieces[ch.steps[0][0]].edges[0].getID()} is a "
+                                f"loop at node {a}; ignored")
+            continue
+        d = _compose(pieces, ch, node_of_cluster, cluster_of)
+        if len(ch.steps) == 1:
+            p = pieces[ch.steps[0][0]]
+            # a single piece keeps the piece's own orientation (a < b) as the canonical one
+            if not ch.steps[0][1]:
+                ch = _Chain([(ch.steps[0][0], True)], ch.end, ch.start)
+                d = _compose(pieces, ch, node_of_cluster, cluster_of)
+                a, b = b, a
+        elif b < a:
+            ch = _Chain([(i, not f) for i, f in reversed(ch.steps)], ch.end, ch.start)
+            d = _compose(pieces, ch, node_of_cluster, cluster_of)
+            a, b = b, a
+        by_pair[tuple(sorted((a, b)))].append((a, b, ch, d))
+    end_junction: dict[tuple[str, str], str] = {}
+    for group in by_pair.values():
+        group.sort(key=lambda cd: (round(float(cd[3]["geometry"].length), 2),
+                                   _natural_key(cd[3]["edges"][0])))
+        for k, (a, b, ch, d) in enumerate(group):
+            suffix = "" if k == 0 else f"~{k + 1}"
+            first, last = pieces[ch.steps[0][0]], pieces[ch.steps[-1][0]]
+            j0 = first.a if ch.steps[0][1] else first.b
+            j1 = last.b if ch.steps[-1][1] else last.a
+            for f, t, dd, fwd, (js, jt) in ((a, b, d, True, (j0, j1)),
+                                            (b, a, _reverse_attrs(d), False, (j1, j0))):
+                drive = _chain_drive(pieces, ch, fwd)
+                lid = link_id(f, t) + suffix
+                end_junction[(lid, "from")], end_junction[(lid, "to")] = js, jt
+                links.append(Link(
+                    id=lid, from_node=f, to_node=t, geometry=dd["geometry"],
+                    length_m=float(dd["geometry"].length), ped_lanes=tuple(dd["lanes"]),
+                    ped_edges=tuple(dd["edges"]), drive_edge=drive[0] if drive else None,
+                    lane_forward=tuple(dd["lane_fwd"]),
+                    walk_halfwidth_m=round(dd["halfwidth"], 3), pieces=dd["pieces"],
+                    lane_piece=tuple(dd["lane_piece"]), walk_path=tuple(dd["walk"]),
+                    drive_edges=drive, via_junctions=tuple(dd["via"]),
+                ))
     links.sort(key=lambda lk: _natural_key(lk.id))
+
+    # nodes
     nodes: dict[str, tuple[float, float]] = {}
-    for nd in sorted(net.getNodes(), key=lambda n: _natural_key(n.getID())):
-        if nd.getType() == "internal":
-            continue
-        if nd.getID() in used or nd.getIncoming() or nd.getOutgoing():
-            x, y = nd.getCoord()[:2]
-            nodes[nd.getID()] = (float(x), float(y))
+    node_junctions: dict[str, tuple[str, ...]] = {}
+    if rule == "junctions":
+        used = {lk.from_node for lk in links}
+        for nd in sorted(net.getNodes(), key=lambda n: _natural_key(n.getID())):
+            if nd.getType() == "internal":
+                continue
+            if nd.getID() in used or nd.getIncoming() or nd.getOutgoing():
+                x, y = nd.getCoord()[:2]
+                nodes[nd.getID()] = (float(x), float(y))
+    else:
+        for c in sorted(node_set, key=lambda c: _natural_key(node_of_cluster[c])):
+            js = sorted(members[c], key=_natural_key)
+            xy = np.mean([net.getNode(j).getCoord()[:2] for j in js], axis=0)
+            nodes[node_of_cluster[c]] = (float(xy[0]), float(xy[1]))
+            node_junctions[node_of_cluster[c]] = tuple(js)
 
-    edge_to_link = {lk.drive_edge: lk.id for lk in links if lk.drive_edge}
-    successors: dict[str, tuple[str, ...]] = {}
-    for lk in links:
-        if not lk.drive_edge:
-            continue
-        out = []
-        for nxt in net.getEdge(lk.drive_edge).getOutgoing():
-            lid = edge_to_link.get(nxt.getID())
-            if lid is not None and lid not in out:
-                out.append(lid)
-        successors[lk.id] = tuple(sorted(out, key=_natural_key))
+    # the shuttle's network
+    dls, successors, kept_edges = _drive_network(net, drive_edges, rule, links, warnings)
+    links = [lk if all(e in kept_edges for e in lk.drive_edges) else
+             _replace(lk, drive_edge=None, drive_edges=()) for lk in links]
 
+    buildings: list[Polygon] = []
     if poly_path is None:
         beside = net_path.with_name(net_path.name.removesuffix(".net.xml") + ".poly.xml")
-        buildings = read_buildings(beside) if beside.is_file() else []
-    else:
-        buildings = read_buildings(Path(poly_path))
+        poly_path = beside if beside.is_file() else None
+    if poly_path is not None:
+        rep = read_building_polygons(Path(poly_path))
+        buildings = rep.kept
+        warnings.extend(rep.warnings(Path(poly_path)))
 
     pn = PedestrianNetwork(nodes, links, buildings=buildings, drive_successors=successors,
-                           source=net_path, warnings=warnings, lane_lengths_m=lane_len)
+                           source=net_path, warnings=warnings, lane_lengths_m=lane_len,
+                           drive_links=dls, node_rule=rule, node_junctions=node_junctions)
+    pn._link_end_junction = end_junction
+    pn._glue = {node_of_cluster[c]: _glue_walk_graph(glue_graphs[c], pieces)
+                for c in node_set if c in glue_graphs}
     for n in pn.isolated_nodes():
         pn.warnings.append(f"junction {n} is isolated (no pedestrian path)")
     for lk in links:
         if lk.length_m < 5.0 and lk.from_node < lk.to_node:
             pn.warnings.append(f"path {lk.path_id} is only {lk.length_m:.1f} m long (< 5 m)")
+    pn.warnings = _collapse(pn.warnings)
     return pn
+
+
+def _glue_walk_graph(g: nx.Graph, pieces: list[_Piece]) -> nx.Graph:
+    out = nx.Graph()
+    for u, v, data in g.edges(data=True):
+        p = pieces[data["piece"]]
+        e = p.edges[0]
+        out.add_edge(u, v, edge=e.getID(), **{"from": e.getFromNode().getID()},
+                     length_m=data["length_m"])
+    return out
+
+
+def _replace(lk: Link, **kw: Any) -> Link:
+    from dataclasses import replace
+
+    return replace(lk, **kw)
 
 
 def _natural_key(s: str) -> tuple:
     """Sort key that orders '2' before '10' and 'n2->n10' sensibly."""
-    import re
-
     return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", s))
