@@ -2,9 +2,10 @@
 
 Builds (netconvert) a footway A - B - C - D whose middle lane B->C is squeezed between the
 walkingareas of two three-way junctions, for a range of junction spacings, sends Poisson walkers
-A -> D over it (the project's default walker vType: N(1.5, 0.4) m/s truncated to [0.75, 2.5], striping model without dawdling, 0.1 s steps, as in
-a campus run) and compares the loop's count (placed in the middle of the lane, walkForward) with
-the number of walkers that crossed the lane. Prints one row per lane length.
+A -> D over it (the project's default walker vType: N(1.5, 0.4) m/s truncated to
+[0.75, 2.5]; striping model without dawdling; 0.1 s steps, as in a campus run) and compares
+the loop's count (middle of the lane, walkForward) with the walkers that crossed the lane.
+Prints one row per lane length.
 
     python benchmarks/e1_min_lane_length.py [--walkers 400] [--seed 1] [--step 0.1]
 """
@@ -20,7 +21,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sumo_net.build import sumo_binary, sumo_env  # noqa: E402
+from sumo_net.build import sumo_binary, sumo_env
 
 SPACINGS_M = (3.05, 3.1, 3.15, 3.2, 3.25, 3.3, 3.35, 3.4, 3.45, 3.5, 3.6, 3.8, 4.0, 5.0, 8.0)
 

@@ -1,7 +1,17 @@
-"""Figures of a run: per-link rates with CIs for the three methods (paper Fig. 7) and a map."""
+"""Figures of a run: per-link rates with CIs for the three methods (paper Fig. 7) and a map.
+
+Both figures scale to imported campuses of thousands of links: the map draws every link,
+building and node as one collection each (no per-link shapely offsets, which also fail on
+degenerate lines), and the rate figure shows at most :data:`MAX_RATE_LINKS` links (the ones
+with the widest moving-observer intervals, i.e. the least certain) beside an estimate-versus-
+truth scatter of all links. :func:`write_run_figures` draws both and turns any figure error
+into a warning, so a figure can never cost a run its other outputs.
+"""
 
 from __future__ import annotations
 
+import warnings
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +23,21 @@ from sumo_net.network import PedestrianNetwork
 COLORS = {"moving_observer": "tab:blue", "stationary_counter": "tab:red",
           "ground_truth": "black"}
 
+#: Links drawn one by one in the rate figure; beyond this, the widest intervals are shown.
+MAX_RATE_LINKS = 80
+
+#: Nodes labelled with their id on the map; beyond this, nodes are plain dots.
+MAX_NODE_LABELS = 60
+
+#: Upper end of the map's colour scale: this quantile of the estimated rates. Links above it
+#: are drawn in the top colour and marked (a link seen for a few seconds can have a rate many
+#: times the others, which would leave every other link at the bottom of the scale).
+COLOR_QUANTILE = 0.95
+
+#: Directed links are drawn this far (m) to the right of their centre line, so that the two
+#: links of a path sit side by side.
+LINK_OFFSET_M = 2.5
+
 
 def _plt():
     import matplotlib
@@ -23,15 +48,10 @@ def _plt():
     return plt
 
 
-def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "") -> None:
-    """Per-link estimate and CI of each method (moving observer, counter, truth)."""
-    plt = _plt()
-    links = list(dict.fromkeys(est["link"]))
-    x = np.arange(len(links))
-    fig, ax = plt.subplots(figsize=(max(8, 0.22 * len(links)), 4.2))
+def _errorbars(ax, x: np.ndarray, est: pd.DataFrame, links: list[str]) -> None:
     offsets = {"moving_observer": -0.2, "stationary_counter": 0.2, "ground_truth": 0.0}
     for method, g in est.groupby("method", sort=False):
-        g = g.set_index("link").reindex(links)
+        g = g.drop_duplicates("link").set_index("link").reindex(links)
         r = g["rate_per_min"].to_numpy(float)
         lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
         xo = x + offsets.get(method, 0.0)
@@ -39,67 +59,211 @@ def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "") -> None:
             ax.scatter(xo, r, marker="_", s=120, color=COLORS[method], label="ground truth",
                        zorder=3)
             continue
-        ok = np.isfinite(lo) & np.isfinite(hi)
+        ok = np.isfinite(lo) & np.isfinite(hi) & np.isfinite(r)
         ax.errorbar(xo[ok], r[ok], yerr=[r[ok] - lo[ok], hi[ok] - r[ok]], fmt="o", ms=3,
                     lw=1, capsize=2, color=COLORS.get(method), label=method.replace("_", " "))
+
+
+def widest_links(est: pd.DataFrame, n: int, method: str = "moving_observer") -> list[str]:
+    """The ``n`` links with the widest finite ``method`` intervals (then the rest in network
+    order), in network order."""
+    order = list(dict.fromkeys(est["link"]))
+    g = est[est["method"] == method].drop_duplicates("link").set_index("link")
+    width = (g["upper_per_min"] - g["lower_per_min"]).reindex(order).to_numpy(float)
+    width = np.where(np.isfinite(width), width, -np.inf)
+    pick = set(np.asarray(order, dtype=object)[np.argsort(-width, kind="stable")[:n]])
+    return [lid for lid in order if lid in pick]
+
+
+def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "",
+                    max_links: int = MAX_RATE_LINKS) -> None:
+    """Per-link estimate and CI of each method (moving observer, counter, truth).
+
+    Up to ``max_links`` links, one column each. With more links the figure shows the
+    ``max_links`` links with the widest moving-observer intervals, and beside them every
+    link's estimate against its true rate, so its size does not grow with the network.
+    """
+    plt = _plt()
+    all_links = list(dict.fromkeys(est["link"]))
+    many = len(all_links) > max_links
+    links = widest_links(est, max_links) if many else all_links
+    x = np.arange(len(links))
+    if many:
+        fig, (ax, sc) = plt.subplots(1, 2, figsize=(0.22 * max_links + 5.5, 4.6),
+                                     gridspec_kw={"width_ratios": [0.22 * max_links, 4.5]})
+    else:
+        fig, ax = plt.subplots(figsize=(max(8, 0.22 * len(links)), 4.2))
+    _errorbars(ax, x, est, links)
     ax.set_xticks(x, links, rotation=90, fontsize=6)
     ax.set_ylabel("arrival rate (ped/min)")
     ax.set_xlim(-1, len(links))
     # links seen for a few seconds have huge upper bounds: keep the scale of the rates
     truth = est.loc[est["method"] == "ground_truth", "rate_per_min"].to_numpy(float)
     top = 4.0 * float(np.nanmax(truth)) if np.isfinite(truth).any() else None
+    if top is not None and not top > 0:
+        top = None
     ax.set_ylim(0, top)
     if top is not None and np.nanmax(est["upper_per_min"].to_numpy(float), initial=0) > top:
         ax.text(0.01, 0.97, "upper bounds above the axis are cut", transform=ax.transAxes,
                 fontsize=7, va="top", color="0.4")
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
+    if many:
+        ax.set_title(f"{len(links)} of {len(all_links)} links: the widest moving-observer "
+                     "intervals", fontsize=8)
+        t = est[est["method"] == "ground_truth"].drop_duplicates("link").set_index("link")
+        for method in ("moving_observer", "stationary_counter"):
+            g = est[est["method"] == method].drop_duplicates("link").set_index("link")
+            tr = t["rate_per_min"].reindex(g.index).to_numpy(float)
+            sc.scatter(tr, g["rate_per_min"].to_numpy(float), s=4, alpha=0.5,
+                       color=COLORS[method], label=method.replace("_", " "))
+        lim = top or 1.0
+        sc.plot([0, lim], [0, lim], color="black", lw=0.8)
+        sc.set_xlim(0, lim)
+        sc.set_ylim(0, lim)
+        sc.set_xlabel("true rate (ped/min)")
+        sc.set_ylabel("estimate (ped/min)")
+        sc.set_title(f"all {len(all_links)} links", fontsize=8)
+        sc.legend(fontsize=7, loc="upper left")
     if title:
-        ax.set_title(title, fontsize=9)
+        fig.suptitle(title, fontsize=9) if many else ax.set_title(title, fontsize=9)
     fig.tight_layout()
     atomic_write(path, lambda p: fig.savefig(p, dpi=130, format="png"))
     plt.close(fig)
 
 
+def offset_right(coords: np.ndarray, d_m: float) -> np.ndarray:
+    """A polyline moved ``d_m`` to the right of its direction, vertex by vertex.
+
+    Each vertex moves along the mean of its adjacent segments' right normals (no mitre
+    correction: at the small offsets of a map drawing that is invisible). Zero-length
+    segments get no normal; a line without any length is returned unchanged.
+
+    Parameters
+    ----------
+    coords : ndarray, shape (m, 2)
+    d_m : float
+
+    Returns
+    -------
+    ndarray, shape (m, 2)
+    """
+    pts = np.asarray(coords, dtype=float)[:, :2]
+    if len(pts) < 2:
+        return pts
+    seg = np.diff(pts, axis=0)
+    length = np.hypot(seg[:, 0], seg[:, 1])
+    ok = length > 1e-9
+    if not ok.any():
+        return pts
+    nrm = np.zeros_like(seg)
+    nrm[ok] = np.column_stack([seg[ok, 1], -seg[ok, 0]]) / length[ok, None]
+    vert = np.zeros_like(pts)
+    vert[:-1] += nrm
+    vert[1:] += nrm
+    size = np.hypot(vert[:, 0], vert[:, 1])
+    good = size > 1e-9
+    vert[good] /= size[good, None]
+    return pts + d_m * vert
+
+
 def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
-                  poses: pd.DataFrame | None = None, method: str = "moving_observer") -> None:
+                  poses: pd.DataFrame | None = None, method: str = "moving_observer",
+                  quantile: float = COLOR_QUANTILE) -> None:
     """The network with each directed link coloured by its estimated rate (ped/min).
 
     The two links of a path are drawn side by side (offset to the right of their direction).
+    The colour scale ends at the ``quantile`` of the estimated rates; links above it are drawn
+    in the top colour and marked with a red triangle at their middle.
     """
     plt = _plt()
-    from matplotlib.collections import LineCollection
+    from matplotlib.collections import LineCollection, PolyCollection
 
-    g = est[est["method"] == method].set_index("link")
+    g = est[est["method"] == method].drop_duplicates("link").set_index("link")
     fig, ax = plt.subplots(figsize=(8, 7))
-    for b in net.buildings:
-        xs, ys = b.exterior.xy
-        ax.fill(xs, ys, color="0.85", lw=0)
+    if net.buildings:
+        ax.add_collection(PolyCollection(
+            [np.asarray(b.exterior.coords)[:, :2] for b in net.buildings],
+            facecolors="0.85", edgecolors="none"))
+    rates = g["rate_per_min"]
     segs, vals = [], []
     for lk in net.links.values():
-        off = lk.geometry.offset_curve(-2.5)
-        segs.append(np.asarray(off.coords))
-        vals.append(g["rate_per_min"].get(lk.id, np.nan))
+        segs.append(offset_right(np.asarray(lk.geometry.coords), LINK_OFFSET_M))
+        vals.append(rates.get(lk.id, np.nan))
     v = np.asarray(vals, dtype=float)
     seen = np.isfinite(v)
     ax.add_collection(LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if not ok],
                                      colors="0.6", linewidths=1.5, linestyles="dotted"))
-    lc = LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if ok], array=v[seen],
-                        cmap="viridis", linewidths=3)
+    vmax = float(np.quantile(v[seen], quantile)) if seen.any() else 1.0
+    vmax = vmax if vmax > 0 else max(float(np.max(v[seen], initial=0.0)), 1.0)
+    lc = LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if ok],
+                        array=np.minimum(v[seen], vmax), cmap="viridis",
+                        linewidths=3 if len(net.links) <= 500 else 1.2)
+    lc.set_clim(0.0, vmax)
     ax.add_collection(lc)
-    fig.colorbar(lc, ax=ax, label=f"{method.replace('_', ' ')} rate (ped/min)", shrink=0.8)
-    for n, (x, y) in net.nodes.items():
-        ax.annotate(n, (x, y), fontsize=7, ha="center", va="center",
-                    bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "lw": 0.5})
+    high = seen & (v > vmax)
+    note = ""
+    if high.any():
+        mids = np.array([sg[len(sg) // 2] for sg, h in zip(segs, high, strict=True) if h])
+        ax.plot(mids[:, 0], mids[:, 1], "^", color="tab:red", ms=4, ls="none")
+        note = (f"; ▲ {int(high.sum())} link(s) above the {quantile:.0%} quantile "
+                f"({vmax:.2g} ped/min)")
+    fig.colorbar(lc, ax=ax, label=f"{method.replace('_', ' ')} rate (ped/min)", shrink=0.8,
+                 extend="max" if high.any() else "neither")
+    xy = np.array(list(net.nodes.values()), dtype=float).reshape(-1, 2)
+    if len(net.nodes) <= MAX_NODE_LABELS:
+        for n, (x, y) in net.nodes.items():
+            ax.annotate(n, (x, y), fontsize=7, ha="center", va="center",
+                        bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "lw": 0.5})
+    elif len(xy):
+        ax.plot(xy[:, 0], xy[:, 1], ".", color="black", ms=2, ls="none")
     if poses is not None and len(poses):
         ax.plot(poses["x_m"].to_numpy()[::20], poses["y_m"].to_numpy()[::20], ".", ms=0.5,
                 color="tab:orange", alpha=0.4)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    ax.set_title("directed links drawn on their right-hand side; dotted: not observed",
+    ax.set_title("directed links drawn on their right-hand side; dotted: not observed" + note,
                  fontsize=8)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
     atomic_write(path, lambda p: fig.savefig(p, dpi=130, format="png"))
     plt.close(fig)
+
+
+def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, title: str = "",
+                      poses: pd.DataFrame | None = None,
+                      warn: Callable[[str], None] | None = None) -> list[str]:
+    """Draw ``rates.png`` and ``map.png`` into ``out``; a figure that fails is skipped.
+
+    Parameters
+    ----------
+    net, est, poses
+        As for :func:`plot_rate_map`.
+    out : Path
+        Output directory.
+    title : str
+        Title of the rate figure.
+    warn : callable, optional
+        Called with each failure message (default: :func:`warnings.warn`).
+
+    Returns
+    -------
+    list of str
+        One line per figure that could not be drawn (``"map.png not written: ..."``); the
+        other outputs of the run are unaffected.
+    """
+    problems: list[str] = []
+    jobs: list[tuple[str, Callable[[], None]]] = [
+        ("rates.png", lambda: plot_link_rates(est, out / "rates.png", title=title)),
+        ("map.png", lambda: plot_rate_map(net, est, out / "map.png", poses=poses)),
+    ]
+    for name, job in jobs:
+        try:
+            job()
+        except Exception as exc:  # a figure must never cost the run its other outputs
+            _plt().close("all")
+            msg = f"{name} not written: {type(exc).__name__}: {exc}"
+            problems.append(msg)
+            (warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3)))(msg)
+    return problems
