@@ -700,8 +700,10 @@ class _Piece:
     centre: LineString  # oriented a -> b
     halfwidth: float
     lane_len_max: float
-    drive: dict[tuple[str, str], str]  # (from, to) -> edge id the shuttle drives
+    drive: dict[tuple[str, str], str]  # (from, to) junction ids -> edge the shuttle drives
     glue: bool = False
+    ja: str = ""  # SUMO junctions of a and b (a, b are walk vertices: a junction, or one
+    jb: str = ""  # side "J/k" of a junction whose walkingareas are not connected)
 
 
 def _same_way(e: Any, f: Any) -> bool:
@@ -748,6 +750,7 @@ def _pieces(net: Any, vclass: str, warnings: list[str]) -> tuple[list[_Piece], l
                     part.append(walk[j])
                     break
             pieces.append(_make_piece(a, b, part, members, vclass))
+    pieces = _split_sides(pieces, _walk_sides(net), vclass, groups)
     if no_ped:
         warnings.extend(f"edge {x} has no pedestrian lane; not a link" for x in no_ped)
     return pieces, drive_edges
@@ -787,7 +790,77 @@ def _make_piece(a: str, b: str, part: list[tuple[Any, list]], members: list[tupl
             continue
         if any(_same_way(e, f) for e, _p in part):
             drive[key] = f.getID()
-    return _Piece(a, b, [e for e, _p in part], lanes, geom, halfwidth, max(lengths), drive)
+    return _Piece(a, b, [e for e, _p in part], lanes, geom, halfwidth, max(lengths), drive,
+                  ja=a, jb=b)
+
+
+def _walk_sides(net: Any) -> dict[tuple[str, str], str]:
+    """(normal pedestrian lane id, "s" | "e") -> walk vertex of that lane end.
+
+    Lane ends at a junction that reach each other over its walkingareas and crossings share a
+    vertex named after the junction; a junction whose walkingareas fall apart (no crossing
+    between two sides of a road) gets one vertex per side: ``J``, ``J/2``, ``J/3`` ... in the
+    order of their smallest lane id.
+    """
+    uf = _UnionFind()
+    ends: dict[tuple[str, str], str] = {}
+
+    def key(ln: Any, at_end: bool) -> str:
+        if ln.getEdge().getFunction() in ("walkingarea", "crossing", "internal"):
+            return ln.getID()
+        return f"{ln.getID()}\0{'e' if at_end else 's'}"
+
+    for e in net.getEdges(withInternal=True):
+        normal = e.getFunction() in ("", "normal")
+        for ln in e.getLanes():
+            if "pedestrian" not in ln.getPermissions():
+                continue
+            if normal:
+                ends[(ln.getID(), "s")] = e.getFromNode().getID()
+                ends[(ln.getID(), "e")] = e.getToNode().getID()
+                uf.find(key(ln, False))
+                uf.find(key(ln, True))
+            for c in ln.getOutgoing():
+                to = c.getToLane()
+                if "pedestrian" in to.getPermissions():
+                    uf.union(key(ln, True), key(to, False))
+    by_junction: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
+    for (lane, end), j in ends.items():
+        root = uf.find(f"{lane}\0{end}")
+        by_junction[j][root].append(lane)
+    out: dict[tuple[str, str], str] = {}
+    for j, roots in by_junction.items():
+        order = sorted(roots, key=lambda r: min(_natural_key(x) for x in roots[r]))
+        name = {r: (j if k == 0 else f"{j}/{k + 1}") for k, r in enumerate(order)}
+        for (lane, end), jj in ends.items():
+            if jj == j:
+                out[(lane, end)] = name[uf.find(f"{lane}\0{end}")]
+    return out
+
+
+def _split_sides(pieces: list[_Piece], side: dict[tuple[str, str], str], vclass: str,
+                 members_of: dict[tuple[str, str], list[tuple[Any, list]]]) -> list[_Piece]:
+    """Give each piece its walk vertices; a piece whose lanes end at different sides of a
+    junction splits into one piece per pair of sides."""
+    out: list[_Piece] = []
+    for p in pieces:
+        groups: dict[tuple[str, str], list[str]] = {}
+        for lane, fwd in p.lanes:
+            sa = side.get((lane, "s" if fwd else "e"), p.a)
+            sb = side.get((lane, "e" if fwd else "s"), p.b)
+            groups.setdefault((sa, sb), []).append(lane)
+        if len(groups) == 1:
+            (sa, sb), = groups
+            p.a, p.b = sa, sb
+            out.append(p)
+            continue
+        for (sa, sb), lanes in groups.items():
+            part = [(e, [ln for ln in e.getLanes() if ln.getID() in lanes]) for e in p.edges]
+            q = _make_piece(p.ja, p.jb, [x for x in part if x[1]], members_of[(p.ja, p.jb)],
+                            vclass)
+            q.a, q.b = sa, sb
+            out.append(q)
+    return out
 
 
 class _UnionFind:
@@ -928,9 +1001,12 @@ def _pick_walk(opts: list[list[tuple[str, bool]]]) -> list[tuple[str, bool]]:
 
 
 def _reverse_attrs(d: dict[str, Any]) -> dict[str, Any]:
-    total = float(d["geometry"].length)
-    steps = tuple(LinkPiece(p.kind, p.ids, max(0.0, total - p.start_m - p.length_m), p.length_m)
-                  for p in reversed(d["pieces"]))
+    steps_l: list[LinkPiece] = []
+    s = 0.0
+    for p in reversed(d["pieces"]):
+        steps_l.append(LinkPiece(p.kind, p.ids, s, p.length_m))
+        s += p.length_m
+    steps = tuple(steps_l)
     n = len(d["pieces"])
     return {"geometry": d["geometry"].reverse(), "pieces": steps, "lanes": d["lanes"],
             "lane_fwd": [not f for f in d["lane_fwd"]],
@@ -947,7 +1023,7 @@ def _chain_drive(pieces: list[_Piece], chain: _Chain, forward: bool) -> tuple[st
     for i, along in steps:
         p = pieces[i]
         go_ab = along == forward
-        e = p.drive.get((p.a, p.b) if go_ab else (p.b, p.a))
+        e = p.drive.get((p.ja, p.jb) if go_ab else (p.jb, p.ja))
         if e is None:
             return ()
         out.append(e)
@@ -1041,12 +1117,17 @@ def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link
     g.add_nodes_from(succ)
     for a, ss in succ.items():
         g.add_edges_from((a, b) for b in ss)
-    comps = sorted(nx.strongly_connected_components(g),
+    # only components with a cycle let the shuttle drive on for ever
+    comps = sorted((c for c in nx.strongly_connected_components(g)
+                    if len(c) > 1 or any(x in succ[x] for x in c)),
                    key=lambda c: (-len(c), min(_natural_key(x) for x in c)))
     # every component of the largest size (a one-way circuit has two, one per direction)
     keep = set().union(*(c for c in comps if len(c) == len(comps[0]))) if comps else set()
     dropped = [d.id for d in dls if d.id not in keep]
-    if dropped:
+    if dls and not comps:
+        warnings.append(f"the shuttle has no cycle to drive ({len(dls)} drive link(s), none "
+                        "of them on a loop it can drive round)")
+    elif dropped:
         warnings.append(
             f"{len(dropped)} of {len(dls)} drive link(s) outside the shuttle's largest strongly "
             f"connected component (dead ends, one-way stubs at the map edge); the shuttle "
@@ -1096,7 +1177,8 @@ def load_network(
                          f"{', '.join(NODE_RULES)}")
     _check_is_net(net_path)
     try:
-        net = sumolib.net.readNet(str(net_path))
+        net = sumolib.net.readNet(str(net_path), withInternal=True,
+                                  withPedestrianConnections=True)
     except Exception as exc:  # sumolib raises assorted SAX/attribute errors on bad nets
         raise InputError(f"{net_path}: not a readable SUMO network ({exc})") from None
     rule = detect_node_rule(net) if node_rule == "auto" else node_rule
@@ -1140,7 +1222,8 @@ def load_network(
     if rule == "junctions":
         node_set = set(members)
     else:
-        node_set = {c for c in members if degree[c] != 2}
+        # degree 0: a cluster of glue only (a side reached by no path) is no node
+        node_set = {c for c in members if degree[c] not in (0, 2)}
     while True:
         chains, rings = _walk_chains(pieces, cluster_of, node_set, glue_graphs)
         promote: set[str] = set()
@@ -1218,6 +1301,7 @@ def load_network(
     # nodes
     nodes: dict[str, tuple[float, float]] = {}
     node_junctions: dict[str, tuple[str, ...]] = {}
+    junction_of = {v: j for p in pieces for v, j in ((p.a, p.ja), (p.b, p.jb))}
     if rule == "junctions":
         used = {lk.from_node for lk in links}
         for nd in sorted(net.getNodes(), key=lambda n: _natural_key(n.getID())):
@@ -1226,10 +1310,13 @@ def load_network(
             if nd.getID() in used or nd.getIncoming() or nd.getOutgoing():
                 x, y = nd.getCoord()[:2]
                 nodes[nd.getID()] = (float(x), float(y))
+        for v in sorted(used - set(nodes), key=_natural_key):  # sides "J/k" of a junction
+            x, y = net.getNode(junction_of[v]).getCoord()[:2]
+            nodes[v] = (float(x), float(y))
     else:
         for c in sorted(node_set, key=lambda c: _natural_key(node_of_cluster[c])):
             js = sorted(members[c], key=_natural_key)
-            xy = np.mean([net.getNode(j).getCoord()[:2] for j in js], axis=0)
+            xy = np.mean([net.getNode(junction_of[j]).getCoord()[:2] for j in js], axis=0)
             nodes[node_of_cluster[c]] = (float(xy[0]), float(xy[1]))
             node_junctions[node_of_cluster[c]] = tuple(js)
 
@@ -1267,8 +1354,8 @@ def _glue_walk_graph(g: nx.Graph, pieces: list[_Piece]) -> nx.Graph:
     for u, v, data in g.edges(data=True):
         p = pieces[data["piece"]]
         e = p.edges[0]
-        out.add_edge(u, v, edge=e.getID(), **{"from": e.getFromNode().getID()},
-                     length_m=data["length_m"])
+        start = u if e.getFromNode().getID() == (p.ja if p.a == u else p.jb) else v
+        out.add_edge(u, v, edge=e.getID(), **{"from": start}, length_m=data["length_m"])
     return out
 
 

@@ -302,9 +302,8 @@ def write_osm_xml(src: str | Path, dst: str | Path, bbox: BBox | None = None) ->
                 _, wid, refs, tags = el
                 if keep_nodes is None:
                     pieces = [refs]
-                elif len(refs) >= 4 and refs[0] == refs[-1] and all(
-                        r in keep_nodes for r in refs):
-                    pieces = [refs]
+                elif len(refs) >= 4 and refs[0] == refs[-1]:
+                    pieces = [refs] if any(r in inside for r in refs) else []
                 else:
                     pieces = _runs(refs, inside)
                 if not pieces:
