@@ -1286,6 +1286,10 @@ def load_network(
                                             (b, a, _reverse_attrs(d), False, (j1, j0))):
                 drive = _chain_drive(pieces, ch, fwd)
                 lid = link_id(f, t) + suffix
+                if len(dd["pieces"]) == 1:  # the exact length of this direction's geometry
+                    p0 = dd["pieces"][0]
+                    dd = {**dd, "pieces": (LinkPiece(p0.kind, p0.ids, 0.0,
+                                                     float(dd["geometry"].length)),)}
                 end_junction[(lid, "from")], end_junction[(lid, "to")] = js, jt
                 links.append(Link(
                     id=lid, from_node=f, to_node=t, geometry=dd["geometry"],

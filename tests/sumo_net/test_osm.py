@@ -213,19 +213,18 @@ def test_walkers_on_the_import_are_counted_exactly(imported, tmp_path):
     walker finishes, so each E1 set must count exactly the walkers whose route has its link."""
     import xml.etree.ElementTree as ET
 
-    import libsumo  # noqa: F401  (the session adapter is being reworked; drive SUMO directly)
+    import libsumo  # the session adapter is being reworked: drive SUMO directly
 
     from campus_scenario.counters import read_counts, write_counters
 
     res, net = imported
     rng = np.random.default_rng(3)
-    # routes: random walks of 4 links without immediate U-turns
+    # routes: every chain link (one direction), then up to 2 more links without U-turns
     routes = []
-    starts = [lk for lk in net.links.values() if len(lk.pieces) > 1]
-    for r in range(12):
-        lk = starts[int(rng.integers(len(starts)))]
+    starts = [lk for lk in net.links.values() if len(lk.pieces) > 1 and lk.from_node < lk.to_node]
+    for lk in starts:
         route = [lk.id]
-        for _ in range(3):
+        for _ in range(2):
             nxt = [x for x in net.links_from(net.link(route[-1]).to_node)
                    if x.id != net.link(route[-1]).reverse_id]
             if not nxt:
@@ -237,7 +236,7 @@ def test_walkers_on_the_import_are_counted_exactly(imported, tmp_path):
     for i, route in enumerate(routes):
         edges, back0, back1 = net.walk_edges(route)
         lines.append(f'<personFlow id="f{i}" type="walker" begin="0" end="300" '
-                     f'period="exp(0.05)" departPos="{"-0.1" if back0 else "0"}">'
+                     f'period="exp(0.04)" departPos="{"-0.1" if back0 else "0"}">'
                      f'<walk edges="{" ".join(edges)}" arrivalPos="{"0" if back1 else "-0.1"}"/>'
                      "</personFlow>")
     lines.append("</routes>")

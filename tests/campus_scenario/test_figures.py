@@ -1,0 +1,101 @@
+"""Run figures: big networks, degenerate lines, robust colour scale, errors become warnings."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from campus_scenario import figures
+from sumo_net.network import PedestrianNetwork
+
+
+def _net(k: int, spike: bool = True) -> PedestrianNetwork:
+    nodes = {f"{i}_{j}": (60.0 * i, 60.0 * j) for i in range(k) for j in range(k)}
+    paths: list[tuple] = [(f"{i}_{j}", f"{i + 1}_{j}") for i in range(k - 1) for j in range(k)]
+    paths += [(f"{i}_{j}", f"{i}_{j + 1}") for i in range(k) for j in range(k - 1)]
+    if spike:  # a centre line that doubles back (shapely's offset_curve -> MultiLineString)
+        nodes["s"] = (10.0, 0.0)
+        paths.append(("0_0", "s", [(0, 0), (5, 0), (5, 0.1), (4, 0), (10, 0)]))
+    return PedestrianNetwork.from_polylines(nodes, paths)
+
+
+def _est(net: PedestrianNetwork, outlier: bool = True) -> pd.DataFrame:
+    ids = net.link_ids
+    r = np.linspace(0.5, 2.0, len(ids))
+    mo = r.copy()
+    if outlier:
+        mo[0] = 500.0  # a link seen for a second
+    rows = [pd.DataFrame({"link": ids, "method": m, "rate_per_min": v, "lower_per_min": lo,
+                          "upper_per_min": hi})
+            for m, v, lo, hi in (("moving_observer", mo, mo * 0.5, mo * 1.5 + np.arange(len(ids))),
+                                 ("stationary_counter", r, r * 0.9, r * 1.1),
+                                 ("ground_truth", r, np.nan, np.nan))]
+    return pd.concat(rows, ignore_index=True)
+
+
+def test_offset_right_handles_degenerate_lines():
+    np.testing.assert_allclose(figures.offset_right(np.array([[0, 0], [10, 0]]), 2.5),
+                               [[0, -2.5], [10, -2.5]])
+    same = np.array([[3.0, 4.0], [3.0, 4.0]])
+    np.testing.assert_array_equal(figures.offset_right(same, 2.5), same)
+    spike = np.array([[0, 0], [5, 0], [5, 0.1], [4, 0], [10, 0]], dtype=float)
+    assert figures.offset_right(spike, 2.5).shape == spike.shape
+
+
+def test_map_with_a_doubling_back_link_is_drawn(tmp_path):
+    net = _net(3)
+    figures.plot_rate_map(net, _est(net), tmp_path / "map.png")
+    assert (tmp_path / "map.png").stat().st_size > 0
+
+
+def test_rate_figure_size_does_not_grow_with_the_network(tmp_path):
+    from PIL import Image
+
+    net = _net(29, spike=False)  # 3,248 links
+    est = _est(net)
+    figures.plot_link_rates(est, tmp_path / "r.png")
+    w, h = Image.open(tmp_path / "r.png").size
+    assert len(net.links) > 3000 and w < 4000 and h < 1000
+    shown = figures.widest_links(est, figures.MAX_RATE_LINKS)
+    width = (est[est.method == "moving_observer"].set_index("link").eval(
+        "upper_per_min - lower_per_min"))
+    assert set(shown) == set(width.sort_values(ascending=False).index[:figures.MAX_RATE_LINKS])
+
+
+def test_colour_scale_is_clipped_at_the_quantile(tmp_path, monkeypatch):
+    net = _net(4, spike=False)
+    est = _est(net)
+    seen = {}
+    real = figures._plt
+
+    def spy():
+        plt = real()
+        orig = plt.Figure.colorbar
+
+        def colorbar(self, mappable, **kw):
+            seen["clim"] = mappable.get_clim()
+            seen["extend"] = kw.get("extend")
+            return orig(self, mappable, **kw)
+
+        monkeypatch.setattr(plt.Figure, "colorbar", colorbar)
+        return plt
+
+    monkeypatch.setattr(figures, "_plt", spy)
+    figures.plot_rate_map(net, est, tmp_path / "m.png")
+    mo = est[est.method == "moving_observer"].rate_per_min.to_numpy()
+    assert seen["clim"] == pytest.approx((0.0, np.quantile(mo, figures.COLOR_QUANTILE)))
+    assert seen["extend"] == "max" and seen["clim"][1] < 10.0
+
+
+def test_a_failing_figure_only_warns(tmp_path, monkeypatch):
+    net = _net(3)
+
+    def boom(*a, **k):
+        raise ValueError("broken geometry")
+
+    monkeypatch.setattr(figures, "plot_rate_map", boom)
+    with pytest.warns(RuntimeWarning, match="map.png not written: ValueError: broken geometry"):
+        problems = figures.write_run_figures(net, _est(net), tmp_path, title="t")
+    assert problems == ["map.png not written: ValueError: broken geometry"]
+    assert (tmp_path / "rates.png").is_file() and not (tmp_path / "map.png").exists()
