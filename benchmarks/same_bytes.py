@@ -60,6 +60,20 @@ def run_cases(tree: Path, dest: Path, cases: list[str]) -> None:
                              f"(exit {r.returncode}): {r.stderr.strip()[-500:]}")
 
 
+def _added_keys(ref: object, new: object, where: str = "") -> tuple[object, list[str]]:
+    """``new`` without the dict keys that ``ref`` lacks, and those keys' paths."""
+    if isinstance(ref, dict) and isinstance(new, dict):
+        out, added = {}, []
+        for k, v in new.items():
+            if k not in ref:
+                added.append(f"{where}/{k}")
+                continue
+            out[k], more = _added_keys(ref[k], v, f"{where}/{k}")
+            added += more
+        return out, added
+    return new, []
+
+
 def _normalised_json(path: Path, roots: tuple[Path, ...]) -> object:
     text = path.read_text()
     for root in roots:
@@ -90,7 +104,8 @@ def _csv_equal(a: Path, b: Path) -> bool:
 
 
 def compare(ref: Path, new: Path, ref_roots: tuple[Path, ...],
-            new_roots: tuple[Path, ...]) -> list[str]:
+            new_roots: tuple[Path, ...], allow_new_keys: bool = False,
+            added: list[str] | None = None) -> list[str]:
     """Paths (relative to ``ref``/``new``) of CSV/JSON files that differ or exist on one
     side only; ``*_roots`` are the folders whose names are replaced before comparing JSON."""
     diffs = []
@@ -103,7 +118,12 @@ def compare(ref: Path, new: Path, ref_roots: tuple[Path, ...],
         if not (a.is_file() and b.is_file()):
             diffs.append(f"{rel} (only in {'reference' if a.is_file() else 'this tree'})")
         elif rel.suffix == ".json":
-            if _normalised_json(a, ref_roots) != _normalised_json(b, new_roots):
+            ja, jb = _normalised_json(a, ref_roots), _normalised_json(b, new_roots)
+            if allow_new_keys:
+                jb, more = _added_keys(ja, jb)
+                if added is not None:
+                    added += [f"{rel}:{k}" for k in more]
+            if ja != jb:
                 diffs.append(str(rel))
         elif not _csv_equal(a, b):
             diffs.append(str(rel))
@@ -115,6 +135,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ref", required=True, help="git commit to compare with")
     ap.add_argument("--case", action="append", choices=sorted(CASES),
                     help="only these cases (repeatable; default all)")
+    ap.add_argument("--allow-new-keys", action="store_true",
+                    help="summary.json may have keys the reference lacks (new fields and "
+                    "metrics); every value the reference has must still be equal")
     ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "same-bytes",
                     help="where reference outputs are kept per commit")
     args = ap.parse_args(argv)
@@ -136,16 +159,20 @@ def main(argv: list[str] | None = None) -> int:
         new_out = Path(tmp)
         print(f"this tree: running {', '.join(cases)}", flush=True)
         run_cases(ROOT, new_out, cases)
-        diffs, n = [], 0
+        diffs, n, added = [], 0, []
         for c in cases:
             diffs += [f"{c}/{d}" for d in compare(ref_out / c, new_out / c,
-                                                   (ref_tree, ref_out), (ROOT, new_out))]
+                                                   (ref_tree, ref_out), (ROOT, new_out),
+                                                   args.allow_new_keys, added)]
             n += sum(1 for p in (new_out / c).rglob("*") if p.suffix in (".csv", ".json"))
     if diffs:
         print(f"DIFFERENT from {sha[:10]}: " + ", ".join(diffs))
         return 1
     print(f"identical to {sha[:10]}: {n} CSV/JSON files in {len(cases)} cases "
           f"({', '.join(cases)})")
+    if added:
+        print(f"  (summary.json keys added since then, values of all others equal: "
+              f"{len(added)}, e.g. {', '.join(sorted(added)[:4])})")
     return 0
 
 

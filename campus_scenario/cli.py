@@ -37,6 +37,16 @@ def _seed(text: str) -> int:
     return v
 
 
+def _lookahead(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if not 1 <= v <= 8:
+        raise argparse.ArgumentTypeError(f"expected an integer in 1..8, got {text!r}")
+    return v
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -113,6 +123,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=_seed, help="root random seed (integer >= 0)")
     r.add_argument("--perception", choices=["oracle", "fusion"], help="perception pipeline")
     r.add_argument("--vehicles", type=_positive_int, metavar="K", help="number of shuttles")
+    r.add_argument("--policy", choices=["least_visited", "width_gain"],
+                   help="shuttle routing: the paper's least-visited, or active sensing")
+    r.add_argument("--lookahead", type=_lookahead, metavar="N",
+                   help="width_gain: links to plan ahead (1..8, default 3)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     r.add_argument("--quiet", action="store_true", help="no progress bar or table")
     r.set_defaults(handler=_cmd_run)

@@ -229,8 +229,12 @@ class ShuttleConfig:
         Number of shuttles.
     speed_mps : float
         Constant driving speed (SUMO keeps it safe around persons on crossings).
-    policy : {"least_visited"}
-        Which drivable link to take at the end of each link.
+    policy : {"least_visited", "width_gain"}
+        Which drivable link to take at the end of each link: the paper's least-visited, or
+        active sensing (:mod:`campus_scenario.active_sensing`: the largest expected
+        reduction of interval width per second of driving, from exposure only).
+    lookahead_links : int
+        ``width_gain``: how many links ahead it plans (>= 1).
     start_links : tuple of str
         Link each shuttle starts on (default: spread over the drivable links).
     length_m : float
@@ -239,17 +243,23 @@ class ShuttleConfig:
 
     count: int = 1
     speed_mps: float = 3.5
-    policy: Literal["least_visited"] = "least_visited"
+    policy: Literal["least_visited", "width_gain"] = "least_visited"
     start_links: tuple[str, ...] = ()
     length_m: float = 3.0
+    lookahead_links: int = 3
 
     def __post_init__(self) -> None:
         if self.count < 1:
             _fail("shuttle", f"count must be >= 1, got {self.count}")
         if not 0 < self.speed_mps <= 15:
             _fail("shuttle", f"speed_mps must be in (0, 15], got {self.speed_mps}")
-        if self.policy not in ("least_visited",):
-            _fail("shuttle", f"policy must be one of ['least_visited'], got {self.policy!r}")
+        if self.policy not in ("least_visited", "width_gain"):
+            _fail("shuttle", "policy must be one of ['least_visited', 'width_gain'], got "
+                  f"{self.policy!r}")
+        if isinstance(self.lookahead_links, bool) or not isinstance(self.lookahead_links, int) \
+                or not 1 <= self.lookahead_links <= 8:
+            _fail("shuttle", f"lookahead_links must be an integer in 1..8, got "
+                  f"{self.lookahead_links!r}")
         if self.start_links and len(self.start_links) != self.count:
             _fail("shuttle", f"start_links has {len(self.start_links)} entries for "
                   f"count = {self.count}")

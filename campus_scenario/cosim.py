@@ -380,7 +380,7 @@ def simulate(
     lam = link_rates(net, routes) * mean_factor(cfg.demand, cfg.duration_s)
     perception = perception or OraclePerception(cfg.observer,
                                                 cfg.perception.candidate_margin_m)
-    policy = make_policy(cfg.shuttle.policy, net)
+    policy = make_policy(cfg, net)
     truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
                           PERSON_LENGTH_M, crowd=crowd, walkers=cfg.walkers)
     warm = round(cfg.warmup_s / cfg.step_s)

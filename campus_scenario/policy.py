@@ -12,6 +12,7 @@ from typing import Protocol
 
 import numpy as np
 
+from campus_scenario.config import ScenarioConfig
 from sumo_net.network import PedestrianNetwork
 
 
@@ -58,8 +59,19 @@ class LeastVisited:
         return best[int(rng.integers(len(best)))] if len(best) > 1 else best[0]
 
 
-def make_policy(name: str, net: PedestrianNetwork) -> ShuttlePolicy:
-    """The policy called ``name`` in the scenario config."""
+#: The policies a scenario (``shuttle.policy``) or ``run --policy`` can name.
+POLICIES = ("least_visited", "width_gain")
+
+
+def make_policy(cfg: ScenarioConfig, net: PedestrianNetwork) -> ShuttlePolicy:
+    """The policy the scenario names (``shuttle.policy``, see :data:`POLICIES`)."""
+    name = cfg.shuttle.policy
     if name == "least_visited":
         return LeastVisited(net)
+    if name == "width_gain":
+        from campus_scenario.active_sensing import WidthGain, exposure_gain
+
+        gain = exposure_gain(net, cfg.observer, cfg.walkers.speed_mean_mps,
+                             cfg.shuttle.speed_mps)
+        return WidthGain(net, gain, lookahead=cfg.shuttle.lookahead_links)
     raise ValueError(f"unknown shuttle policy {name!r}")

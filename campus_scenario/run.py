@@ -59,6 +59,10 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
         cfg = replace(cfg, seed=int(args.seed))
     if getattr(args, "perception", None):
         cfg = replace(cfg, perception=replace(cfg.perception, mode=args.perception))
+    if getattr(args, "policy", None):
+        cfg = replace(cfg, shuttle=replace(cfg.shuttle, policy=args.policy))
+    if getattr(args, "lookahead", None) is not None:
+        cfg = replace(cfg, shuttle=replace(cfg.shuttle, lookahead_links=int(args.lookahead)))
     if getattr(args, "vehicles", None):
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
                                            start_links=()))

@@ -12,4 +12,5 @@ STUDIES: dict[str, str] = {
     "rates": "campus_scenario.experiments.single_link:RATES_EXPERIMENT",
     "roc": "campus_scenario.experiments.roc:EXPERIMENT",
     "profile": "campus_scenario.experiments.profile:EXPERIMENT",
+    "policy": "campus_scenario.experiments.policy:EXPERIMENT",
 }

@@ -64,12 +64,18 @@ def test_context_subscription_returns_nearby_persons(mini_net_path, routes):
         s.subscribe_persons_near("gem", 40.0)
         for _ in range(300):
             s.step()
-        ids, _xy, vxy = s.persons_near("gem")
+        near_p = s.persons_near("gem")
         pose = s.vehicle_poses()[0]
         allxy = s.person_xy()
         near = np.hypot(*(allxy - pose[:2]).T) <= 40.0
-        assert set(ids) == set(s.person_ids()[near])
-        assert np.all(np.hypot(*vxy.T) < 3.0)
+        assert len(near_p) > 0 and set(near_p.ids) == set(s.person_ids()[near])
+        assert list(near_p.ids) == sorted(near_p.ids)
+        # the arrays agree with the per-person getters
+        order = {p: i for i, p in enumerate(s.person_ids())}
+        idx = [order[p] for p in near_p.ids]
+        assert np.allclose(near_p.xy, allxy[idx])
+        assert np.allclose(near_p.speed, s.person_speed()[idx])
+        assert np.allclose(np.hypot(*near_p.vxy.T), near_p.speed)
 
 
 def test_second_session_refused(mini_net_path, routes):
