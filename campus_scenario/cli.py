@@ -53,6 +53,12 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     return experiment_command(args)
 
 
+def _cmd_view(args: argparse.Namespace) -> int:
+    from campus_scenario.view import view_command
+
+    return view_command(args)
+
+
 def _cmd_net_info(args: argparse.Namespace) -> int:
     from sumo_net.info import net_info_command
 
@@ -134,6 +140,16 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--quick", action="store_true", help="CI-sized runs and durations")
     x.add_argument("--out", metavar="DIR", help="output directory")
     x.set_defaults(handler=_cmd_experiment)
+
+    v = sub.add_parser("view", help="an offline HTML map of a run's estimates",
+                       description="Write one self-contained HTML file (works offline) that "
+                       "draws the run's network coloured by estimated rate, with a method "
+                       "switch, link intervals on hover, a time slider and shuttle trails.")
+    v.add_argument("out_dir", metavar="OUT_DIR", help="output folder of campus-mod run")
+    v.add_argument("-o", "--output", metavar="FILE.html", help="default: OUT_DIR/view.html")
+    v.add_argument("--net", metavar="FILE.net.xml",
+                   help="network (default: the one named in OUT_DIR/summary.json)")
+    v.set_defaults(handler=_cmd_view)
 
     n = sub.add_parser("net", help="inspect or build SUMO networks")
     nsub = n.add_subparsers(dest="net_command", required=True, metavar="ACTION")
