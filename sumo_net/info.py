@@ -54,8 +54,30 @@ def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
         "shuttle_components": len(shuttle),
         "shuttle_strongly_connected": len(shuttle) == 1,
         "buildings": len(net.buildings),
-        "warnings": list(net.warnings),
+        "warnings": list(net.warnings) + _connectivity_warnings(net, walker, shuttle,
+                                                                undrivable),
     }
+
+
+def _connectivity_warnings(net: PedestrianNetwork, walker: list, shuttle: list,
+                           undrivable: list[str]) -> list[str]:
+    """What the connectivity means for a run, as warnings."""
+    out = []
+    if len(walker) > 1:
+        sizes = sorted((len(c) for c in walker), reverse=True)
+        out.append(f"the paths fall in {len(walker)} parts that walkers cannot pass between "
+                   f"(nodes per part: {', '.join(map(str, sizes[:5]))}"
+                   + (", ..." if len(sizes) > 5 else "") + "); routes must stay inside one")
+    if not net.drive_links:
+        out.append("the shuttle can drive nowhere: no drivable cycle (a run would fail)")
+    elif len(shuttle) > 1:
+        out.append(f"the shuttle's roads fall in {len(shuttle)} strongly connected parts; it "
+                   f"drives only the largest ({len(net.drive_links)} drive links)")
+    if undrivable:
+        shown = ", ".join(undrivable[:6]) + (", ..." if len(undrivable) > 6 else "")
+        out.append(f"{len(undrivable)} of {len(net.links)} links cannot be driven along "
+                   f"({shown}); the moving observer sees them only from nearby roads")
+    return out
 
 
 def format_summary(s: dict[str, Any]) -> str:

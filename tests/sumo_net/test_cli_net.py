@@ -92,3 +92,24 @@ def test_usage_errors_are_one_line(capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--duration" in err and "positive" in err
+
+
+@pytest.mark.sumo
+def test_net_info_warns_about_connectivity(tmp_path, mini_net_path, capsys):
+    # two footpaths that share no junction: walkers cannot pass between them and the shuttle
+    # has nothing to drive
+    (tmp_path / "two.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/>'
+        '<node id="c" x="0" y="200"/><node id="d" x="100" y="200"/></nodes>')
+    (tmp_path / "two.edg.xml").write_text(
+        '<edges><edge id="ab" from="a" to="b" allow="pedestrian" width="3"/>'
+        '<edge id="cd" from="c" to="d" allow="pedestrian" width="3"/></edges>')
+    out = tmp_path / "two.net.xml"
+    assert main(["net", "build", str(tmp_path), "-o", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["net", "info", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "the paths fall in 2 parts that walkers cannot pass between" in text
+    assert "the shuttle can drive nowhere" in text
+    assert main(["net", "info", str(mini_net_path)]) == 0
+    assert "2 of 12 links cannot be driven along (2->5, 5->2)" in capsys.readouterr().out
