@@ -40,7 +40,7 @@ CASES: dict[str, list[str]] = {
                            "--out", "{out}"],
 }
 #: columns of experiment tables that hold wall-clock time
-TIMING_COLUMNS = ("wall_s",)
+TIMING_COLUMNS = ("wall_s", "sumo_step_s")
 #: summary.json keys that hold wall-clock time or machine facts
 TIMING_KEYS = ("timing_s",)
 
@@ -97,10 +97,9 @@ def _csv_equal(a: Path, b: Path) -> bool:
         da, db = pd.read_csv(a, dtype=str), pd.read_csv(b, dtype=str)
     except (pd.errors.EmptyDataError, pd.errors.ParserError):
         return False
-    drop = [c for c in TIMING_COLUMNS if c in da.columns]
-    if not drop or list(da.columns) != list(db.columns):
-        return False
-    return da.drop(columns=drop).equals(db.drop(columns=drop))
+    da = da.drop(columns=[c for c in TIMING_COLUMNS if c in da.columns])
+    db = db.drop(columns=[c for c in TIMING_COLUMNS if c in db.columns])
+    return list(da.columns) == list(db.columns) and da.equals(db)
 
 
 def compare(ref: Path, new: Path, ref_roots: tuple[Path, ...],

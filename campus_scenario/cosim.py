@@ -102,6 +102,7 @@ class SimulationResult:
     truth_polls: int = 0
     walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
     crowd: Crowd | None = None
+    sumo_step_wall_s: float = 0.0
 
     @property
     def measured_s(self) -> float:
@@ -397,6 +398,7 @@ def simulate(
         completed = loop.run(s, n_steps, progress, t_end, stop)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
+        sumo_wall = s.sumo_step_wall_s
     wall = time.perf_counter() - wall0
 
     counts, per = read_counts(workdir / "counters.out.xml", layout, net, t_start,
@@ -417,6 +419,7 @@ def simulate(
         sim_time_s=sim_time, wall_s=wall, visits=dict(policy.visits),
         person_of_track=perception.person_of_track, truth_polls=truth.polls,
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
+        sumo_step_wall_s=sumo_wall,
     )
 
 

@@ -219,7 +219,8 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "pooled_speed_mps": obs.pooled_speed_mps,
         "link_visits": sim.visits,
         "observer_notes": obs.notes,
-        "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3)},
+        "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3),
+                     "sumo_stepping": round(sim.sumo_step_wall_s, 3)},
     }
 
 

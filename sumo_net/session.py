@@ -13,6 +13,7 @@ front bumper.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -162,6 +163,7 @@ class SumoSession:
         self._cache: dict[str, Any] = {}
         self._contexts: dict[str, float] = {}
         self.time_s = 0.0
+        self.sumo_step_wall_s = 0.0
 
     # -- lifecycle ------------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -221,10 +223,16 @@ class SumoSession:
 
     # -- stepping -------------------------------------------------------------------------
     def step(self) -> float:
-        """Advance one step; returns the new simulation time (s)."""
+        """Advance one step; returns the new simulation time (s).
+
+        The wall time spent inside SUMO's step accumulates in :attr:`sumo_step_wall_s` (the
+        floor any run's cost is measured against).
+        """
         ls = self._sumo
         try:
+            t0 = time.perf_counter()
             ls.simulationStep()
+            self.sumo_step_wall_s += time.perf_counter() - t0
         except Exception as exc:
             raise SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
                             f"{_sumo_message(exc)}") from None
@@ -393,11 +401,9 @@ class SumoSession:
             return NOBODY
         kp, ks, ka = CONTEXT_VARS
         ids = tuple(sorted(res))
-        rows = [res[i] for i in ids]
-        xy = np.array([r[kp] for r in rows], dtype=float)
-        speed = np.array([r[ks] for r in rows], dtype=float)
-        yaw = np.radians(90.0 - np.array([r[ka] for r in rows], dtype=float))
-        return NearbyPersons(ids, xy, speed, yaw)
+        # one array of (x, y, speed, angle) rows: one numpy call per step, not four
+        a = np.array([(*r[kp], r[ks], r[ka]) for r in map(res.__getitem__, ids)], dtype=float)
+        return NearbyPersons(ids, a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3]))
 
     # -- detectors ----------------------------------------------------------------------------
     def loop_interval_count(self, det_id: str) -> int:

@@ -85,6 +85,7 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     df["traversals"] = df["link"].map(lambda x: sim.visits.get(x, 0))
     df["seed"] = cfg.seed
     df["wall_s"] = run.timing_s["simulation"]
+    df["sumo_step_s"] = sim.sumo_step_wall_s
     df["simulated_s"] = sim.measured_s
     if sim.crowd is not None:  # the realistic world: each link's pace and group share
         df["link_pace_mps"] = df["link"].map(dict(zip(sim.net.link_ids,

@@ -1,0 +1,63 @@
+"""``campus-mod run`` end to end vs plain ``sumo -c`` of the scenario it exported.
+
+Both are whole processes timed from outside (start-up, imports, simulation, outputs): the run
+(oracle perception, default campus) and SUMO itself running the exported ``.sumocfg`` (the same
+walkers, detectors and duration, without the online shuttle). Runs alternate, and the ratio of
+medians is printed with both medians beside it.
+
+    python benchmarks/bench_e2e.py [--duration 1800] [--repeats 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from sumo_net.build import sumo_binary
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def timed(cmd: list[str], cwd: Path) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, cwd=cwd, check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=1800.0, help="measured s")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--seed", type=int, default=1)
+    a = ap.parse_args()
+    runs, sumos, inner = [], [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "out"
+        for _ in range(a.repeats):
+            runs.append(timed([sys.executable, "-m", "campus_scenario.cli", "run",
+                               "--duration", f"{a.duration:g}", "--seed", str(a.seed),
+                               "--quiet", "--out", str(out)], ROOT))
+            inner.append(json.loads((out / "summary.json").read_text())["timing_s"])
+            sumos.append(timed([str(sumo_binary("sumo")), "-c", "scenario.sumocfg",
+                                "--no-step-log", "true"], out / "sumo"))
+    r, s = statistics.median(runs), statistics.median(sumos)
+    sim = statistics.median(t["simulation"] for t in inner)
+    step = statistics.median(t["sumo_stepping"] for t in inner)
+    print(f"campus-mod run --duration {a.duration:g} (end to end): median {r:.2f} s "
+          f"({', '.join(f'{x:.2f}' for x in runs)})")
+    print(f"sumo -c of its exported scenario:            median {s:.2f} s "
+          f"({', '.join(f'{x:.2f}' for x in sumos)})")
+    print(f"ratio end to end: {r / s:.2f}")
+    print(f"inside the run: simulation {sim:.2f} s, of which SUMO's own steps {step:.2f} s "
+          f"(loop / stepping {sim / step:.2f}); the rest is start-up, estimation, outputs")
+
+
+if __name__ == "__main__":
+    main()
