@@ -1139,6 +1139,16 @@ def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link
     return kept, succ, kept_edges
 
 
+def _check_junctions(net: Any, net_path: Path) -> None:
+    """Every junction an edge names must be defined (with coordinates) in the file."""
+    for e in net.getEdges(withInternal=False):
+        for role, nd in (("from", e.getFromNode()), ("to", e.getToNode())):
+            if getattr(nd, "_coord", None) is None:
+                raise InputError(f"{net_path}: edge {e.getID()!r} names junction "
+                                 f"{nd.getID()!r} ({role}), which the file does not define "
+                                 "(expected a <junction> with x and y)")
+
+
 def load_network(
     net_path: str | Path,
     poly_path: str | Path | None = None,
@@ -1179,8 +1189,13 @@ def load_network(
     try:
         net = sumolib.net.readNet(str(net_path), withInternal=True,
                                   withPedestrianConnections=True)
+    except KeyError as exc:  # an element without a required attribute
+        raise InputError(f"{net_path}: not a readable SUMO network: an element lacks the "
+                         f"attribute {exc} (expected x and y on every junction, from/to on "
+                         "every edge)") from None
     except Exception as exc:  # sumolib raises assorted SAX/attribute errors on bad nets
         raise InputError(f"{net_path}: not a readable SUMO network ({exc})") from None
+    _check_junctions(net, net_path)
     rule = detect_node_rule(net) if node_rule == "auto" else node_rule
 
     warnings: list[str] = []

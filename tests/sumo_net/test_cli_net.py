@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -113,3 +114,20 @@ def test_net_info_warns_about_connectivity(tmp_path, mini_net_path, capsys):
     assert "the shuttle can drive nowhere" in text
     assert main(["net", "info", str(mini_net_path)]) == 0
     assert "2 of 12 links cannot be driven along (2->5, 5->2)" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda s: s.replace('<junction id="5"', '<junction id="5x"', 1),
+     "edge '2to5' names junction '5' (to), which the file does not define"),
+    (lambda s: re.sub(r'(<junction id="3"[^>]*?) x="[^"]*" y="[^"]*"', r"\1", s, count=1),
+     "an element lacks the attribute 'x'"),
+])
+def test_malformed_net_is_one_line(tmp_path, mini_net_path, capsys, edit, message):
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text(edit(mini_net_path.read_text()))
+    for argv in (["net", "info", str(bad)], ["run", "--net", str(bad), "--quiet", "--out",
+                                             str(tmp_path / "o")]):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and message in err, err
+    assert not (tmp_path / "o").exists()
