@@ -135,6 +135,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="width_gain: links to plan ahead (1..8, default 3)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     r.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    r.add_argument("--check", action="store_true",
+                   help="validate the scenario, map and output folder; simulate nothing")
     r.set_defaults(handler=_cmd_run)
 
     e = sub.add_parser("estimate", help="estimate arrival rates from logged tracks and poses",

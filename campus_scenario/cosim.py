@@ -167,6 +167,27 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
     return net_copy, rou, add, layout
 
 
+def check_scenario(cfg: ScenarioConfig, net: PedestrianNetwork
+                   ) -> tuple[ScenarioConfig, list[Route]]:
+    """Everything :func:`simulate` refuses before SUMO starts, without simulating: the count
+    table, the demand's routes and size, the shuttle's configured start links.
+
+    Returns
+    -------
+    cfg : ScenarioConfig
+        With the count table's profile filled in (``demand.profile``) for this duration.
+    routes : list of Route
+    """
+    if cfg.demand.count_table:
+        cfg = replace(cfg, demand=replace(cfg.demand, profile=count_profile(
+            cfg.demand, cfg.duration_s)))
+    routes = resolve_routes(net, cfg.demand)
+    check_demand_size(net, routes, cfg.demand, cfg.walkers)
+    if cfg.shuttle.start_links or not net.drivable_links:  # draws nothing: checks, or raises
+        start_links(cfg, net, np.random.default_rng(0))
+    return cfg, routes
+
+
 def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
                 rng: np.random.Generator) -> list[str]:
     """The link each shuttle starts on (configured, or drawn without replacement)."""
@@ -364,11 +385,7 @@ def simulate(
     A stop request, or Ctrl-C (KeyboardInterrupt) without a handler, ends the run cleanly at
     a step boundary: the result holds what exists, with ``completed = False``.
     """
-    if cfg.demand.count_table:  # the profile of the hourly counts over this run
-        cfg = replace(cfg, demand=replace(cfg.demand, profile=count_profile(
-            cfg.demand, cfg.duration_s)))
-    routes = resolve_routes(net, cfg.demand)
-    check_demand_size(net, routes, cfg.demand, cfg.walkers)
+    cfg, routes = check_scenario(cfg, net)
     sumo_seed = int(rng.integers(0, SUMO_SEED_BOUND))
     policy_rng, start_rng = rng.spawn(2)
     starts = start_links(cfg, net, start_rng)

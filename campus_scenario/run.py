@@ -30,8 +30,8 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
-from campus_scenario.cosim import SimulationResult
-from campus_scenario.outdir import output_folder
+from campus_scenario.cosim import SimulationResult, check_scenario
+from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
@@ -254,6 +254,18 @@ def format_table(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
+    """``run --check``: validate the scenario, its map, demand and the output folder, and
+    say what would run, without simulating or writing anything."""
+    check_target(out)
+    net = load_network(cfg.map_path(base))
+    _, routes = check_scenario(cfg, net)
+    print(f"{cfg.name}: valid; {len(net.links)} links, {len(routes)} walker routes, "
+          f"{cfg.shuttle.count} shuttle(s) ({cfg.shuttle.policy}), {cfg.perception.mode} "
+          f"perception, {cfg.warmup_s:g} s warm-up + {cfg.duration_s:g} s; outputs to {out}/")
+    return 0
+
+
 def run_command(args: argparse.Namespace) -> int:
     """Handler of ``campus-mod run``.
 
@@ -267,6 +279,8 @@ def run_command(args: argparse.Namespace) -> int:
         cfg, base = load_scenario(args.scenario)
         cfg = apply_overrides(cfg, args)
         out = Path(args.out)
+        if getattr(args, "check", False):
+            return check_command(cfg, base, out)
         with output_folder(out) as tmp:
             res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out)
     if not args.quiet:
