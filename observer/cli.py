@@ -7,7 +7,8 @@ import sys
 import time
 from pathlib import Path
 
-from observer.config import ObserverConfig
+from observer.config import INTERVAL_METHODS, SPEED_AVERAGES, ObserverConfig
+from observer.errors import ObserverInputError
 from observer.estimate import estimate_from_logs
 from observer.io import (
     write_estimates_csv,
@@ -18,6 +19,22 @@ from observer.io import (
 from observer.logs import read_table
 
 
+def add_estimator_arguments(parser: argparse.ArgumentParser) -> None:
+    """The estimator's own flags (exposure rule, interval, old rules), for ``estimate``.
+
+    Their defaults are None: an absent flag keeps :class:`ObserverConfig`'s default.
+    """
+    parser.add_argument("--speed-average", choices=list(SPEED_AVERAGES), default=None,
+                        help="exposure rule: link (default: each link's own snapshot mean "
+                        "speed, shrunk toward the pooled one), pooled (one mean speed) or "
+                        "paper (harmonic mean of the window's speeds)")
+    parser.add_argument("--interval", choices=list(INTERVAL_METHODS), default=None,
+                        help="confidence interval (default jeffreys; garwood = the paper's)")
+    parser.add_argument("--legacy", action="store_true",
+                        help="the estimator's rules before per-link speeds, groups and "
+                        "per-link bands (pooled, garwood, no groups, network band)")
+
+
 def config_from_args(args: argparse.Namespace) -> ObserverConfig:
     """ObserverConfig from the parsed flags; flags the parser does not define keep defaults."""
     d = ObserverConfig()
@@ -26,14 +43,31 @@ def config_from_args(args: argparse.Namespace) -> ObserverConfig:
         "fov_deg": getattr(args, "fov_deg", d.fov_deg),
         "confidence": getattr(args, "confidence", d.confidence),
         "obs_rate_hz": getattr(args, "obs_rate_hz", None) or d.obs_rate_hz,
-        "speed_average": getattr(args, "speed_average", None) or d.speed_average,
         "occlusion": bool(getattr(args, "occlusion", d.occlusion)),
     }
+    for name in ("speed_average", "interval"):
+        v = getattr(args, name, None)
+        if v is not None:
+            kw[name] = v
+    if getattr(args, "legacy", False):
+        return ObserverConfig.legacy(**kw)
     return ObserverConfig(**kw)
 
 
 def run_estimate(args: argparse.Namespace) -> int:
-    """Handler of ``campus-mod estimate``; returns the exit status (InputError -> caller)."""
+    """Handler of ``campus-mod estimate``; returns the exit status.
+
+    Bad logs or config (:class:`ObserverInputError`) give one line on stderr and status 2;
+    a bad network (the network reader's own error) is left to the caller.
+    """
+    try:
+        return _run(args)
+    except ObserverInputError as exc:
+        print(f"campus-mod: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _run(args: argparse.Namespace) -> int:
     from sumo_net.network import load_network
 
     cfg = config_from_args(args)

@@ -1,8 +1,17 @@
-"""Moving-observer arrival-rate estimation from tracks and poses (the pure entry point).
+"""Moving-observer arrival-rate estimation from tracks and poses, batch and online.
 
-:func:`estimate_from_logs` is a deterministic function of the input rows: both
-``campus-mod run`` (on the tracks and poses it wrote) and ``campus-mod estimate`` call it.
-:class:`MovingObserver` is the thin shell that stores a network and a config.
+:class:`MovingObserver` is the estimator: :meth:`MovingObserver.update` takes the next
+chunk of a log (tracks and poses in time order) and returns the current estimates, which
+equal :func:`estimate_from_logs` on every row received so far, bit for bit. Per chunk it
+samples, matches and counts only the new instants (:class:`observer.stream.WindowStream`);
+what depends on the whole log -- the exposure speeds, the projected windows, the
+independence rule and the over-dispersion -- is re-solved from the stored candidate
+windows with vectorised numpy and one compiled loop, so a chunk costs far less than
+re-estimating the history (``benchmarks/bench_estimate.py --online``).
+
+:func:`estimate_from_logs` is the same estimator fed the whole log as one chunk: a
+deterministic function of the input rows, used by ``campus-mod run`` and
+``campus-mod estimate``.
 """
 
 from __future__ import annotations
@@ -13,44 +22,31 @@ import numpy as np
 import pandas as pd
 
 from observer.config import ObserverConfig
-from observer.geometry import LinkGeometry, link_geometry, observed_pieces, sensor_poses
-from observer.logs import (
-    check_poses,
-    check_tracks,
-    check_vehicle_ids,
-    sample_poses,
-    sample_tracks,
+from observer.dispersion import dispersion, unit_labels
+from observer.exposure import SpeedUnits, exposure_speed, link_speeds, pooled_speed
+from observer.geometry import LinkGeometry, link_geometry
+from observer.logs import check_poses, check_tracks
+from observer.profile import profile_centres, sliding_windows
+from observer.rows import (
+    ESTIMATE_COLUMNS,
+    METHOD,
+    OBSERVATION_COLUMNS,
+    PROFILE_COLUMNS,
+    estimate_rows,
+    profile_rows,
 )
-from observer.matching import match_points
-from observer.poisson import poisson_rate_interval
-from observer.windows import (
-    Windows,
-    accept_independent,
-    count_in_pieces,
-    dispersion,
-    exposure_speed,
-    pooled_speed,
-)
-from sumo_net.errors import InputError
+from observer.stream import MAX_FAR_FRACTION, Candidates, WindowStream
+from observer.windows import accept_independent
 from sumo_net.network import PedestrianNetwork
 
-METHOD = "moving_observer"
-ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
-                    "lower_per_min", "upper_per_min", "count", "exposure_s", "observations")
-#: observations.csv: one accepted window per row. t_s observation time; t1_s, t2_s projected
-#: window (s); x2_m, x1_m observed stretch (m); n walkers; speed_mps exposure speed; tau_s.
-OBSERVATION_COLUMNS = ("link", "vehicle_id", "t_s", "t1_s", "t2_s", "x2_m", "x1_m", "n",
-                       "speed_mps", "tau_s")
-#: profile.csv: sliding-window estimate per link centred at time_s.
-PROFILE_COLUMNS = ("link", "time_s", "rate_per_min", "lower_per_min", "upper_per_min",
-                   "count", "exposure_s", "observations")
-#: Error when more than this fraction of sampled track points is far from every link.
-MAX_FAR_FRACTION = 0.5
+__all__ = ["ESTIMATE_COLUMNS", "MAX_FAR_FRACTION", "METHOD", "OBSERVATION_COLUMNS",
+           "PROFILE_COLUMNS", "EstimateResult", "MovingObserver", "Solution",
+           "estimate_from_logs", "solve"]
 
 
 @dataclass(frozen=True)
 class EstimateResult:
-    """Output of :func:`estimate_from_logs`.
+    """Output of :func:`estimate_from_logs` and :meth:`MovingObserver.result`.
 
     Attributes
     ----------
@@ -62,11 +58,17 @@ class EstimateResult:
     profile : DataFrame
         Columns :data:`PROFILE_COLUMNS`, every link at every profile time.
     notes : list of str
-        Repairs made to the input (each with the number of rows concerned).
+        Repairs made to the input (each with the number of rows concerned), and links whose
+        band is capped.
     pooled_speed_mps : float
         The pooled snapshot mean speed (m/s).
     candidates : int
         Windows before the independence rule.
+    link_speed_mps : ndarray, shape (L,)
+        Exposure speed of every link (m/s; the pooled speed under ``"pooled"``, NaN under
+        ``"paper"``, whose speed is per window).
+    dispersion : ndarray, shape (L,)
+        Over-dispersion phi of every link (1 when not applied).
     """
 
     estimates: pd.DataFrame
@@ -75,58 +77,247 @@ class EstimateResult:
     notes: list[str] = field(default_factory=list)
     pooled_speed_mps: float = float("nan")
     candidates: int = 0
+    link_speed_mps: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    dispersion: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
-def candidate_windows(
-    geom: LinkGeometry, tracks: pd.DataFrame, poses: pd.DataFrame, cfg: ObserverConfig,
-    notes: list[str] | None = None, tracks_name: str = "tracks",
-) -> tuple[Windows, tuple[str, ...], np.ndarray, tuple[np.ndarray, np.ndarray]]:
-    """Every (instant, vehicle, link, piece) window with its count, before independence.
+@dataclass(frozen=True)
+class Solution:
+    """Everything :func:`solve` derives from the candidate windows.
 
-    ``tracks`` and ``poses`` must already be checked (:func:`observer.logs.check_tracks`).
-    Returns the windows, the vehicle ids, the observation instants' times (s) and the
-    (window, track) pairs counted.
+    Attributes
+    ----------
+    speed, tau, t1, t2 : ndarray, shape (W,)
+        Exposure speed (m/s), exposure (s) and projected window (s) of every candidate.
+    accepted : ndarray of int, shape (A,)
+        Accepted candidates in processing (time) order.
+    count, exposure_s, observations, phi : ndarray, shape (L,)
+        Per link.
+    hit_unit : ndarray of int, shape (H,)
+        Walking unit of every hit.
+    link_speed_mps : ndarray, shape (L,)
+    pooled_speed_mps : float
     """
-    notes = [] if notes is None else notes
-    ps, pnotes = sample_poses(poses, cfg.obs_rate_hz, cfg.max_pose_gap_s)
-    notes.extend(pnotes)
-    sxy = sensor_poses(ps.xy, ps.yaw, cfg)
-    pieces = observed_pieces(geom, sxy, ps.yaw, cfg)
-    ts = sample_tracks(tracks, cfg.obs_rate_hz, cfg.velocity_window_s, cfg.max_track_gap_s,
-                       ps.vehicle_ids)
-    m = match_points(geom, ts.xy, ts.vel, cfg)
-    n_far = int((~m.near).sum())
-    if len(m.near) >= 10 and n_far > MAX_FAR_FRACTION * len(m.near):
-        raise InputError(f"{tracks_name}: {n_far} of {len(m.near)} track points are farther "
-                         f"than {cfg.lateral_tolerance_m:g} m from every link (expected tracks "
-                         "on the network's paths, in its map frame)")
-    if n_far:
-        notes.append(f"{tracks_name}: {n_far} of {len(m.near)} sampled track points are "
-                     f"farther than {cfg.lateral_tolerance_m:g} m from every link; not counted")
-    n_links = len(geom.link_ids)
-    per_vehicle = bool(len(ts.vehicle) and ts.vehicle.max() >= 0)
-    n_veh = len(ps.vehicle_ids) if per_vehicle else 1
-    kmin = int(min(ps.k.min(initial=0), ts.k.min(initial=0)))
-    pk = ps.k[pieces.pose]
-    pv = ps.vehicle[pieces.pose]
-    piece_key = ((pk - kmin) * n_links + pieces.link) * n_veh + (pv if per_vehicle else 0)
-    order = np.argsort(piece_key, kind="stable")
-    matched = m.link >= 0
-    point_key = ((ts.k[matched] - kmin) * n_links + m.link[matched]) * n_veh + (
-        ts.vehicle[matched] if per_vehicle else 0)
-    n, sv, siv, hit_w, hit_p = count_in_pieces(
-        piece_key[order], pieces.x2_m[order], pieces.x1_m[order],
-        point_key, m.s_m[matched], m.speed_mps[matched])
-    w = Windows(t_s=pk[order] / cfg.obs_rate_hz, vehicle=pv[order], link=pieces.link[order],
-                x2_m=pieces.x2_m[order], x1_m=pieces.x1_m[order], n=n, sum_speed=sv,
-                sum_inv_speed=siv)
-    hits = (hit_w, ts.track[matched][hit_p])
-    return w, ps.vehicle_ids, np.unique(ps.k) / cfg.obs_rate_hz, hits
+
+    speed: np.ndarray
+    tau: np.ndarray
+    t1: np.ndarray
+    t2: np.ndarray
+    accepted: np.ndarray
+    count: np.ndarray
+    exposure_s: np.ndarray
+    observations: np.ndarray
+    phi: np.ndarray
+    hit_unit: np.ndarray
+    link_speed_mps: np.ndarray
+    pooled_speed_mps: float
 
 
-def _rates(count, exposure, cfg):
-    r, lo, hi = poisson_rate_interval(count, exposure, cfg.confidence)
-    return r * 60.0, lo * 60.0, hi * 60.0
+def solve(cand: Candidates, cfg: ObserverConfig, n_links: int) -> Solution:
+    """Exposure speeds, projected windows, independence, counts and phi of the candidates.
+
+    Pure: the same candidates and config give the same arrays.
+    """
+    w = cand.windows
+    hit_link = w.link[cand.hit_window]
+    pairs = cand.pairs if cfg.group_distance_m > 0 else None
+    unit = unit_labels(hit_link, cand.hit_track, pairs)
+    n_units = int(unit.max()) + 1 if len(unit) else 0
+    first = np.zeros(n_units, np.int64)
+    if n_units:
+        first[unit[::-1]] = np.arange(len(unit))[::-1]
+    units = SpeedUnits(link=hit_link[first] if n_units else np.zeros(0, np.int64),
+                       weight=np.bincount(unit, minlength=n_units),
+                       sum_speed=np.bincount(unit, weights=cand.hit_speed, minlength=n_units))
+    pool = pooled_speed(w, cfg)
+    if cfg.speed_average == "link":
+        ls = link_speeds(w, units, n_links, cfg)
+        link_v = ls.speed_mps
+        v = link_v[w.link]
+    else:
+        v = exposure_speed(w, cfg)
+        link_v = np.full(n_links, pool if cfg.speed_average == "pooled" else np.nan)
+    d = w.x1_m - w.x2_m
+    tau = d / v
+    t1 = w.t_s - w.x1_m / v
+    t2 = w.t_s - w.x2_m / v
+    order = np.lexsort((w.x2_m, w.vehicle, w.t_s))
+    keep = accept_independent(w.link, t1, t2, order, n_links=n_links)
+    acc = order[keep[order]]  # accepted, in processing (time) order
+    cnt = np.bincount(w.link[acc], weights=w.n[acc], minlength=n_links).astype(np.int64)
+    expo = np.bincount(w.link[acc], weights=tau[acc], minlength=n_links)
+    nobs = np.bincount(w.link[acc], minlength=n_links)
+    if cfg.ci_overdispersion:
+        acc_hit = keep[cand.hit_window] if len(keep) else np.zeros(0, bool)
+        phi = dispersion(w.link, cand.hit_window[acc_hit], unit[acc_hit], n_links)
+    else:
+        phi = np.ones(n_links)
+    return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool)
+
+
+class MovingObserver:
+    """The moving-observer estimator of one network, fed a log chunk by chunk.
+
+    Parameters
+    ----------
+    network : PedestrianNetwork
+    config : ObserverConfig, optional
+
+    Notes
+    -----
+    Chunks must come in time order: a chunk's rows are not earlier than the latest row of
+    the earlier chunks (error otherwise). By default a chunk is taken to hold every row of
+    both tables up to its latest time (a time slice of the logs); pass ``horizon_s`` to
+    :meth:`update` to say otherwise.
+
+    Examples
+    --------
+    >>> obs = MovingObserver(net)                       # doctest: +SKIP
+    >>> for tracks, poses in chunks:                    # doctest: +SKIP
+    ...     current = obs.update(tracks, poses)         # same as the batch estimate so far
+    """
+
+    def __init__(self, network: PedestrianNetwork, config: ObserverConfig | None = None,
+                 *, geometry: LinkGeometry | None = None) -> None:
+        self.network = network
+        self.config = config or ObserverConfig()
+        self._geometry = geometry
+        self._stream: WindowStream | None = None
+        self._solution: Solution | None = None
+        self._cand: Candidates | None = None
+        self._names = ("tracks", "poses")
+
+    @property
+    def geometry(self) -> LinkGeometry:
+        """Link geometry of the network (built on first use)."""
+        if self._geometry is None:
+            self._geometry = link_geometry(self.network)
+        return self._geometry
+
+    def reset(self) -> None:
+        """Forget every row fed so far."""
+        self._stream = None
+        self._solution = None
+        self._cand = None
+
+    def _new_stream(self) -> WindowStream:
+        cfg = self.config
+        return WindowStream(self.geometry, cfg.bands(self.network), cfg.tolerances(self.network),
+                            cfg)
+
+    def update(self, tracks: pd.DataFrame, poses: pd.DataFrame, *, horizon_s: float | None
+               = None, tracks_name: str = "tracks", poses_name: str = "poses"
+               ) -> pd.DataFrame:
+        """Add the next chunk of the log and return the current estimates.
+
+        Parameters
+        ----------
+        tracks, poses : DataFrame
+            The chunk's rows, in the formats of :func:`estimate_from_logs` (either may be
+            empty).
+        horizon_s : float, optional
+            No later chunk has rows earlier than this (s). Default: the chunk's latest time
+            in either table (the chunk is a time slice of both logs).
+        tracks_name, poses_name : str
+            Names used in error messages and notes.
+
+        Returns
+        -------
+        DataFrame
+            One row per link (:data:`ESTIMATE_COLUMNS`), equal to :func:`estimate_from_logs`
+            on every row fed so far.
+
+        Raises
+        ------
+        observer.errors.ObserverInputError
+            Bad rows, or rows earlier than an earlier chunk's.
+        """
+        if self._stream is None:
+            self._stream = self._new_stream()
+        self._names = (tracks_name, poses_name)
+        if horizon_s is None:
+            times = [float(df["time_s"].max()) for df in (tracks, poses)
+                     if len(df) and "time_s" in df.columns
+                     and pd.api.types.is_numeric_dtype(df["time_s"])]
+            finite = [x for x in times if np.isfinite(x)]
+            horizon_s = max(finite) if finite else None
+        self._stream.feed(tracks, poses, tracks_name, poses_name, horizon_s)
+        self._solution = None
+        return self.estimates()
+
+    def _solve(self) -> tuple[Candidates, Solution]:
+        if self._stream is None:
+            self._stream = self._new_stream()
+        if self._solution is None:
+            self._cand = self._stream.snapshot()
+            self._solution = solve(self._cand, self.config, len(self.geometry.link_ids))
+        assert self._cand is not None
+        return self._cand, self._solution
+
+    def estimates(self) -> pd.DataFrame:
+        """Current estimates (:data:`ESTIMATE_COLUMNS`) of every row fed so far."""
+        _, s = self._solve()
+        return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi,
+                             self.config)
+
+    def observations(self) -> pd.DataFrame:
+        """Accepted windows so far (:data:`OBSERVATION_COLUMNS`), in time order."""
+        cand, s = self._solve()
+        w, acc = cand.windows, s.accepted
+        link_ids = np.array(self.geometry.link_ids, dtype=object)
+        veh_ids = np.array(cand.vehicle_ids, dtype=object)
+        return pd.DataFrame({
+            "link": link_ids[w.link[acc]], "vehicle_id": veh_ids[w.vehicle[acc]],
+            "t_s": w.t_s[acc], "t1_s": s.t1[acc], "t2_s": s.t2[acc],
+            "x2_m": w.x2_m[acc], "x1_m": w.x1_m[acc], "n": w.n[acc],
+            "speed_mps": s.speed[acc], "tau_s": s.tau[acc],
+        }, columns=list(OBSERVATION_COLUMNS))
+
+    def profile(self) -> pd.DataFrame:
+        """Sliding-window rates so far (:data:`PROFILE_COLUMNS`; :mod:`observer.profile`)."""
+        cand, s = self._solve()
+        cfg = self.config
+        w, acc = cand.windows, s.accepted
+        n_links = len(self.geometry.link_ids)
+        centres = profile_centres(cand.instants_s, cfg.profile_step_s, cfg.profile_window_s)
+        if len(centres) == 0:
+            return pd.DataFrame(columns=list(PROFILE_COLUMNS))
+        if cfg.profile_time == "arrival":
+            t_bin = 0.5 * (s.t1[acc] + s.t2[acc])
+        else:
+            t_bin = w.t_s[acc]
+        pos = np.full(len(w), -1, np.int64)
+        pos[acc] = np.arange(len(acc))
+        hw = pos[cand.hit_window] if len(cand.hit_window) else cand.hit_window
+        ok = hw >= 0
+        sw = sliding_windows(w.link[acc], t_bin, w.n[acc], s.tau[acc], n_links, centres,
+                             cfg.profile_window_s, hw[ok], s.hit_unit[ok])
+        return profile_rows(self.geometry.link_ids, sw.link, sw.centre_s, sw.count,
+                            sw.exposure_s, sw.observations, sw.phi, cfg)
+
+    def notes(self) -> list[str]:
+        """Repairs made to the rows so far, and links whose band is capped."""
+        out = [] if self._stream is None else self._stream.notes(*self._names)
+        wide = self.config.wide_links(self.network)
+        if wide:
+            shown = ", ".join(wide[:8]) + (" ..." if len(wide) > 8 else "")
+            out.append(f"{len(wide)} link(s) are wider than the sensing band cap "
+                       f"({self.config.band_cap:g} m): their band is capped, walkers beyond "
+                       f"it may be missed: {shown}")
+        return out
+
+    def result(self) -> EstimateResult:
+        """Estimates, observations, profile and notes of every row fed so far."""
+        cand, s = self._solve()
+        return EstimateResult(self.estimates(), self.observations(), self.profile(),
+                              self.notes(), s.pooled_speed_mps, len(cand.windows),
+                              s.link_speed_mps, s.phi)
+
+    def estimate(self, tracks: pd.DataFrame, poses: pd.DataFrame, **names: str
+                 ) -> EstimateResult:
+        """Estimate from a whole log, forgetting earlier rows (:func:`estimate_from_logs`)."""
+        return estimate_from_logs(self.network, tracks, poses, self.config,
+                                  geometry=self.geometry, **names)
 
 
 def estimate_from_logs(
@@ -162,129 +353,13 @@ def estimate_from_logs(
 
     Raises
     ------
-    InputError
+    observer.errors.ObserverInputError
         Bad input (see :mod:`observer.logs`).
     """
-    cfg = (config or ObserverConfig()).for_network(network)
-    geom = geometry or link_geometry(network)
-    tracks, notes = check_tracks(tracks, tracks_name)
-    poses, pnotes = check_poses(poses, poses_name)
-    notes.extend(pnotes)
-    check_vehicle_ids(tracks, poses, tracks_name, poses_name)
-    cand, vids, instants, (hit_w, hit_t) = candidate_windows(geom, tracks, poses, cfg, notes,
-                                                             tracks_name)
-    v = exposure_speed(cand, cfg)
-    d = cand.x1_m - cand.x2_m
-    tau = d / v
-    t1 = cand.t_s - cand.x1_m / v
-    t2 = cand.t_s - cand.x2_m / v
-    order = np.lexsort((cand.x2_m, cand.vehicle, cand.t_s))
-    keep = accept_independent(cand.link, t1, t2, order)
-    acc = order[keep[order]]  # accepted, in processing (time) order
-    n_links = len(geom.link_ids)
-    cnt = np.bincount(cand.link[acc], weights=cand.n[acc], minlength=n_links).astype(np.int64)
-    expo = np.bincount(cand.link[acc], weights=tau[acc], minlength=n_links)
-    nobs = np.bincount(cand.link[acc], minlength=n_links)
-    if cfg.ci_overdispersion:
-        acc_hit = keep[hit_w]
-        phi = dispersion(cand.link, hit_w[acc_hit], hit_t[acc_hit], n_links)
-    else:
-        phi = np.ones(n_links)
-    rate, lo, hi = _rates(cnt / phi, expo / phi, cfg)
-    links = list(network.links.values())
-    estimates = pd.DataFrame({
-        "link": [lk.id for lk in links],
-        "from_node": [lk.from_node for lk in links],
-        "to_node": [lk.to_node for lk in links],
-        "length_m": network.lengths_m,
-        "method": METHOD,
-        "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
-        "count": cnt, "exposure_s": expo, "observations": nobs,
-    }, columns=list(ESTIMATE_COLUMNS))
-    link_ids = np.array(geom.link_ids, dtype=object)
-    veh_ids = np.array(vids, dtype=object)
-    observations = pd.DataFrame({
-        "link": link_ids[cand.link[acc]], "vehicle_id": veh_ids[cand.vehicle[acc]],
-        "t_s": cand.t_s[acc], "t1_s": t1[acc], "t2_s": t2[acc],
-        "x2_m": cand.x2_m[acc], "x1_m": cand.x1_m[acc], "n": cand.n[acc],
-        "speed_mps": v[acc], "tau_s": tau[acc],
-    }, columns=list(OBSERVATION_COLUMNS))
-    profile = time_profile(cand.link[acc], cand.t_s[acc], cand.n[acc], tau[acc], geom.link_ids,
-                           instants, cfg)
-    return EstimateResult(estimates, observations, profile, notes, pooled_speed(cand, cfg),
-                          len(cand))
-
-
-def time_profile(
-    link: np.ndarray, t_s: np.ndarray, n: np.ndarray, tau_s: np.ndarray,
-    link_ids: tuple[str, ...], instants_s: np.ndarray, cfg: ObserverConfig,
-) -> pd.DataFrame:
-    """Sliding-window rates per link (paper Fig. 5): windows with t in [c - W/2, c + W/2).
-
-    Parameters
-    ----------
-    link, t_s, n, tau_s : ndarray, shape (W,)
-        Accepted windows: link index, observation time (s), count, exposure (s).
-    link_ids : tuple of str
-    instants_s : ndarray
-        Observation instants (s); the profile spans them at ``profile_step_s``.
-    cfg : ObserverConfig
-        Uses profile_window_s, profile_step_s, confidence.
-
-    Returns
-    -------
-    DataFrame
-        Columns :data:`PROFILE_COLUMNS`, link-major, every link at every centre time.
-    """
-    n_links = len(link_ids)
-    if len(instants_s) == 0:
-        return pd.DataFrame(columns=list(PROFILE_COLUMNS))
-    step = cfg.profile_step_s
-    c0 = np.floor(instants_s.min() / step) * step
-    c1 = np.ceil(instants_s.max() / step) * step
-    centres = c0 + step * np.arange(round((c1 - c0) / step) + 1)
-    half = cfg.profile_window_s / 2.0
-    order = np.lexsort((t_s, link))
-    lk, tt, nn, ta = link[order], t_s[order], n[order], tau_s[order]
-    span = float(max(c1 - c0, 1.0)) + 4 * half + 10.0
-    key = lk * span + (tt - c0 + 2 * half)
-    cs_n = np.concatenate([[0.0], np.cumsum(nn)])
-    cs_t = np.concatenate([[0.0], np.cumsum(ta)])
-    li = np.repeat(np.arange(n_links), len(centres))
-    cc = np.tile(centres, n_links)
-    a = np.searchsorted(key, li * span + (cc - half - c0 + 2 * half), side="left")
-    b = np.searchsorted(key, li * span + (cc + half - c0 + 2 * half), side="left")
-    count = (cs_n[b] - cs_n[a]).round().astype(np.int64)
-    expo = cs_t[b] - cs_t[a]
-    expo = np.where(b > a, expo, 0.0)
-    rate, lo, hi = _rates(count, expo, cfg)
-    return pd.DataFrame({
-        "link": np.array(link_ids, dtype=object)[li], "time_s": cc,
-        "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
-        "count": count, "exposure_s": expo, "observations": b - a,
-    }, columns=list(PROFILE_COLUMNS))
-
-
-class MovingObserver:
-    """Thin shell around :func:`estimate_from_logs` holding a network and a config.
-
-    Parameters
-    ----------
-    network : PedestrianNetwork
-    config : ObserverConfig, optional
-
-    The link geometry is built on the first call and reused.
-    """
-
-    def __init__(self, network: PedestrianNetwork, config: ObserverConfig | None = None):
-        self.network = network
-        self.config = config or ObserverConfig()
-        self._geometry: LinkGeometry | None = None
-
-    def estimate(self, tracks: pd.DataFrame, poses: pd.DataFrame, **names: str
-                 ) -> EstimateResult:
-        """Estimate from a whole log (see :func:`estimate_from_logs`)."""
-        if self._geometry is None:
-            self._geometry = link_geometry(self.network)
-        return estimate_from_logs(self.network, tracks, poses, self.config,
-                                  geometry=self._geometry, **names)
+    # the same checks the stream makes, first, so that an empty pose table is an error here
+    check_tracks(tracks, tracks_name)
+    check_poses(poses, poses_name)
+    obs = MovingObserver(network, config, geometry=geometry)
+    obs.update(tracks, poses, horizon_s=np.inf, tracks_name=tracks_name,
+               poses_name=poses_name)
+    return obs.result()

@@ -18,6 +18,7 @@ import shapely
 from shapely.geometry import LineString
 from shapely.ops import substring
 
+from observer._kernels import merge_runs
 from observer.config import ObserverConfig
 from sumo_net.network import PedestrianNetwork
 
@@ -177,7 +178,7 @@ class Pieces:
 
 def observed_pieces(
     geom: LinkGeometry, sensor_xy: np.ndarray, heading: np.ndarray, cfg: ObserverConfig,
-    min_piece_m: float = 1e-3,
+    min_piece_m: float = 1e-3, band_m: np.ndarray | None = None,
 ) -> Pieces:
     """Intersect the sensing sector at every pose with every link.
 
@@ -189,9 +190,13 @@ def observed_pieces(
     heading : ndarray, shape (K,)
         Sensor headings (rad, CCW from +x).
     cfg : ObserverConfig
-        Uses range_m, fov_deg, visibility_halfwidth_m, occlusion.
+        Uses range_m, fov_deg, occlusion and, without ``band_m``, visibility_halfwidth_m.
     min_piece_m : float
         Shorter pieces are dropped (m).
+    band_m : ndarray, shape (L,), optional
+        Band of every link (m): a stretch counts where its centre line and both lines at
+        this lateral offset are inside the sector (:meth:`ObserverConfig.bands`). Default:
+        ``cfg.visibility_halfwidth_m`` (3 m when None) for every link.
 
     Returns
     -------
@@ -199,15 +204,17 @@ def observed_pieces(
         Sorted by (pose, link, x2).
     """
     r = cfg.range_m
-    cfg = cfg.for_network(None)  # fields left None take their network-free defaults
-    w = cfg.visibility_halfwidth_m
+    if band_m is None:
+        band_m = np.full(len(geom.link_ids), cfg.for_network(None).visibility_halfwidth_m)
+    band_m = np.asarray(band_m, float)
+    w_max = float(band_m.max(initial=0.0))
     sensor_xy = np.asarray(sensor_xy, float).reshape(-1, 2)
     heading = np.asarray(heading, float).reshape(-1)
     empty = Pieces(np.zeros(0, int), np.zeros(0, int), np.zeros(0), np.zeros(0))
     if len(sensor_xy) == 0:
         return empty
     pts = shapely.points(sensor_xy)
-    pi, si = geom.tree.query(pts, predicate="dwithin", distance=r + w)
+    pi, si = geom.tree.query(pts, predicate="dwithin", distance=r + w_max)
     if len(pi) == 0:
         return empty
     o = sensor_xy[pi]
@@ -218,10 +225,12 @@ def observed_pieces(
     # inward normals of the two boundary rays at psi +/- half
     k_left = np.column_stack([np.sin(psi + half), -np.cos(psi + half)])
     k_right = np.column_stack([-np.sin(psi - half), np.cos(psi - half)])
-    offsets = (0.0,) if w == 0 else (-w, 0.0, w)
+    w_seg = band_m[geom.seg_link[si]]
+    # one copy when every band is 0 (the centre line only), else the lines at -w, 0, +w
+    offsets = (0.0,) if w_max == 0 else (-1.0, 0.0, 1.0)
     copies = []  # per copy: list of (lo, hi) branches whose union is the visible set
     for off in offsets:
-        a = geom.seg_a[si] + off * normal - o
+        a = geom.seg_a[si] + (off * w_seg)[:, None] * normal - o
         dlo, dhi = _disk_interval(a, e, r)
         if cfg.fov_deg >= 360.0:
             copies.append([(dlo, dhi)])
@@ -256,29 +265,35 @@ def observed_pieces(
     if cfg.occlusion and geom.buildings:
         pose, link, s_lo, s_hi = _subtract_occlusion(geom, sensor_xy, pose, link, s_lo, s_hi,
                                                      cfg)
-    return _merge(pose, link, s_lo, s_hi, geom.lengths_m, min_piece_m)
+    return _merge(pose, link, s_lo, s_hi, geom.lengths_m, min_piece_m, cfg.offset_merge)
 
 
-def _merge(pose, link, s_lo, s_hi, lengths, min_piece_m) -> Pieces:
-    """Union of intervals per (pose, link), vectorised."""
+def _merge(pose, link, s_lo, s_hi, lengths, min_piece_m, offset: bool = False) -> Pieces:
+    """Union of intervals per (pose, link) (:func:`observer._kernels.merge_runs`).
+
+    ``offset``: the old arithmetic, which shifted every (pose, link) group by a multiple of
+    twice the longest link and shifted it back, rounding a piece's end by up to
+    ulp(groups x length) (~1e-10 m); kept to reproduce old outputs byte for byte.
+    """
     if len(pose) == 0:
         return Pieces(np.zeros(0, int), np.zeros(0, int), np.zeros(0), np.zeros(0))
     order = np.lexsort((s_lo, link, pose))
     pose, link, s_lo, s_hi = pose[order], link[order], s_lo[order], s_hi[order]
     grp_change = np.concatenate([[True], (pose[1:] != pose[:-1]) | (link[1:] != link[:-1])])
     gid = np.cumsum(grp_change) - 1
-    big = 2.0 * (float(np.max(lengths)) + 1.0)
-    lo_g = s_lo + gid * big
-    hi_g = s_hi + gid * big
-    run_hi = np.maximum.accumulate(hi_g)
-    new = np.concatenate([[True], lo_g[1:] > run_hi[:-1] + 1e-9])
-    new |= grp_change
-    pid = np.cumsum(new) - 1
-    starts = np.flatnonzero(new)
-    x2 = s_lo[starts]
-    x1 = np.maximum.reduceat(hi_g, starts) - gid[starts] * big
+    if offset:
+        big = 2.0 * (float(np.max(lengths)) + 1.0)
+        lo_g = s_lo + gid * big
+        hi_g = s_hi + gid * big
+        run_hi = np.maximum.accumulate(hi_g)
+        new = np.concatenate([[True], lo_g[1:] > run_hi[:-1] + 1e-9])
+        new |= grp_change
+        starts = np.flatnonzero(new)
+        x2 = s_lo[starts]
+        x1 = np.maximum.reduceat(hi_g, starts) - gid[starts] * big
+    else:
+        starts, x2, x1 = merge_runs(gid, s_lo, s_hi, 1e-9)
     keep = (x1 - x2) >= min_piece_m
-    _ = pid
     return Pieces(pose[starts][keep], link[starts][keep], x2[keep], x1[keep])
 
 

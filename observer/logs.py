@@ -1,10 +1,11 @@
 """Reading and checking logged tracks and poses, and sampling them at observation instants.
 
-Checks and repairs (issue point 8). Each problem is either one :class:`InputError` line
-naming the file, the field and what was expected, or a documented repair whose note (with
-the number of rows concerned) is returned for the caller to print:
+Checks and repairs. Each problem is either one :class:`~observer.errors.ObserverInputError`
+line naming the file, the field and what was expected, or a documented repair whose note
+(with the number of rows concerned) is returned for the caller to print:
 
-- missing column, non-numeric value, no rows, a non-finite pose yaw: error;
+- missing column, non-numeric value, no pose rows, an infinite time, position, velocity or
+  yaw: error;
 - NaN in a required field: the row is dropped (note with the count);
 - rows not in time order: sorted (note); repeated (id, time): later rows dropped (note);
 - pose stream gaps longer than ``max_pose_gap_s``: no observation inside them (note with the
@@ -12,6 +13,18 @@ the number of rows concerned) is returned for the caller to print:
 - tracks far from every link: if more than half of the sampled points are, error (wrong
   map or frame); otherwise they are simply not matched (note with the count);
 - a ``vehicle_id`` column in the tracks naming a vehicle that has no poses: error.
+
+Sampling
+--------
+Observation instants are ``t_k = k / rate`` for integer k. A stream (one vehicle's poses,
+one track) is sampled at t_k from its two bracketing rows i, i+1 (``t_i <= t_k + eps <
+t_{i+1}``, eps = :data:`TIME_EPS_S`) by linear interpolation; an instant within eps of a
+row takes that row's values. Instants between rows further apart than the stream's gap limit
+are skipped. The instants are enumerated row pair by row pair, so the work and memory are
+proportional to the number of rows and the instants they cover, never to the time span of
+the log (a gap of 1e9 s, or epoch times in ms, cost nothing). Every instant depends only on
+its own bracketing rows, so sampling a log in time-ordered chunks gives the same values,
+bit for bit, as sampling it whole (:class:`observer.estimate.MovingObserver`).
 """
 
 from __future__ import annotations
@@ -22,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from sumo_net.errors import InputError
+from observer.errors import ObserverInputError
 
 TRACK_COLUMNS = ("time_s", "track_id", "x_m", "y_m")
 TRACK_OPTIONAL = ("vx_mps", "vy_mps")
@@ -35,12 +48,12 @@ def read_table(path: str | Path) -> pd.DataFrame:
 
     Raises
     ------
-    InputError
+    ObserverInputError
         Missing file, unknown extension, unreadable content.
     """
     path = Path(path)
     if not path.is_file():
-        raise InputError(f"{path}: no such file")
+        raise ObserverInputError(f"{path}: no such file")
     suffix = path.suffix.lower()
     try:
         if suffix == ".csv":
@@ -48,27 +61,29 @@ def read_table(path: str | Path) -> pd.DataFrame:
         if suffix in (".parquet", ".pq"):
             return pd.read_parquet(path)
     except (ValueError, OSError, pd.errors.ParserError) as exc:
-        raise InputError(f"{path}: unreadable table ({str(exc).splitlines()[0]})") from None
-    raise InputError(f"{path}: unknown extension {suffix!r} (expected .csv or .parquet)")
+        raise ObserverInputError(f"{path}: unreadable table ({str(exc).splitlines()[0]})"
+                                 ) from None
+    raise ObserverInputError(f"{path}: unknown extension {suffix!r} (expected .csv or "
+                             ".parquet)")
 
 
 def _require(df: pd.DataFrame, cols: tuple[str, ...], name: str, expected: str) -> None:
     missing = [c for c in cols if c not in df.columns]
     if missing:
-        raise InputError(f"{name}: missing column(s) {', '.join(missing)} "
-                         f"(expected columns {expected})")
+        raise ObserverInputError(f"{name}: missing column(s) {', '.join(missing)} "
+                                 f"(expected columns {expected})")
 
 
 def _numeric(df: pd.DataFrame, cols: tuple[str, ...], name: str) -> pd.DataFrame:
     out = df.copy()
     for c in cols:
-        if not pd.api.types.is_numeric_dtype(out[c]):
+        if not pd.api.types.is_numeric_dtype(out[c]) or pd.api.types.is_bool_dtype(out[c]):
             conv = pd.to_numeric(out[c], errors="coerce")
             bad = conv.isna() & out[c].notna()
             if bad.any():
                 row = int(np.flatnonzero(bad.to_numpy())[0])
-                raise InputError(f"{name}: field {c!r} row {row + 1}: expected a number, got "
-                                 f"{out[c].iloc[row]!r}")
+                raise ObserverInputError(f"{name}: field {c!r} row {row + 1}: expected a "
+                                         f"number, got {out[c].iloc[row]!r}")
             out[c] = conv
         out[c] = out[c].astype(float)
     return out
@@ -77,257 +92,244 @@ def _numeric(df: pd.DataFrame, cols: tuple[str, ...], name: str) -> pd.DataFrame
 def _clean(df: pd.DataFrame, num: tuple[str, ...], id_col: str, name: str,
            notes: list[str], allow_empty: bool = False) -> pd.DataFrame:
     if len(df) == 0 and not allow_empty:
-        raise InputError(f"{name}: no rows")
+        raise ObserverInputError(f"{name}: no rows")
     df = _numeric(df, num, name)
     isnan = df[[*num, id_col]].isna().any(axis=1)
     if isnan.any():
         notes.append(f"{name}: dropped {int(isnan.sum())} row(s) with an empty or NaN field")
         df = df.loc[~isnan]
     if len(df) == 0 and not allow_empty:
-        raise InputError(f"{name}: no rows left after dropping rows with NaN fields")
+        raise ObserverInputError(f"{name}: no rows left after dropping rows with NaN fields")
+    vals = df[list(num)].to_numpy(float)
+    inf = ~np.isfinite(vals)
+    if inf.any():
+        row, col = np.argwhere(inf)[0]
+        raise ObserverInputError(f"{name}: field {num[col]!r}: {int(inf.any(axis=1).sum())} "
+                                 f"row(s) with an infinite value, first in data row {row + 1} "
+                                 "(expected finite numbers)")
     df = df.assign(**{id_col: df[id_col].astype(str)})
-    ids = df[id_col].to_numpy()
-    order = np.argsort(ids, kind="stable")
-    t_by_id = df["time_s"].to_numpy()[order]
-    same = ids[order][1:] == ids[order][:-1]
-    n_back = int(np.sum(same & (np.diff(t_by_id) < 0)))
+    codes, _ = pd.factorize(df[id_col], sort=True)
+    t = df["time_s"].to_numpy()
+    # stable sort by (id, time): the same order as sorting the id strings
+    order = np.lexsort((t, codes))
+    by_id = np.argsort(codes, kind="stable")
+    same = codes[by_id][1:] == codes[by_id][:-1]
+    n_back = int(np.sum(same & (np.diff(t[by_id]) < 0)))
     if n_back:
         notes.append(f"{name}: {n_back} row(s) earlier than the previous row of their "
                      f"{id_col}; sorted by ({id_col}, time_s)")
-    df = df.sort_values([id_col, "time_s"], kind="stable")
-    dup = df.duplicated([id_col, "time_s"], keep="first")
+    df = df.iloc[order]
+    c_s, t_s = codes[order], t[order]
+    dup = np.concatenate([[False], (c_s[1:] == c_s[:-1]) & (t_s[1:] == t_s[:-1])])
     if dup.any():
         notes.append(f"{name}: dropped {int(dup.sum())} row(s) repeating an ({id_col}, time_s)")
-        df = df.loc[~dup]
+        df = df.loc[~pd.Series(dup, index=df.index)]
     return df.reset_index(drop=True)
 
 
 def check_tracks(df: pd.DataFrame, name: str = "tracks") -> tuple[pd.DataFrame, list[str]]:
-    """Validate and repair a tracks table; returns the clean table and repair notes."""
+    """Validate and repair a tracks table; returns the clean table and repair notes.
+
+    The clean table is sorted by (``track_id``, ``time_s``) with string ids.
+    """
     _require(df, TRACK_COLUMNS, name, "time_s, track_id, x_m, y_m [, vx_mps, vy_mps]")
     has_v = [c for c in TRACK_OPTIONAL if c in df.columns]
     if len(has_v) == 1:
-        raise InputError(f"{name}: column {has_v[0]} without its partner (expected both "
-                         "vx_mps and vy_mps, or neither)")
+        raise ObserverInputError(f"{name}: column {has_v[0]} without its partner (expected "
+                                 "both vx_mps and vy_mps, or neither)")
     notes: list[str] = []
     num = ("time_s", "x_m", "y_m", *has_v)
     keep = [*TRACK_COLUMNS, *has_v] + (["vehicle_id"] if "vehicle_id" in df.columns else [])
     # no track at all is data too: the shuttles saw nobody, every count is 0
     out = _clean(df[keep], num, "track_id", name, notes, allow_empty=True)
-    if len(out) == 0:
-        notes.append(f"{name}: no track rows; every window counts 0 walkers")
     if "vehicle_id" in out.columns:
         vid = out["vehicle_id"]
         if vid.isna().any():
-            raise InputError(f"{name}: field 'vehicle_id' is empty in {int(vid.isna().sum())} "
-                             "row(s) (expected a vehicle id of the poses)")
+            raise ObserverInputError(f"{name}: field 'vehicle_id' is empty in "
+                                     f"{int(vid.isna().sum())} row(s) (expected a vehicle id "
+                                     "of the poses)")
         out = out.assign(vehicle_id=vid.astype(str))
     return out, notes
 
 
-def check_poses(df: pd.DataFrame, name: str = "poses") -> tuple[pd.DataFrame, list[str]]:
-    """Validate and repair a poses table; returns the clean table and repair notes."""
+def check_poses(df: pd.DataFrame, name: str = "poses", allow_empty: bool = False
+                ) -> tuple[pd.DataFrame, list[str]]:
+    """Validate and repair a poses table; returns the clean table (sorted by
+    (``vehicle_id``, ``time_s``)) and repair notes."""
     _require(df, POSE_COLUMNS, name, "time_s, vehicle_id, x_m, y_m, yaw_rad")
     notes: list[str] = []
     out = _clean(df[list(POSE_COLUMNS)], ("time_s", "x_m", "y_m", "yaw_rad"), "vehicle_id",
-                 name, notes)
-    bad = ~np.isfinite(out[["time_s", "x_m", "y_m", "yaw_rad"]].to_numpy()).all(axis=1)
-    if bad.any():
-        raise InputError(f"{name}: {int(bad.sum())} row(s) with an infinite time, position or "
-                         "yaw (expected finite numbers)")
+                 name, notes, allow_empty=allow_empty)
     return out, notes
 
 
-def check_vehicle_ids(tracks: pd.DataFrame, poses: pd.DataFrame, tracks_name: str,
+def check_vehicle_ids(tracks: pd.DataFrame, known: set[str] | pd.DataFrame, tracks_name: str,
                       poses_name: str) -> None:
     """Error if the tracks name vehicles that have no poses."""
     if "vehicle_id" not in tracks.columns:
         return
-    known = set(poses["vehicle_id"].unique())
-    unknown = sorted(set(tracks["vehicle_id"].unique()) - known)
+    if isinstance(known, pd.DataFrame):
+        known = set(known["vehicle_id"].unique())
+    unknown = sorted(set(tracks["vehicle_id"].unique()) - set(known))
     if unknown:
         shown = ", ".join(unknown[:5]) + (" ..." if len(unknown) > 5 else "")
-        raise InputError(f"{tracks_name}: field 'vehicle_id': {len(unknown)} id(s) with no "
-                         f"poses in {poses_name}: {shown}")
+        raise ObserverInputError(f"{tracks_name}: field 'vehicle_id': {len(unknown)} id(s) "
+                                 f"with no poses in {poses_name}: {shown}")
 
 
+# -- sampling primitives ------------------------------------------------------------------------
 @dataclass(frozen=True)
-class PoseSamples:
-    """Vehicle poses at observation instants.
+class RowInstants:
+    """Instants of sorted stream rows, each with its bracketing rows.
 
     Attributes
     ----------
-    k : ndarray of int, shape (K,)
-        Instant index; the time is ``k / obs_rate_hz`` (s).
-    vehicle : ndarray of int, shape (K,)
-        Index into ``vehicle_ids``.
-    xy : ndarray, shape (K, 2)
-        Vehicle position (m).
-    yaw : ndarray, shape (K,)
-        Heading (rad, CCW from +x).
-    vehicle_ids : tuple of str
-        Sorted vehicle ids.
+    k : ndarray of int, shape (Q,)
+        Instant index (time ``k / rate``).
+    i, j : ndarray of int, shape (Q,)
+        Rows before and after the instant (j == i on a row or at a stream's last row).
+    w : ndarray, shape (Q,)
+        Interpolation weight: value = v_i + w (v_j - v_i); 0 on a row.
     """
 
     k: np.ndarray
-    vehicle: np.ndarray
-    xy: np.ndarray
-    yaw: np.ndarray
-    vehicle_ids: tuple[str, ...]
+    i: np.ndarray
+    j: np.ndarray
+    w: np.ndarray
 
 
-def _grid(t0: float, t1: float, rate: float) -> np.ndarray:
-    k0 = int(np.ceil(t0 * rate - TIME_EPS_S * rate))
-    k1 = int(np.floor(t1 * rate + TIME_EPS_S * rate))
-    return np.arange(k0, k1 + 1, dtype=np.int64)
+def _ragged(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(owner, value) for every integer value in [lo, hi] of every owner (empty if hi < lo)."""
+    cnt = np.maximum(hi - lo + 1, 0)
+    owner = np.repeat(np.arange(len(lo)), cnt)
+    val = np.repeat(lo, cnt) + (np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+    return owner, val
 
 
-def sample_poses(poses: pd.DataFrame, rate_hz: float, max_gap_s: float, name: str = "poses"
-                 ) -> tuple[PoseSamples, list[str]]:
-    """Interpolate each vehicle's pose at the instants ``k / rate_hz`` inside its stream.
+def row_instants(code: np.ndarray, t: np.ndarray, rate_hz: float, max_gap_s: float,
+                 first: np.ndarray | None = None, k_min: int | None = None) -> RowInstants:
+    """Every observation instant of every stream, with its bracketing rows.
 
-    Instants inside a gap longer than ``max_gap_s`` are skipped (a note reports them).
-    Yaw is interpolated after unwrapping.
-    """
-    notes: list[str] = []
-    vids = tuple(sorted(poses["vehicle_id"].unique()))
-    ks, vs, xs, ys, yaws = [], [], [], [], []
-    n_gaps, gap_len = 0, 0.0
-    for vi, vid in enumerate(vids):
-        g = poses.loc[poses["vehicle_id"] == vid]
-        t = g["time_s"].to_numpy()
-        dt = np.diff(t)
-        big = dt > max_gap_s
-        n_gaps += int(big.sum())
-        gap_len += float(dt[big].sum())
-        k = _grid(t[0], t[-1], rate_hz)
-        tk = k / rate_hz
-        i = np.clip(np.searchsorted(t, tk + TIME_EPS_S, side="right") - 1, 0, len(t) - 1)
-        j = np.minimum(i + 1, len(t) - 1)
-        on_sample = np.abs(tk - t[i]) <= TIME_EPS_S
-        keep = on_sample | ((t[j] - t[i]) <= max_gap_s)
-        k, tk, i, j = k[keep], tk[keep], i[keep], j[keep]
-        span = t[j] - t[i]
-        w = np.where(span > 0, (tk - t[i]) / np.where(span > 0, span, 1.0), 0.0)
-        yaw = np.unwrap(g["yaw_rad"].to_numpy())
-        x = g["x_m"].to_numpy()
-        y = g["y_m"].to_numpy()
-        ks.append(k)
-        vs.append(np.full(len(k), vi, dtype=np.int64))
-        xs.append(x[i] + w * (x[j] - x[i]))
-        ys.append(y[i] + w * (y[j] - y[i]))
-        yaws.append(yaw[i] + w * (yaw[j] - yaw[i]))
-    if n_gaps:
-        notes.append(f"{name}: {n_gaps} gap(s) longer than {max_gap_s:g} s "
-                     f"({gap_len:.1f} s in all); no observations inside them")
-    cat = np.concatenate
-    return PoseSamples(cat(ks), cat(vs), np.column_stack([cat(xs), cat(ys)]), cat(yaws),
-                       vids), notes
-
-
-@dataclass(frozen=True)
-class TrackSamples:
-    """Track points at observation instants.
-
-    Attributes
+    Parameters
     ----------
-    k : ndarray of int, shape (P,)
-        Instant index (time ``k / obs_rate_hz``).
-    track : ndarray of int, shape (P,)
-        Index into ``track_ids``.
-    xy, vel : ndarray, shape (P, 2)
-        Position (m) and velocity (m/s); velocity NaN where it cannot be computed.
-    vehicle : ndarray of int, shape (P,)
-        Index of the reporting vehicle into the poses' ``vehicle_ids``, or -1 (any vehicle)
-        when the tracks have no ``vehicle_id`` column.
-    track_ids : tuple of str
+    code : ndarray of int, shape (N,)
+        Stream of each row; rows sorted by (code, t).
+    t : ndarray, shape (N,)
+        Row times (s).
+    rate_hz : float
+        Instants per second.
+    max_gap_s : float
+        Rows further apart are a gap: only instants on its end rows are kept.
+    first : ndarray of bool, shape (N,), optional
+        Rows that start their stream (its first row ever); their stream's instants start at
+        ``ceil((t - eps) rate)``. Default: the first row of each code.
+    k_min : int, optional
+        Only instants k >= k_min.
+
+    Returns
+    -------
+    RowInstants
+        Sorted by (code, k).
     """
+    n = len(t)
+    if n == 0:
+        e = np.zeros(0, np.int64)
+        return RowInstants(e, e, e, np.zeros(0))
+    eps = TIME_EPS_S
+    nxt = np.concatenate([code[1:] == code[:-1], [False]])
+    if first is None:
+        first = np.concatenate([[True], code[1:] != code[:-1]])
+    t_next = np.where(nxt, np.concatenate([t[1:], [0.0]]), t)
+    span = t_next - t
+    full = nxt & (span <= max_gap_s)
+    k_first = np.ceil(t * rate_hz - eps * rate_hz).astype(np.int64)
+    lo = np.where(first, k_first, np.ceil((t - eps) * rate_hz).astype(np.int64) - 1)
+    hi_full = np.floor((t_next - eps) * rate_hz).astype(np.int64) + 1
+    hi_on = np.floor(t * rate_hz + eps * rate_hz).astype(np.int64) + 1
+    hi = np.where(full, hi_full, hi_on)
+    if k_min is not None:
+        lo = np.maximum(lo, k_min)
+    row, k = _ragged(lo, hi)
+    tk = k / rate_hz
+    ti, tn = t[row], t_next[row]
+    ok = np.where(first[row], k >= k_first[row], ti <= tk + eps)
+    on = np.abs(tk - ti) <= eps
+    has_next = nxt[row]
+    ok &= np.where(has_next, (tk + eps < tn) & (full[row] | on),
+                   k <= np.floor(ti * rate_hz + eps * rate_hz).astype(np.int64))
+    row, k, on, has_next = row[ok], k[ok], on[ok], has_next[ok]
+    j = np.where(has_next, row + 1, row)
+    sp = span[row]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        w = np.where(on | ~has_next, 0.0, (k / rate_hz - t[row]) / np.where(sp > 0, sp, 1.0))
+    return RowInstants(k, row, j, w)
 
-    k: np.ndarray
-    track: np.ndarray
-    xy: np.ndarray
-    vel: np.ndarray
-    vehicle: np.ndarray
-    track_ids: tuple[str, ...]
 
+def grouped_last_le(code_rows: np.ndarray, t_rows: np.ndarray, code_q: np.ndarray,
+                    v_q: np.ndarray) -> np.ndarray:
+    """Index of the last row with (code, t) <= (code_q, v_q); rows sorted by (code, t).
 
-def _interp_tracks(t, start, end, code, tq, cq, cols, max_gap_s):
-    """Linear interpolation of per-track columns at (track code cq, time tq); vectorised.
-
-    Rows are sorted by (code, t); ``start``/``end`` are each track's row range. Queries
-    must lie inside their track's span. Returns the values and a mask of queries that are
-    not inside a gap longer than ``max_gap_s``.
+    Exact for any time values (no combined floating key). -1 where no row is <=.
     """
-    tmin = float(t.min())
-    scale = float(t.max() - tmin) + 10.0
-    key = code * scale + (t - tmin)
-    qkey = cq * scale + (tq - tmin)
-    i = np.searchsorted(key, qkey + TIME_EPS_S, side="right") - 1
-    i = np.clip(i, start[cq], end[cq] - 1)
-    j = np.minimum(i + 1, end[cq] - 1)
+    n, m = len(t_rows), len(v_q)
+    if m == 0:
+        return np.zeros(0, np.int64)
+    allc = np.concatenate([code_rows, code_q])
+    allt = np.concatenate([t_rows, v_q])
+    flag = np.concatenate([np.zeros(n, np.int8), np.ones(m, np.int8)])
+    order = np.lexsort((flag, allt, allc))
+    is_row = order < n
+    before = np.cumsum(is_row)
+    out = np.empty(m, np.int64)
+    out[order[~is_row] - n] = before[~is_row] - 1
+    return out
+
+
+def unwrap_continue(p: np.ndarray, p_prev: float | None, c_prev: float = 0.0
+                    ) -> tuple[np.ndarray, float]:
+    """:func:`numpy.unwrap` of one stream, continued from its previous chunk.
+
+    ``p_prev`` is the last raw angle of the previous chunk (None at the stream's start) and
+    ``c_prev`` the correction accumulated up to it. Returns the unwrapped angles and the
+    accumulated correction at the last one. The corrections are summed in numpy's order, so
+    chunk by chunk gives ``np.unwrap`` of the whole stream bit for bit.
+    """
+    p = np.asarray(p, float)
+    if len(p) == 0:
+        return p.copy(), c_prev
+    full = p if p_prev is None else np.concatenate([[p_prev], p])
+    dd = np.diff(full)
+    period = 2 * np.pi
+    high = period / 2
+    ddmod = np.mod(dd + high, period) - high
+    np.copyto(ddmod, high, where=(ddmod == -high) & (dd > 0))
+    ph = ddmod - dd
+    np.copyto(ph, 0, where=np.abs(dd) < high)
+    corr = np.cumsum(np.concatenate([[c_prev], ph]))[1:]
+    up = p.copy()
+    if p_prev is None:
+        up[1:] = p[1:] + corr
+    else:
+        up = p + corr
+    return up, float(corr[-1]) if len(corr) else c_prev
+
+
+def interpolate(values: list[np.ndarray], ri: RowInstants) -> list[np.ndarray]:
+    """Each column of ``values`` at the instants of ``ri``."""
+    return [v[ri.i] + ri.w * (v[ri.j] - v[ri.i]) for v in values]
+
+
+def interpolate_at(code: np.ndarray, t: np.ndarray, start: np.ndarray, end: np.ndarray,
+                   cq: np.ndarray, tq: np.ndarray, cols: list[np.ndarray]) -> list[np.ndarray]:
+    """Columns of the rows of stream ``cq`` interpolated at times ``tq`` inside its rows.
+
+    ``start``/``end`` give each query's row range [start, end) of its stream; the weight is
+    clipped to [0, 1] so a query at a row boundary takes that row's value.
+    """
+    i = grouped_last_le(code, t, cq, tq + TIME_EPS_S)
+    i = np.clip(i, start, end - 1)
+    j = np.minimum(i + 1, end - 1)
     span = t[j] - t[i]
-    w = np.clip(np.where(span > 0, (tq - t[i]) / np.where(span > 0, span, 1.0), 0.0), 0, 1)
-    on_sample = np.abs(tq - t[i]) <= TIME_EPS_S
-    ok = on_sample | (span <= max_gap_s)
-    vals = [c[i] + w * (c[j] - c[i]) for c in cols]
-    return vals, ok
-
-
-def sample_tracks(tracks: pd.DataFrame, rate_hz: float, velocity_window_s: float,
-                  max_gap_s: float, vehicle_ids: tuple[str, ...]) -> TrackSamples:
-    """Interpolate every track at the instants ``k / rate_hz`` inside its time span.
-
-    Velocities come from ``vx_mps, vy_mps`` when present, else from the central difference
-    of the interpolated positions over ``velocity_window_s`` (clipped to the track's span).
-    """
-    if len(tracks) == 0:
-        e = np.empty(0, dtype=np.int64)
-        return TrackSamples(e, e, np.empty((0, 2)), np.empty((0, 2)), e, ())
-    if "vehicle_id" in tracks.columns:
-        # a track id is one vehicle's: group by (vehicle, track)
-        gkey = tracks["vehicle_id"] + "\x1f" + tracks["track_id"]
-        tracks = tracks.assign(_key=gkey).sort_values(["_key", "time_s"], kind="stable")
-        codes, uniq = pd.factorize(tracks["_key"], sort=True)
-    else:
-        codes, uniq = pd.factorize(tracks["track_id"], sort=True)
-    codes = codes.astype(np.int64)
-    t = tracks["time_s"].to_numpy(float)
-    x = tracks["x_m"].to_numpy(float)
-    y = tracks["y_m"].to_numpy(float)
-    n_tr = len(uniq)
-    bounds = np.searchsorted(codes, np.arange(n_tr + 1))
-    start, end = bounds[:-1], bounds[1:]
-    t0, t1 = t[start], t[end - 1]
-    k0 = np.ceil(t0 * rate_hz - TIME_EPS_S * rate_hz).astype(np.int64)
-    k1 = np.floor(t1 * rate_hz + TIME_EPS_S * rate_hz).astype(np.int64)
-    cnt = np.maximum(k1 - k0 + 1, 0)
-    cq = np.repeat(np.arange(n_tr, dtype=np.int64), cnt)
-    offs = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
-    kq = np.repeat(k0, cnt) + offs
-    tq = kq / rate_hz
-    cols = [x, y]
-    has_v = "vx_mps" in tracks.columns
-    if has_v:
-        cols += [tracks["vx_mps"].to_numpy(float), tracks["vy_mps"].to_numpy(float)]
-    vals, ok = _interp_tracks(t, start, end, codes, tq, cq, cols, max_gap_s)
-    xy = np.column_stack(vals[:2])
-    if has_v:
-        vel = np.column_stack(vals[2:])
-    else:
-        h = velocity_window_s / 2.0
-        ta = np.maximum(tq - h, t0[cq])
-        tb = np.minimum(tq + h, t1[cq])
-        (xa, ya), oka = _interp_tracks(t, start, end, codes, ta, cq, [x, y], max_gap_s)
-        (xb, yb), okb = _interp_tracks(t, start, end, codes, tb, cq, [x, y], max_gap_s)
-        dt = tb - ta
-        with np.errstate(invalid="ignore", divide="ignore"):
-            vel = np.column_stack([(xb - xa) / dt, (yb - ya) / dt])
-        vel[(dt <= TIME_EPS_S) | ~oka | ~okb] = np.nan
-    if "vehicle_id" in tracks.columns:
-        vmap = {v: i for i, v in enumerate(vehicle_ids)}
-        row_v = tracks["vehicle_id"].map(vmap).to_numpy()
-        veh = row_v[start][cq].astype(np.int64)
-    else:
-        veh = np.full(len(cq), -1, dtype=np.int64)
-    return TrackSamples(kq[ok], cq[ok], xy[ok], vel[ok], veh[ok],
-                        tuple(str(u) for u in uniq))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        w = np.clip(np.where(span > 0, (tq - t[i]) / np.where(span > 0, span, 1.0), 0.0), 0, 1)
+    return [c[i] + w * (c[j] - c[i]) for c in cols]

@@ -1,12 +1,39 @@
-"""Map matching of track points to directed links (issue point 3).
+r"""Map matching of track points to directed links, and how stopped walkers enter.
 
-A point matches a link when its distance to the link's centre line is within
-``lateral_tolerance_m``, its velocity points along the link's direction within
+A point matches a link when its distance to the link's centre line is within the link's
+lateral tolerance, its velocity points along the link's direction within
 ``heading_tolerance_deg`` and its speed along the link is at least ``min_speed_mps``.
 Among matching links the nearest wins (ties: network order). Matching is per point, so a
 track that walks through a node onto the next link is matched to that link as soon as its
 heading and position agree with it. Points whose projection lies before the start or past
 the end of a link are not on it (a walker enters a link at arclength 0).
+
+Stopped and slow walkers
+------------------------
+A person standing still has no direction of travel, so it cannot be assigned to ``A->B``
+rather than ``B->A`` from the point alone, and its speed is 0. The rule: a point slower than
+``min_speed_mps`` = v_s along its link is *not matched*; it enters neither a window's count
+nor the snapshot speeds. Why that is unbiased: let a walker's instantaneous speed be v(s) at
+time s, and call it moving while v >= v_s. A stretch of length d observed at time t counts
+the moving walkers in it. By Campbell's theorem over the Poisson entry process,
+
+    E[n_moving(t)]            = lambda * E[ time a walker spends moving inside the stretch ],
+    E[sum of their speeds(t)] = lambda * E[ distance it covers moving inside the stretch ].
+
+A walker that pauses for D seconds covers the same distance d while moving and spends the
+same moving time d / v in the stretch as one that does not pause; only its standing time
+grows, and that time is not counted. So both identities, hence the exposure derivation in
+:mod:`observer.exposure`, hold with the moving walkers alone: the space-mean speed of the
+moving snapshots is d / E[moving time], and lambda_hat = N_c v_hat / sum d_i stays
+unbiased whatever the pause durations and where they happen. Counting the stopped walkers
+(with speed 0 in the snapshot mean) would be unbiased as well, but needs their direction
+and counts one pause in several windows, which only adds variance. The only loss is the
+distance walked slower than v_s (accelerating from or braking to a pause): about
+v_s^2 / (2 a) ~ 1 cm per pause at a = 2 m/s^2, negligible against a link's length. Slow
+walkers (v >= v_s) are ordinary walkers: matched with their own speed, and their slowness
+is exactly what the snapshot average weighs in. Counts and snapshot speeds use the same
+points, so any smoothing of the velocities (the central difference of tracks without
+velocities) moves both together and cancels in lambda_hat = N_c * v_hat / sum d_i.
 """
 
 from __future__ import annotations
@@ -43,7 +70,8 @@ class Matches:
 
 
 def match_points(
-    geom: LinkGeometry, xy: np.ndarray, vel: np.ndarray, cfg: ObserverConfig
+    geom: LinkGeometry, xy: np.ndarray, vel: np.ndarray, cfg: ObserverConfig,
+    tolerance_m: np.ndarray | None = None,
 ) -> Matches:
     """Match points with velocities to links.
 
@@ -55,7 +83,10 @@ def match_points(
     vel : ndarray, shape (P, 2)
         Velocities (m/s); NaN rows never match.
     cfg : ObserverConfig
-        Uses lateral_tolerance_m, heading_tolerance_deg, min_speed_mps.
+        Uses heading_tolerance_deg, min_speed_mps and, without ``tolerance_m``,
+        lateral_tolerance_m.
+    tolerance_m : ndarray, shape (L,), optional
+        Lateral tolerance of every link (m; :meth:`ObserverConfig.tolerances`).
 
     Returns
     -------
@@ -70,12 +101,14 @@ def match_points(
     near = np.zeros(p, dtype=bool)
     if p == 0:
         return Matches(link, s_out, v_out, near)
-    cfg = cfg.for_network(None)  # fields left None take their network-free defaults
-    tol = cfg.lateral_tolerance_m
-    pi, si = geom.tree.query(shapely.points(xy), predicate="dwithin", distance=tol)
+    if tolerance_m is None:
+        tolerance_m = np.full(len(geom.link_ids), cfg.for_network(None).lateral_tolerance_m)
+    tol_link = np.asarray(tolerance_m, float)
+    pi, si = geom.tree.query(shapely.points(xy), predicate="dwithin",
+                             distance=float(tol_link.max()))
     if len(pi) == 0:
         return Matches(link, s_out, v_out, near)
-    near[pi] = True
+    tol = tol_link[geom.seg_link[si]]
     a = geom.seg_a[si]
     e = geom.seg_e[si]
     ln = geom.seg_len[si]
@@ -85,6 +118,7 @@ def match_points(
     uc = np.clip(u, 0.0, 1.0)
     foot = a + uc[:, None] * e
     dist = np.hypot(*(xy[pi] - foot).T)
+    near[pi[dist <= tol]] = True
     unit = e / ln[:, None]
     v = vel[pi]
     along = np.einsum("ij,ij->i", v, unit)

@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from observer.config import ObserverConfig
+from observer.errors import ObserverInputError
 from observer.geometry import link_geometry, observed_pieces
-from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork
 
 
@@ -64,5 +64,5 @@ def test_occlusion_removes_hidden_stretch():
 @pytest.mark.parametrize("kw", [{"range_m": 0}, {"fov_deg": 400}, {"confidence": 1.0},
                                 {"speed_average": "mean"}, {"mount_offset_m": (1,)}])
 def test_config_validation(kw):
-    with pytest.raises(InputError, match=next(iter(kw))):
+    with pytest.raises(ObserverInputError, match=next(iter(kw))):
         ObserverConfig(**kw)

@@ -97,13 +97,15 @@ def test_fleet_never_counts_a_window_twice():
     assert (both.estimates["exposure_s"] <= 920.0 + 100.0 / 1.2).all()
 
 
-def test_time_profile_sums_windows():
+@pytest.mark.parametrize("when", ["arrival", "observation"])
+def test_time_profile_sums_windows(when):
     logs = synthetic_logs(np.random.default_rng(5), n_paths=2, duration_s=1200.0)
-    cfg = ObserverConfig(profile_window_s=600.0, profile_step_s=60.0)
+    cfg = ObserverConfig(profile_window_s=600.0, profile_step_s=60.0, profile_time=when)
     res = estimate_from_logs(logs.network, logs.tracks, logs.poses, cfg)
     prof, obs = res.profile, res.observations
     assert set(prof["link"]) == set(logs.network.link_ids)
     row = prof.loc[(prof["link"] == "a0->b0") & (prof["time_s"] == 600.0)].iloc[0]
-    o = obs.loc[(obs["link"] == "a0->b0") & (obs["t_s"] >= 300.0) & (obs["t_s"] < 900.0)]
+    t = (obs["t1_s"] + obs["t2_s"]) / 2 if when == "arrival" else obs["t_s"]
+    o = obs.loc[(obs["link"] == "a0->b0") & (t >= 300.0) & (t < 900.0)]
     assert row["count"] == o["n"].sum() and row["observations"] == len(o)
     assert row["exposure_s"] == pytest.approx(o["tau_s"].sum())

@@ -1,0 +1,71 @@
+"""Building output rows: the one home of turning (count, exposure, phi) into rates.
+
+Both the whole-log estimate (:data:`ESTIMATE_COLUMNS`) and the time profile
+(:data:`PROFILE_COLUMNS`) go through :func:`rate_columns`, so they share the interval
+method, the confidence level and the over-dispersion rule.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from observer.config import ObserverConfig
+from observer.poisson import poisson_rate_interval
+
+METHOD = "moving_observer"
+ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
+                    "lower_per_min", "upper_per_min", "count", "exposure_s", "observations")
+#: observations.csv: one accepted window per row. t_s observation time; t1_s, t2_s projected
+#: window (s); x2_m, x1_m observed stretch (m); n walkers; speed_mps exposure speed; tau_s.
+OBSERVATION_COLUMNS = ("link", "vehicle_id", "t_s", "t1_s", "t2_s", "x2_m", "x1_m", "n",
+                       "speed_mps", "tau_s")
+#: profile.csv: sliding-window estimate per link centred at time_s.
+PROFILE_COLUMNS = ("link", "time_s", "rate_per_min", "lower_per_min", "upper_per_min",
+                   "count", "exposure_s", "observations")
+
+
+def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
+                 cfg: ObserverConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Rate and interval per minute of ``count`` in ``exposure_s`` (s).
+
+    With ``cfg.ci_overdispersion`` the interval is that of ``count / phi`` counts in
+    ``exposure_s / phi`` (quasi-Poisson, :mod:`observer.dispersion`); the rate is
+    ``count / exposure_s`` either way.
+    """
+    if not cfg.ci_overdispersion:
+        phi = np.ones_like(np.asarray(exposure_s, float))
+    r, lo, hi = poisson_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
+                                      cfg.interval)
+    return r * 60.0, lo * 60.0, hi * 60.0
+
+
+def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
+                  observations: np.ndarray, phi: np.ndarray, cfg: ObserverConfig
+                  ) -> pd.DataFrame:
+    """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`)."""
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg)
+    links = list(network.links.values())
+    return pd.DataFrame({
+        "link": [lk.id for lk in links],
+        "from_node": [lk.from_node for lk in links],
+        "to_node": [lk.to_node for lk in links],
+        "length_m": network.lengths_m,
+        "method": METHOD,
+        "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
+        "count": count, "exposure_s": exposure_s, "observations": observations,
+    }, columns=list(ESTIMATE_COLUMNS))
+
+
+def profile_rows(link_ids: tuple[str, ...], link: np.ndarray, centre_s: np.ndarray,
+                 count: np.ndarray, exposure_s: np.ndarray, observations: np.ndarray,
+                 phi: np.ndarray, cfg: ObserverConfig) -> pd.DataFrame:
+    """``profile.csv`` rows (:data:`PROFILE_COLUMNS`), link-major."""
+    if len(link) == 0:
+        return pd.DataFrame(columns=list(PROFILE_COLUMNS))
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg)
+    return pd.DataFrame({
+        "link": np.array(link_ids, dtype=object)[link], "time_s": centre_s,
+        "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
+        "count": count, "exposure_s": exposure_s, "observations": observations,
+    }, columns=list(PROFILE_COLUMNS))
