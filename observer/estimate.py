@@ -16,7 +16,7 @@ deterministic function of the input rows, used by ``campus-mod run`` and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
@@ -25,7 +25,6 @@ from observer.config import ObserverConfig
 from observer.dispersion import dispersion, unit_labels
 from observer.exposure import SpeedUnits, exposure_speed, link_speeds, pooled_speed
 from observer.geometry import LinkGeometry, link_geometry
-from observer.logs import check_poses, check_tracks
 from observer.profile import profile_centres, sliding_windows
 from observer.rows import (
     ESTIMATE_COLUMNS,
@@ -40,7 +39,7 @@ from observer.windows import accept_independent
 from sumo_net.network import PedestrianNetwork
 
 __all__ = ["ESTIMATE_COLUMNS", "MAX_FAR_FRACTION", "METHOD", "OBSERVATION_COLUMNS",
-           "PROFILE_COLUMNS", "EstimateResult", "MovingObserver", "Solution",
+           "PROFILE_COLUMNS", "SOLVE_FIELDS", "EstimateResult", "MovingObserver", "Solution",
            "estimate_from_logs", "solve"]
 
 
@@ -111,6 +110,17 @@ class Solution:
     hit_unit: np.ndarray
     link_speed_mps: np.ndarray
     pooled_speed_mps: float
+
+
+#: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
+SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
+                "ci_overdispersion", "confidence", "profile_window_s", "profile_step_s",
+                "profile_time")
+
+
+def _stage1(cfg: ObserverConfig) -> ObserverConfig:
+    d = ObserverConfig()
+    return replace(cfg, **{f: getattr(d, f) for f in SOLVE_FIELDS})
 
 
 def solve(cand: Candidates, cfg: ObserverConfig, n_links: int) -> Solution:
@@ -232,18 +242,22 @@ class MovingObserver:
         observer.errors.ObserverInputError
             Bad rows, or rows earlier than an earlier chunk's.
         """
-        if self._stream is None:
-            self._stream = self._new_stream()
-        self._names = (tracks_name, poses_name)
         if horizon_s is None:
             times = [float(df["time_s"].max()) for df in (tracks, poses)
                      if len(df) and "time_s" in df.columns
                      and pd.api.types.is_numeric_dtype(df["time_s"])]
             finite = [x for x in times if np.isfinite(x)]
             horizon_s = max(finite) if finite else None
-        self._stream.feed(tracks, poses, tracks_name, poses_name, horizon_s)
-        self._solution = None
+        self._feed(tracks, poses, horizon_s, tracks_name, poses_name)
         return self.estimates()
+
+    def _feed(self, tracks: pd.DataFrame, poses: pd.DataFrame, horizon_s: float | None,
+              tracks_name: str, poses_name: str, require_poses: bool = False) -> None:
+        if self._stream is None:
+            self._stream = self._new_stream()
+        self._names = (tracks_name, poses_name)
+        self._solution = None
+        self._stream.feed(tracks, poses, tracks_name, poses_name, horizon_s, require_poses)
 
     def _solve(self) -> tuple[Candidates, Solution]:
         if self._stream is None:
@@ -254,11 +268,25 @@ class MovingObserver:
         assert self._cand is not None
         return self._cand, self._solution
 
-    def estimates(self) -> pd.DataFrame:
-        """Current estimates (:data:`ESTIMATE_COLUMNS`) of every row fed so far."""
-        _, s = self._solve()
-        return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi,
-                             self.config)
+    def estimates(self, config: ObserverConfig | None = None) -> pd.DataFrame:
+        """Current estimates (:data:`ESTIMATE_COLUMNS`) of every row fed so far.
+
+        ``config``: re-solve the same candidate windows under another exposure rule,
+        interval or dispersion setting (fields of :data:`SOLVE_FIELDS` may differ; the
+        others must equal this observer's).
+        """
+        cand, s = self._solve()
+        cfg = self.config
+        if config is not None and config != cfg:
+            if _stage1(config) != _stage1(cfg):
+                raise ValueError("config differs from the observer's in fields that shape the "
+                                 f"candidate windows (only {', '.join(SOLVE_FIELDS)} may)")
+            s, cfg = solve(cand, config, len(self.geometry.link_ids)), config
+        return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg)
+
+    def candidates(self) -> Candidates:
+        """The candidate windows of every row fed so far."""
+        return self._solve()[0]
 
     def observations(self) -> pd.DataFrame:
         """Accepted windows so far (:data:`OBSERVATION_COLUMNS`), in time order."""
@@ -356,10 +384,6 @@ def estimate_from_logs(
     observer.errors.ObserverInputError
         Bad input (see :mod:`observer.logs`).
     """
-    # the same checks the stream makes, first, so that an empty pose table is an error here
-    check_tracks(tracks, tracks_name)
-    check_poses(poses, poses_name)
     obs = MovingObserver(network, config, geometry=geometry)
-    obs.update(tracks, poses, horizon_s=np.inf, tracks_name=tracks_name,
-               poses_name=poses_name)
+    obs._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
     return obs.result()

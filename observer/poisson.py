@@ -31,7 +31,7 @@ over-dispersed counts (N / phi counts in T / phi; :mod:`observer.dispersion`).
 from __future__ import annotations
 
 import numpy as np
-from scipy import special, stats
+from scipy import special
 
 METHODS = ("garwood", "jeffreys", "midp", "score")
 
@@ -95,16 +95,16 @@ def mean_interval(n: np.ndarray, alpha: float, method: str) -> tuple[np.ndarray,
     pos = n > 0
     safe = np.maximum(n, 1e-300)
     if method == "garwood":
-        lo = np.where(pos, stats.gamma.ppf(alpha / 2.0, safe), 0.0)
-        hi = stats.gamma.ppf(1.0 - alpha / 2.0, n + 1.0)
+        lo = np.where(pos, _gamma_ppf(alpha / 2.0, safe), 0.0)
+        hi = _gamma_ppf(1.0 - alpha / 2.0, n + 1.0)
     elif method == "jeffreys":
-        lo = np.where(pos, stats.gamma.ppf(alpha / 2.0, n + 0.5), 0.0)
-        hi = stats.gamma.ppf(1.0 - alpha / 2.0, n + 0.5)
+        lo = np.where(pos, _gamma_ppf(alpha / 2.0, n + 0.5), 0.0)
+        hi = _gamma_ppf(1.0 - alpha / 2.0, n + 0.5)
     elif method == "midp":
         lo = np.where(pos, _midp_root(safe, alpha / 2.0), 0.0)
         hi = np.where(pos, _midp_root(safe, 1.0 - alpha / 2.0), -np.log(alpha))
     elif method == "score":
-        z = stats.norm.ppf(1.0 - alpha / 2.0)
+        z = float(special.ndtri(1.0 - alpha / 2.0))
         c = z * np.sqrt(n + z * z / 4.0)
         lo = np.maximum(n + z * z / 2.0 - c, 0.0)
         hi = n + z * z / 2.0 + c
@@ -113,10 +113,16 @@ def mean_interval(n: np.ndarray, alpha: float, method: str) -> tuple[np.ndarray,
     return np.asarray(lo, float), np.asarray(hi, float)
 
 
+def _gamma_ppf(p: float, a: np.ndarray) -> np.ndarray:
+    """Quantile p of the unit-scale gamma with shape a (what scipy.stats.gamma.ppf computes,
+    without importing scipy.stats)."""
+    return np.asarray(special.gammaincinv(a, p), float)
+
+
 def _midp_root(n: np.ndarray, p: float, iterations: int = 80) -> np.ndarray:
     """mu with [P(n, mu) + P(n + 1, mu)] / 2 = p, by bisection (n > 0)."""
-    a = stats.gamma.ppf(p, n)
-    b = stats.gamma.ppf(p, n + 1.0)
+    a = _gamma_ppf(p, n)
+    b = _gamma_ppf(p, n + 1.0)
     for _ in range(iterations):
         m = 0.5 * (a + b)
         h = 0.5 * (special.gammainc(n, m) + special.gammainc(n + 1.0, m))

@@ -199,15 +199,17 @@ class WindowStream:
 
     # -- feeding --------------------------------------------------------------------------
     def feed(self, tracks: pd.DataFrame, poses: pd.DataFrame, tracks_name: str = "tracks",
-             poses_name: str = "poses", horizon_s: float | None = None) -> None:
+             poses_name: str = "poses", horizon_s: float | None = None,
+             require_poses: bool = False) -> None:
         """Add the next chunk of rows (tracks and poses in the formats of
         :func:`observer.estimate.estimate_from_logs`).
 
         ``horizon_s`` declares that no later chunk has rows earlier than it (default: each
         table's own latest time), so that an idle table does not hold instants back.
+        ``require_poses``: an empty pose table is an error (a whole log).
         """
         tr, tnotes = check_tracks(tracks, tracks_name)
-        po, pnotes = check_poses(poses, poses_name, allow_empty=True)
+        po, pnotes = check_poses(poses, poses_name, allow_empty=not require_poses)
         for note in tnotes + pnotes:
             self._note(note)
         has_v = "vx_mps" in tr.columns
