@@ -4,7 +4,8 @@ The rule has no numpy form: whether a window is accepted depends on the windows 
 before it. :func:`accept_greedy` runs it as a plain Python loop over sorted lists (about
 1 us per window) or, for many windows, compiled with numba (about 20 ns per window). The
 compiled form is used only from :data:`COMPILED_MIN_WINDOWS` windows on: loading it starts
-numba's LLVM (~0.5 s, ~190 MB of memory), which a short log does not repay. Both forms make
+numba's LLVM (~0.5 s, ~190 MB of memory), which one estimate of a short log does not repay
+(an online observer, which re-runs the rule at every update, compiles it sooner). Both forms make
 the same float comparisons in the same order, so they accept the same windows.
 """
 
@@ -21,11 +22,13 @@ _compiled = None
 
 
 def accept_greedy(link: np.ndarray, t1: np.ndarray, t2: np.ndarray, order: np.ndarray,
-                  n_links: int, eps: float) -> np.ndarray:
+                  n_links: int, eps: float, compiled_min: int = COMPILED_MIN_WINDOWS
+                  ) -> np.ndarray:
     """Keep a window unless its [t1, t2] overlaps (by more than eps) an accepted one of its
     link; windows taken in ``order``. Accepted intervals of a link are kept sorted and
-    disjoint, so only the two neighbours of the insertion point are compared."""
-    if len(order) >= COMPILED_MIN_WINDOWS:
+    disjoint, so only the two neighbours of the insertion point are compared. The compiled
+    loop runs from ``compiled_min`` windows on."""
+    if len(order) >= compiled_min:
         fn = _compiled_loop()
         if fn is not None:
             return fn(link, t1, t2, order, n_links, eps)

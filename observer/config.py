@@ -72,7 +72,10 @@ class ObserverConfig:
         link's own snapshot mean speed over the whole log, shrunk toward the pooled speed by
         its credibility. ``"pooled"``: one arithmetic mean of all snapshot speeds.
         ``"paper"``: d_obs / harmonic mean of the window's own speeds (expected speed when
-        n = 0).
+        n = 0). Measured on synthetic 1 h logs (``benchmarks/bench_estimate.py --study``):
+        on the plain world ``"link"`` and ``"pooled"`` are both unbiased (+0.15 % and
+        +0.17 %, SE 0.2 %); on links of different pace only ``"link"`` is (within 1.1 % in
+        every class, against +23 % / -22 % for ``"pooled"``).
     speed_credibility_k : float or None
         Buhlmann credibility constant k = sigma^2 / tau^2 of the ``"link"`` rule, in
         effective walkers: a link with m effective walkers weighs its own mean m / (m + k).
@@ -83,7 +86,10 @@ class ObserverConfig:
         pseudo-sample of the pooled mean. Assumption: 1.4 m/s, a typical free walking speed.
     interval : {"garwood", "jeffreys", "midp", "score"}
         Confidence interval of the Poisson rate (:func:`observer.poisson.poisson_rate_interval`).
-        ``"garwood"`` is the paper's exact central interval (eqs. 5-6).
+        ``"garwood"`` is the paper's exact central interval (eqs. 5-6). Default
+        ``"jeffreys"``: of the four the narrowest that holds 0.87-0.93 coverage at nominal
+        0.90 in the synthetic study (plain world 1 h: 0.907, Garwood 0.922 and 3 % wider;
+        realistic world 1 h: 0.909-0.914 in every speed class and on group-heavy links).
     ci_overdispersion : bool
         Widen the interval by the observed overdispersion of N_c (a walker counted in several
         accepted windows, walkers arriving in groups; :mod:`observer.dispersion`). Default

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pandas as pd
 
+from observer._kernels import COMPILED_MIN_WINDOWS
 from observer.config import ObserverConfig
 from observer.dispersion import dispersion, unit_labels
 from observer.exposure import SpeedUnits, exposure_speed, link_speeds, pooled_speed
@@ -123,10 +124,12 @@ def _stage1(cfg: ObserverConfig) -> ObserverConfig:
     return replace(cfg, **{f: getattr(d, f) for f in SOLVE_FIELDS})
 
 
-def solve(cand: Candidates, cfg: ObserverConfig, n_links: int) -> Solution:
+def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
+          compiled_min: int = COMPILED_MIN_WINDOWS) -> Solution:
     """Exposure speeds, projected windows, independence, counts and phi of the candidates.
 
-    Pure: the same candidates and config give the same arrays.
+    Pure: the same candidates and config give the same arrays (``compiled_min`` only
+    chooses how the independence loop runs, :mod:`observer._kernels`).
     """
     w = cand.windows
     hit_link = w.link[cand.hit_window]
@@ -152,7 +155,8 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int) -> Solution:
     t1 = w.t_s - w.x1_m / v
     t2 = w.t_s - w.x2_m / v
     order = np.lexsort((w.x2_m, w.vehicle, w.t_s))
-    keep = accept_independent(w.link, t1, t2, order, n_links=n_links)
+    keep = accept_independent(w.link, t1, t2, order, n_links=n_links,
+                              compiled_min=compiled_min)
     acc = order[keep[order]]  # accepted, in processing (time) order
     cnt = np.bincount(w.link[acc], weights=w.n[acc], minlength=n_links).astype(np.int64)
     expo = np.bincount(w.link[acc], weights=tau[acc], minlength=n_links)
@@ -172,6 +176,11 @@ class MovingObserver:
     ----------
     network : PedestrianNetwork
     config : ObserverConfig, optional
+    geometry : LinkGeometry, optional
+        Precomputed :func:`observer.geometry.link_geometry` of ``network``.
+    compiled_min_windows : int
+        From this many candidate windows on, the independence rule runs compiled (numba):
+        an online observer re-runs it at every update (:mod:`observer._kernels`).
 
     Notes
     -----
@@ -188,8 +197,10 @@ class MovingObserver:
     """
 
     def __init__(self, network: PedestrianNetwork, config: ObserverConfig | None = None,
-                 *, geometry: LinkGeometry | None = None) -> None:
+                 *, geometry: LinkGeometry | None = None, compiled_min_windows: int = 2000
+                 ) -> None:
         self.network = network
+        self.compiled_min_windows = compiled_min_windows
         self.config = config or ObserverConfig()
         self._geometry = geometry
         self._stream: WindowStream | None = None
@@ -264,7 +275,8 @@ class MovingObserver:
             self._stream = self._new_stream()
         if self._solution is None:
             self._cand = self._stream.snapshot()
-            self._solution = solve(self._cand, self.config, len(self.geometry.link_ids))
+            self._solution = solve(self._cand, self.config, len(self.geometry.link_ids),
+                                   self.compiled_min_windows)
         assert self._cand is not None
         return self._cand, self._solution
 
@@ -281,7 +293,8 @@ class MovingObserver:
             if _stage1(config) != _stage1(cfg):
                 raise ValueError("config differs from the observer's in fields that shape the "
                                  f"candidate windows (only {', '.join(SOLVE_FIELDS)} may)")
-            s, cfg = solve(cand, config, len(self.geometry.link_ids)), config
+            s = solve(cand, config, len(self.geometry.link_ids), self.compiled_min_windows)
+            cfg = config
         return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg)
 
     def candidates(self) -> Candidates:
@@ -384,6 +397,8 @@ def estimate_from_logs(
     observer.errors.ObserverInputError
         Bad input (see :mod:`observer.logs`).
     """
-    obs = MovingObserver(network, config, geometry=geometry)
+    # one solve: compile the independence loop only for a long log
+    obs = MovingObserver(network, config, geometry=geometry,
+                         compiled_min_windows=COMPILED_MIN_WINDOWS)
     obs._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
     return obs.result()

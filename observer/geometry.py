@@ -1,4 +1,4 @@
-"""Link geometry arrays and the sensing region's observed stretches (issue point 2).
+"""Link geometry arrays and the sensing region's observed stretches.
 
 The sensing region is a sector of radius R and field of view F at the sensor pose. Its
 intersection with a link is computed per polyline segment in closed form (a quadratic for

@@ -34,6 +34,13 @@ walkers (v >= v_s) are ordinary walkers: matched with their own speed, and their
 is exactly what the snapshot average weighs in. Counts and snapshot speeds use the same
 points, so any smoothing of the velocities (the central difference of tracks without
 velocities) moves both together and cancels in lambda_hat = N_c * v_hat / sum d_i.
+
+What the estimate really rests on is the *distance* walked inside the observed stretches
+(the sum of snapshot speeds): a person who adds count but no distance changes N_c and the
+snapshot count alike. The one thing that biases it is a stander carried at a walking speed
+(a tracker that holds a stopped person's last velocity): distance never walked. Measured on
+synthetic logs where half the walkers stop for 10-60 s: +21 % (tests/observer/test_stops.py
+with such standers counted at 1.4 m/s), against no bias with the rule above.
 """
 
 from __future__ import annotations

@@ -24,7 +24,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from observer._kernels import accept_greedy
+from observer._kernels import COMPILED_MIN_WINDOWS, accept_greedy
 
 
 @dataclass(frozen=True)
@@ -120,7 +120,7 @@ def count_in_pieces(
 
 def accept_independent(
     link: np.ndarray, t1: np.ndarray, t2: np.ndarray, order: np.ndarray, eps: float = 1e-9,
-    n_links: int | None = None,
+    n_links: int | None = None, compiled_min: int = COMPILED_MIN_WINDOWS,
 ) -> np.ndarray:
     """Greedy independence rule: keep a window unless it overlaps an accepted one.
 
@@ -135,6 +135,8 @@ def accept_independent(
         Windows that only touch (within eps s) do not overlap.
     n_links : int, optional
         Number of links (default: ``link.max() + 1``).
+    compiled_min : int
+        From this many windows on, run the compiled loop (:mod:`observer._kernels`).
 
     Returns
     -------
@@ -146,4 +148,4 @@ def accept_independent(
         return np.zeros(0, bool)
     nl = int(link.max()) + 1 if n_links is None else int(n_links)
     return accept_greedy(link, np.asarray(t1, float), np.asarray(t2, float),
-                         np.asarray(order, np.int64), nl, float(eps))
+                         np.asarray(order, np.int64), nl, float(eps), compiled_min)
