@@ -17,6 +17,16 @@ from campus_scenario.experiments.registry import STUDIES
 from sumo_net.errors import InputError
 
 
+def _user_errors() -> tuple[type[Exception], ...]:
+    """The packages' bad-input errors (each a ValueError subclass with a one-line message)."""
+    from observer.errors import ObserverInputError
+
+    return (InputError, ObserverInputError)
+
+
+USER_ERRORS = _user_errors()
+
+
 def _positive_float(text: str) -> float:
     try:
         v = float(text)
@@ -154,9 +164,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
     e.add_argument("--obs-rate-hz", type=_positive_float, default=2.0,
                    help="observation instants per second (default 2)")
-    e.add_argument("--speed-average", choices=["pooled", "paper"], default="pooled",
-                   help="exposure rule: pooled (default, unbiased) or paper (harmonic mean of "
-                   "the window's speeds)")
+    from observer.cli import add_estimator_arguments
+
+    add_estimator_arguments(e)
     e.add_argument("--occlusion", action="store_true",
                    help="subtract what buildings hide from the sensing region")
     e.add_argument("--no-figures", action="store_true", help="no estimates.png / profile.png")
@@ -230,7 +240,7 @@ def _dispatch(argv: list[str], **extra: object) -> int:
         setattr(args, k, v)
     try:
         return int(args.handler(args) or 0)
-    except InputError as exc:
+    except USER_ERRORS as exc:
         print(f"campus-mod: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

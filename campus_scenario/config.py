@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from observer.config import ObserverConfig
+from observer.errors import ObserverInputError
 from sumo_net.errors import InputError
 
 #: Longest simulated time a scenario may ask for (s): a week. Longer runs are better split into
@@ -464,7 +465,7 @@ def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]
         flat[k] = v
     try:
         cfg = from_mapping(ScenarioConfig, flat)
-    except InputError as exc:
+    except (InputError, ObserverInputError) as exc:
         raise InputError(f"{p}: {exc}") from None
     table = cfg.demand.count_table
     if table.endswith(".csv") and not Path(table).is_absolute():

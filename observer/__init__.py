@@ -7,11 +7,22 @@ and ``campus-mod estimate``), :class:`ObserverConfig`, :func:`poisson_rate_inter
 imports SUMO; of ``sumo_net`` only the network types are used.
 """
 
-from observer.config import ObserverConfig
+from typing import Any
+
 from observer.errors import ObserverInputError
-from observer.estimate import EstimateResult, MovingObserver, estimate_from_logs
-from observer.poisson import poisson_rate_interval
-from observer.rows import ESTIMATE_COLUMNS, OBSERVATION_COLUMNS, PROFILE_COLUMNS
+
+#: public name -> the module that defines it (imported on first use: the estimator's modules
+#: load scipy and pandas, which a command that only needs the error type should not pay for)
+_HOME = {
+    "ObserverConfig": "observer.config",
+    "EstimateResult": "observer.estimate",
+    "MovingObserver": "observer.estimate",
+    "estimate_from_logs": "observer.estimate",
+    "poisson_rate_interval": "observer.poisson",
+    "ESTIMATE_COLUMNS": "observer.rows",
+    "OBSERVATION_COLUMNS": "observer.rows",
+    "PROFILE_COLUMNS": "observer.rows",
+}
 
 __all__ = [
     "ESTIMATE_COLUMNS",
@@ -24,3 +35,11 @@ __all__ = [
     "estimate_from_logs",
     "poisson_rate_interval",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _HOME:
+        import importlib
+
+        return getattr(importlib.import_module(_HOME[name]), name)
+    raise AttributeError(f"module 'observer' has no attribute {name!r}")

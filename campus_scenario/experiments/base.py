@@ -18,8 +18,9 @@ from campus_scenario.outputs import atomic_write, estimate_stats
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.runner import Task
 
-#: The moving observer's exposure rules every rate study reports side by side.
-SPEED_AVERAGES = ("pooled", "paper")
+#: The moving observer's exposure rules every rate study reports side by side: each link's own
+#: speed (the default), one pooled speed, and the paper's harmonic mean of each window.
+SPEED_AVERAGES = ("link", "pooled", "paper")
 
 
 @dataclass(frozen=True)

@@ -41,15 +41,15 @@ def report_network(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
     """Metrics table and the per-link figure (mean estimate and mean 90% CI of each method)."""
     m = metrics(df)
     mo = m.set_index("method")
-    width_ratio = (mo.loc["moving_observer (pooled)", "mean_ci_width_per_min"]
+    width_ratio = (mo.loc["moving_observer (link)", "mean_ci_width_per_min"]
                    / mo.loc["stationary_counter", "mean_ci_width_per_min"])
     # Fig. 7: per link, the mean over runs of each method's estimate and CI bounds
     plt = pyplot()
     links = list(dict.fromkeys(df["link"]))
     fig, ax = plt.subplots(figsize=(max(9, 0.2 * len(links)), 4.2))
     x = np.arange(len(links))
-    for lab, (meth, avg), off, col in (("moving observer (pooled)", ("moving_observer",
-                                                                      "pooled"), -0.25,
+    for lab, (meth, avg), off, col in (("moving observer (link, default)", ("moving_observer",
+                                                                               "link"), -0.25,
                                         "tab:blue"),
                                        ("moving observer (paper)", ("moving_observer", "paper"),
                                         0.0, "tab:cyan"),

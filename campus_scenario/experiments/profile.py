@@ -73,6 +73,7 @@ def _profile_rows(out: dict[str, pd.DataFrame], cfg: ScenarioConfig, run: str) -
     """Sliding-window profiles of the moving observer and the counter, and the truth."""
     from campus_scenario.demand import profile_pieces
     from observer.poisson import poisson_rate_interval
+    from observer.profile import sliding_windows
 
     prof = out["profile"]
     prof = prof[prof["link"].isin(PROFILE_LINKS)].assign(method="moving_observer")
@@ -80,17 +81,18 @@ def _profile_rows(out: dict[str, pd.DataFrame], cfg: ScenarioConfig, run: str) -
     prof = prof.assign(time_s=prof["time_s"] - cfg.warmup_s)
     per = out["counters"].set_index("link").loc[list(PROFILE_LINKS)]
     period = float(per.columns[1] - per.columns[0]) if per.shape[1] > 1 else 60.0
-    w = round(cfg.observer.profile_window_s / period)
-    rows = []
+    # the counter's per-period counts as windows of exposure `period`, slid like the
+    # observer's profile (one home for sliding-window sums: observer.profile)
+    counts = per.to_numpy(float)
     times = np.asarray(per.columns, dtype=float) + period / 2
-    for lid, counts in per.iterrows():
-        c = counts.to_numpy(float)
-        cs = np.concatenate([[0.0], np.cumsum(c)])
-        for j, tc in enumerate(times):
-            a, b = max(0, j - w // 2), min(len(c), j - w // 2 + w)
-            n, expo = cs[b] - cs[a], (b - a) * period
-            r, lo, hi = (x * 60 for x in poisson_rate_interval(n, expo, cfg.observer.confidence))
-            rows.append((lid, tc, float(r), float(lo), float(hi), int(n), expo))
+    n_links, n_per = counts.shape
+    sl = sliding_windows(np.repeat(np.arange(n_links), n_per), np.tile(times, n_links),
+                         counts.ravel(), np.full(counts.size, period), n_links, times,
+                         cfg.observer.profile_window_s)
+    r, lo, hi = (x * 60 for x in poisson_rate_interval(
+        sl.count.astype(float), sl.exposure_s, cfg.observer.confidence))
+    rows = list(zip(np.asarray(PROFILE_LINKS)[sl.link], sl.centre_s, r, lo, hi,
+                    sl.count.astype(int), sl.exposure_s, strict=True))
     sc = pd.DataFrame(rows, columns=["link", "time_s", "rate_per_min", "lower_per_min",
                                      "upper_per_min", "count", "exposure_s"])
     sc["method"] = "stationary_counter"
@@ -133,7 +135,7 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
         t = (truth_all[truth_all["link"] == lid].drop_duplicates("time_s")
              .sort_values("time_s"))
         row: dict[str, Any] = {"link": lid}
-        for meth, avg, col in (("moving_observer", "pooled", "tab:blue"),
+        for meth, avg, col in (("moving_observer", "link", "tab:blue"),
                                ("stationary_counter", "", "tab:red")):
             g = pooled[(pooled["link"] == lid) & (pooled["method"] == meth)
                        & (pooled["speed_average"] == avg)].sort_values("time_s")

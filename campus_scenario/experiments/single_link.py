@@ -91,7 +91,7 @@ def _single_link_report(df: pd.DataFrame, out: Path, by: str, title: str, xlabel
     fig, ax = plt.subplots(figsize=(6.5, 4))
     xs = sorted(d[by].unique())
     xi = np.arange(len(xs))
-    for lab, off, col in (("moving_observer (pooled)", -0.15, "tab:blue"),
+    for lab, off, col in (("moving_observer (link)", -0.15, "tab:blue"),
                           ("moving_observer (paper)", 0.0, "tab:cyan"),
                           ("stationary_counter", 0.15, "tab:red")):
         g = m[m["method"] == lab].set_index(by).reindex(xs)
