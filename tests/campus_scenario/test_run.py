@@ -213,7 +213,7 @@ def test_bad_scenarios_exit_2(capsys, tmp_path, mini_net_path):
     _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "bad.toml", "'speed'",
            "allowed:")
     p.write_text("[scenario]\nduration_s = -5.0\n")
-    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "duration_s must be > 0")
+    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "duration_s must be in (0, 604800]")
     p.write_text("[[demand.routes]]\norigin = '5'\ndestination = '99'\nrate_per_min = 1.0\n")
     _fails(capsys, ["run", str(p), "--net", str(mini_net_path), "--out", str(tmp_path / "o")],
            "unknown junction '99'")
