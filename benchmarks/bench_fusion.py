@@ -1,8 +1,8 @@
 """Speed of the fusion perception: one LIDAR scan, Dynamic Means per frame, a simulated minute.
 
 Run: ``python benchmarks/bench_fusion.py [--repeats 3] [--minutes 5]``. Prints medians over
-repeats. Uses the synthetic ROC scene (:mod:`fusion.roc`), so it needs no SUMO. Target
-(issue 5): the whole perception at the paper's sensor rates >= 60x faster than real time.
+repeats. Uses the synthetic ROC scene (:mod:`fusion.synthetic_roc`), so it needs no SUMO. Target:
+the whole perception at the paper's sensor rates >= 60x faster than real time.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from fusion.config import PerceptionConfig
+from fusion.config import FusionPerceptionConfig
 from fusion.dynamic_means import (
     ClusterState,
     DynamicMeans,
@@ -24,12 +24,13 @@ from fusion.dynamic_means import (
     end_of_step,
     scan_blobs,
 )
+from fusion.geometry import mount_pose
 from fusion.lidar import Lidar, scan_points
-from fusion.perception import FusionPerception, _compose
+from fusion.perception import FusionPerception
 from fusion.raycast import cast_scans
-from fusion.roc import ROC_PERCEPTION, ROC_SCENE
 from fusion.scene import make_scene
 from fusion.static_map import rasterize
+from fusion.synthetic_roc import ROC_PERCEPTION, ROC_SCENE
 from fusion.world import StaticWorld
 
 
@@ -42,11 +43,11 @@ def _median_time(fn, repeats: int) -> float:
     return statistics.median(ts)
 
 
-def bench_scan(scene, cfg: PerceptionConfig, repeats: int) -> None:
+def bench_scan(scene, cfg: FusionPerceptionConfig, repeats: int) -> None:
     lc = cfg.lidar
     world_all = StaticWorld.build(scene.buildings, scene.clutter)
     idx = np.arange(1000, 1050)
-    pose = _compose(scene.poses[idx], lc.mount_x_m, lc.mount_y_m)
+    pose = mount_pose(scene.poses[idx], lc.mount_x_m, lc.mount_y_m)
     world = world_all.near(pose[:, :2], lc.max_range_m)
     pf = np.concatenate([np.full(len(scene.person_ids[i]), k) for k, i in enumerate(idx)])
     pxy = np.vstack([scene.person_xy[i] for i in idx])
@@ -81,7 +82,7 @@ def bench_scan(scene, cfg: PerceptionConfig, repeats: int) -> None:
           f"us/scan")
 
 
-def bench_dm(scene, cfg: PerceptionConfig, repeats: int) -> None:
+def bench_dm(scene, cfg: FusionPerceptionConfig, repeats: int) -> None:
     lc, dmc = cfg.lidar, cfg.dynamic_means
     lid = Lidar(lc)
     world_all = StaticWorld.build(scene.buildings, scene.clutter)
@@ -89,7 +90,7 @@ def bench_dm(scene, cfg: PerceptionConfig, repeats: int) -> None:
     t_frames = np.arange(200, 700) / 50.0
     j = np.clip(np.searchsorted(scene.times_s, t_frames) - 1, 0, len(scene.times_s) - 2)
     pose = scene.poses[j]
-    sensor = _compose(pose, lc.mount_x_m, lc.mount_y_m)
+    sensor = mount_pose(pose, lc.mount_x_m, lc.mount_y_m)
     world = world_all.near(sensor[:, :2], lc.max_range_m)
     pf = np.concatenate([np.full(len(scene.person_ids[i]), k) for k, i in enumerate(j)])
     pxy = np.vstack([scene.person_xy[i] for i in j])
@@ -159,7 +160,7 @@ def bench_dm(scene, cfg: PerceptionConfig, repeats: int) -> None:
           f"worst {np.max(rel):+.1%} (negative = lower = better)")
 
 
-def bench_full(scene, cfg: PerceptionConfig, minutes: int, repeats: int) -> None:
+def bench_full(scene, cfg: FusionPerceptionConfig, minutes: int, repeats: int) -> None:
     per = round(60 / ROC_SCENE.step_s)
     n_min = min(minutes, (len(scene.times_s) - 1) // per)
 
@@ -172,7 +173,8 @@ def bench_full(scene, cfg: PerceptionConfig, minutes: int, repeats: int) -> None
     # (each call is batched internally in 1 s pieces).
     walls, cpus = [], []
     for _ in range(repeats):
-        p = FusionPerception(cfg, scene.buildings, scene.clutter, np.random.default_rng(0))
+        p = FusionPerception.from_config(cfg, scene.buildings, scene.clutter,
+                                         np.random.default_rng(0))
         w = []
         c0 = time.process_time()
         for m in range(n_min):
@@ -189,7 +191,8 @@ def bench_full(scene, cfg: PerceptionConfig, minutes: int, repeats: int) -> None
     cpu = float(np.median(cpus))
 
     def stepwise():
-        p = FusionPerception(cfg, scene.buildings, scene.clutter, np.random.default_rng(0))
+        p = FusionPerception.from_config(cfg, scene.buildings, scene.clutter,
+                                         np.random.default_rng(0))
         a = args(0, 1)
         for i in range(len(a[0])):
             p.step(a[0][i], a[1][i], a[2][i], a[3][i], a[4][i])

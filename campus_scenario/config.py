@@ -182,11 +182,12 @@ class PerceptionConfig:
         if self.clutter_per_100m < 0:
             _fail("perception", f"clutter_per_100m must be >= 0, got {self.clutter_per_100m}")
         if self.mode == "fusion":
-            from fusion.config import perception_config_from_mapping
+            from fusion.config import fusion_config_from_mapping
+            from fusion.errors import FusionConfigError
 
             try:
-                perception_config_from_mapping(dict(self.fusion))
-            except InputError as exc:
+                fusion_config_from_mapping(dict(self.fusion))
+            except FusionConfigError as exc:
                 _fail("perception.fusion", str(exc))
 
 

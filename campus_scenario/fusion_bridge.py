@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
-from fusion import FusionPerception, perception_config_from_mapping, place_clutter
+from fusion import FusionPerception, fusion_config_from_mapping, place_clutter
 from sumo_net.network import PedestrianNetwork
 
 #: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
@@ -40,7 +40,7 @@ class FusionBridge:
     """
 
     def __init__(self, cfg: ScenarioConfig, net: PedestrianNetwork, rng: np.random.Generator):
-        self.config = perception_config_from_mapping(dict(cfg.perception.fusion))
+        self.config = fusion_config_from_mapping(dict(cfg.perception.fusion))
         clutter_rng, self._rng = rng.spawn(2)
         lo, hi = cfg.perception.clutter_offset_m
         self.clutter = place_clutter(net, net.buildings, clutter_rng,
@@ -61,8 +61,8 @@ class FusionBridge:
     def _perception(self, vid: str) -> FusionPerception:
         if vid not in self.perceptions:
             (child,) = self._rng.spawn(1)
-            self.perceptions[vid] = FusionPerception(self.config, self.buildings,
-                                                     self.clutter, child)
+            self.perceptions[vid] = FusionPerception.from_config(self.config, self.buildings,
+                                                                 self.clutter, child)
             self._buf[vid] = []
         return self.perceptions[vid]
 

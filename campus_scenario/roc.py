@@ -1,16 +1,17 @@
 """The ``roc`` experiment (paper Fig. 4) on the SUMO campus: DF vs MLF under calibration error.
 
 Each task simulates the default campus for 22 minutes with ``--perception fusion`` and
-evaluates the shuttle's perception against SUMO's ground truth (:func:`fusion.roc.evaluate`:
-the GT set is the pedestrians the LIDAR actually sensed; a track follows a pedestrian when it
-stays within 1 m of it for most of its life). MLF and DF accumulate hits side by side on the
-same clusters and camera boxes, and sweeping the hit threshold gives both ROC curves.
+evaluates the shuttle's perception against SUMO's ground truth
+(:func:`fusion.evaluation.evaluate_perception`: the GT set is the pedestrians the LIDAR
+actually sensed; a track follows a pedestrian when it stays within 1 m of it for most of its
+life). MLF and DF accumulate hits side by side on the same clusters and camera boxes, and
+sweeping the hit threshold gives both ROC curves.
 
 Calibration settings (the same SUMO world for each, seed by seed):
 
 - ``calibrated``: no extrinsic error;
 - ``yaw2deg``: every camera's extrinsic yaw off by about 2 deg (2, -2, 2 deg + N(0, 0.5 deg)),
-  5 cm mount and 2 % focal-length error (``fusion.roc.ROC_PERCEPTION``);
+  5 cm mount and 2 % focal-length error (``fusion.synthetic_roc.ROC_PERCEPTION``);
 - ``yaw2deg_wide_mlf``: the same error with MLF's alignment gate doubled (0.06 -> 0.12 rad),
   to show how much of MLF's loss a retuned gate recovers.
 """
@@ -35,7 +36,7 @@ def _fusion_table(setting: str) -> dict:
     table: dict = {"camera": {"calib_yaw_offset_deg": [0.0, 0.0, 0.0],
                               "calib_yaw_sigma_deg": 0.0}}
     if setting.startswith("yaw2deg"):
-        from fusion.roc import ROC_PERCEPTION
+        from fusion.synthetic_roc import ROC_PERCEPTION
 
         cam = ROC_PERCEPTION.camera
         table = {"camera": {"calib_yaw_offset_deg": list(cam.calib_yaw_offset_deg),
@@ -65,7 +66,7 @@ def roc_task(task: Task) -> pd.DataFrame:
     """Simulate with fusion perception and return both ROC curves as rows."""
     from campus_scenario.cosim import simulate
     from campus_scenario.run import make_perception
-    from fusion.roc import evaluate
+    from fusion.evaluation import evaluate_perception
     from sumo_net.network import load_network
 
     cfg = task["config"]
@@ -75,7 +76,8 @@ def roc_task(task: Task) -> pd.DataFrame:
     with tempfile.TemporaryDirectory(prefix="campus-mod-roc-") as tmp:
         sim = simulate(cfg, net, Path(tmp) / "sumo", sim_rng, perception=perception)
     (perc,) = perception.perceptions.values()
-    curves, summary = evaluate(perc, sim.measured_s)  # the shuttle starts after the warm-up
+    # The shuttle starts after the warm-up: the measured time is the run length.
+    curves, summary = evaluate_perception(perc, sim.measured_s)
     rows = []
     for name, c in curves.items():
         s = summary[name]

@@ -1,20 +1,26 @@
 """On-vehicle perception (paper section III): LIDAR and camera emulation, static-map filter,
-Dynamic Means clustering, MLF/DF fusion, tracks, and their ROC evaluation.
+Dynamic Means clustering, MLF/DF fusion, the hit tracker, and their ROC evaluation.
 
-Never imports SUMO: the co-simulation loop passes poses and persons as arrays
-(see :mod:`fusion.perception` for the contract).
+Never imports SUMO or the other packages of the project: the co-simulation loop passes poses
+and persons as arrays (see :mod:`fusion.perception` for the contract). Bad configuration
+raises :class:`fusion.errors.FusionConfigError` (a ``ValueError``).
 """
 
-from fusion.config import PerceptionConfig, perception_config_from_mapping
-from fusion.perception import FusionPerception, Tracks, confirmed_rows
+from fusion.config import FusionPerceptionConfig, fusion_config_from_mapping
+from fusion.errors import FusionConfigError
+from fusion.perception import FusionPerception
+from fusion.tracker import TRACK_COLUMNS, HitTracker, Tracks, confirmed_rows
 from fusion.world import Clutter, place_clutter
 
 __all__ = [
+    "TRACK_COLUMNS",
     "Clutter",
+    "FusionConfigError",
     "FusionPerception",
-    "PerceptionConfig",
+    "FusionPerceptionConfig",
+    "HitTracker",
     "Tracks",
     "confirmed_rows",
-    "perception_config_from_mapping",
+    "fusion_config_from_mapping",
     "place_clutter",
 ]

@@ -19,6 +19,8 @@ from typing import Protocol
 
 import numpy as np
 
+from fusion.geometry import wrap_angle
+
 
 class Associator(Protocol):
     """Turns alignment distances of (box, cluster) pairs into hits."""
@@ -97,10 +99,6 @@ class DistributedFusion:
         return np.where(d_rad <= self.gate_rad, h, 0.0)
 
 
-def _wrap(a):
-    return (a + np.pi) % (2 * np.pi) - np.pi
-
-
 def alignment_distance(
     origin_xy: np.ndarray,
     bearing_rad: np.ndarray,
@@ -131,8 +129,8 @@ def alignment_distance(
     r = np.hypot(v[:, 0], v[:, 1])
     b = np.arctan2(v[:, 1], v[:, 0])
     h = np.arcsin(np.minimum(1.0, halfwidth_m / np.maximum(r, 1e-9)))
-    d = (np.abs(_wrap(bearing_rad[:, 0] - (b + h))) + np.abs(_wrap(bearing_rad[:, 1] - b))
-         + np.abs(_wrap(bearing_rad[:, 2] - (b - h))))
+    d = (np.abs(wrap_angle(bearing_rad[:, 0] - (b + h))) + np.abs(wrap_angle(bearing_rad[:, 1] - b))
+         + np.abs(wrap_angle(bearing_rad[:, 2] - (b - h))))
     return d, r
 
 

@@ -20,11 +20,30 @@ from dataclasses import dataclass
 import numpy as np
 
 from fusion.config import CameraConfig
+from fusion.geometry import mount_xy, wrap_angle
 from fusion.raycast import _circle_t, _segment_t
 
 #: Box truth codes besides person row indices (>= 0).
 BOX_FALSE = -1
 BOX_LOOKALIKE = -2
+
+#: Targets closer to the camera centre than this are not imaged (m): the silhouette would
+#: fill the frame and the tangent construction degenerates (our choice).
+MIN_TARGET_RANGE_M = 0.5
+#: Visibility is tested along three rays per target, at these fractions of the silhouette's
+#: angular half-width (left part, centre, right part); a target is visible if at least
+#: ``MIN_VISIBLE_RAYS`` of them reach it (our choice: a half-occluded person is still detected).
+VISIBILITY_RAY_FRACTIONS = (-0.8, 0.0, 0.8)
+MIN_VISIBLE_RAYS = 2
+#: A visibility ray ends this far before the target point, so the target's own surface never
+#: counts as an occluder (m).
+TARGET_CLEARANCE_M = 0.05
+#: Box edges must lie within this angle of the optical axis (rad), just inside 90 deg, so that
+#: ``tan`` of the edge bearing stays finite.
+MAX_EDGE_ANGLE_RAD = np.pi / 2.05
+#: False-positive boxes get the width of a person at a range drawn uniformly from this interval
+#: (m) (our choice: spans the detector's working range).
+FALSE_BOX_RANGE_M = (4.0, 25.0)
 
 
 @dataclass(frozen=True)
@@ -93,15 +112,6 @@ class Boxes:
         return len(self.frame)
 
 
-def _wrap(a):
-    return (a + np.pi) % (2 * np.pi) - np.pi
-
-
-def _to_map(pose: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
-    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
-    return np.stack([pose[..., 0] + c * mx - s * my, pose[..., 1] + s * mx + c * my], axis=-1)
-
-
 def _occluded(
     origin: np.ndarray,
     target: np.ndarray,
@@ -154,11 +164,16 @@ class CameraRig:
         Geometry, detector and calibration-error model.
     calibration : Calibration
         The true-minus-nominal calibration of this vehicle's rig (draw it once per run).
+    rng : numpy.random.Generator, optional
+        Source of the detector's randomness (misses, false boxes, pixel noise), used when
+        :meth:`detect` is not given one.
     """
 
-    def __init__(self, config: CameraConfig, calibration: Calibration) -> None:
+    def __init__(self, config: CameraConfig, calibration: Calibration,
+                 rng: np.random.Generator | None = None) -> None:
         self.config = config
         self.calibration = calibration
+        self.rng = rng
         self._yaw = np.radians(np.asarray(config.yaws_deg))
 
     def detect(
@@ -190,7 +205,7 @@ class CameraRig:
         lookalike_xy : (k, 2) float array
             Pedestrian-like clutter positions (m).
         rng : numpy.random.Generator, optional
-            Needed when ``noise``.
+            Needed when ``noise`` (default: the rig's own).
         noise : bool
             False: every visible person in range is detected exactly, no false boxes.
         body_radius_m : float
@@ -202,6 +217,7 @@ class CameraRig:
         """
         c = self.config
         cal = self.calibration
+        rng = self.rng if rng is None else rng
         true_pose = np.asarray(true_pose, float).reshape(-1, 3)
         believed_pose = np.asarray(believed_pose, float).reshape(-1, 3)
         nf, nc = len(true_pose), len(self._yaw)
@@ -210,7 +226,7 @@ class CameraRig:
         look = np.asarray(lookalike_xy, float).reshape(-1, 2)
         # Camera centre is shared by the cameras up to the small calibration offsets: test
         # occlusion once per (frame, target) from the nominal centre.
-        cam0 = _to_map(true_pose, np.full(nf, c.mount_x_m), np.full(nf, c.mount_y_m))
+        cam0 = mount_xy(true_pose, c.mount_x_m, c.mount_y_m)
         nl = len(look)
         tgt_frame = np.r_[pf, np.repeat(np.arange(nf), nl)]
         tgt_xy = np.r_[pxy, np.tile(look, (nf, 1))] if nl else pxy
@@ -218,7 +234,7 @@ class CameraRig:
         o = cam0[tgt_frame]
         v = tgt_xy - o
         rng_m = np.hypot(v[:, 0], v[:, 1])
-        near = (rng_m <= c.max_range_m) & (rng_m > 0.5)
+        near = (rng_m <= c.max_range_m) & (rng_m > MIN_TARGET_RANGE_M)
         tgt_frame, tgt_xy, tgt_kind, o, v, rng_m = (a[near] for a in
                                                      (tgt_frame, tgt_xy, tgt_kind, o, v, rng_m))
         tgt_circle = np.where(tgt_kind >= 0, tgt_kind, -1)
@@ -227,13 +243,13 @@ class CameraRig:
         brg = np.arctan2(v[:, 1], v[:, 0])
         vis = np.zeros(len(rng_m), np.int64)
         circles = np.c_[pxy, np.full(len(pxy), body_radius_m)]
-        for k in (-0.8, 0.0, 0.8):
+        for k in VISIBILITY_RAY_FRACTIONS:
             a = brg + k * half
             tx = o + (rng_m * np.cos(k * half))[:, None] * np.c_[np.cos(a), np.sin(a)]
             occ = _occluded(o, tx, tgt_frame, tgt_circle, segments, circles, pf,
-                            np.full(len(o), 0.05))
+                            np.full(len(o), TARGET_CLEARANCE_M))
             vis += ~occ
-        visible = vis >= 2
+        visible = vis >= MIN_VISIBLE_RAYS
         tgt_frame, tgt_xy, tgt_kind, rng_m = (a[visible] for a in
                                               (tgt_frame, tgt_xy, tgt_kind, rng_m))
         # Each visible target in each camera's image.
@@ -243,15 +259,16 @@ class CameraRig:
         for j in range(nc):
             yaw_t = true_pose[tgt_frame, 2] + self._yaw[j] + cal.yaw_err_rad[j]
             nt = len(yaw_t)
-            cam = _to_map(true_pose[tgt_frame], np.full(nt, c.mount_x_m + cal.xy_err_m[j, 0]),
-                          np.full(nt, c.mount_y_m + cal.xy_err_m[j, 1]))
+            cam = mount_xy(true_pose[tgt_frame], np.full(nt, c.mount_x_m + cal.xy_err_m[j, 0]),
+                           np.full(nt, c.mount_y_m + cal.xy_err_m[j, 1]))
             v = tgt_xy - cam
             r = np.hypot(v[:, 0], v[:, 1])
-            b = _wrap(np.arctan2(v[:, 1], v[:, 0]) - yaw_t)
+            b = wrap_angle(np.arctan2(v[:, 1], v[:, 0]) - yaw_t)
             h = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / np.maximum(r, 1e-9)))
             fx = fx0 * cal.focal_scale[j]
             ang = np.c_[b + h, b, b - h]
-            ok = (np.abs(b) < np.radians(c.hfov_deg) / 2) & (np.abs(ang).max(axis=1) < np.pi / 2.05)
+            ok = ((np.abs(b) < np.radians(c.hfov_deg) / 2)
+                  & (np.abs(ang).max(axis=1) < MAX_EDGE_ANGLE_RAD))
             u = cx - fx * np.tan(ang)
             ok &= (u[:, 1] >= 0) & (u[:, 1] <= c.width_px)
             if noise:
@@ -274,7 +291,7 @@ class CameraRig:
                 tot = int(nfp.sum())
                 if tot:
                     um = rng.uniform(0, c.width_px, tot)
-                    w = 2 * fx0 * c.person_halfwidth_m / rng.uniform(4.0, 25.0, tot)
+                    w = 2 * fx0 * c.person_halfwidth_m / rng.uniform(*FALSE_BOX_RANGE_M, tot)
                     rows_f.append(np.repeat(np.arange(nf), nfp))
                     rows_c.append(np.full(tot, j))
                     rows_u.append(np.clip(np.c_[um - w / 2, um, um + w / 2], 0.0, c.width_px))
@@ -312,7 +329,7 @@ class CameraRig:
         c = self.config
         p = believed_pose[frame]
         n = len(frame)
-        origin = _to_map(p, np.full(n, c.mount_x_m), np.full(n, c.mount_y_m))
+        origin = mount_xy(p, np.full(n, c.mount_x_m), np.full(n, c.mount_y_m))
         b = np.arctan((c.width_px / 2.0 - u_px) / c.fx_px)
-        bearing = _wrap(p[:, 2:3] + self._yaw[camera][:, None] + b)
+        bearing = wrap_angle(p[:, 2:3] + self._yaw[camera][:, None] + b)
         return origin, bearing

@@ -1,8 +1,8 @@
 """Frozen dataclass configs of the perception pipeline, loadable from a TOML table.
 
 Every field carries its unit in its name and a one-line doc; ``__post_init__`` validates and
-raises :class:`sumo_net.errors.InputError` with one line naming the field and what was
-expected. :func:`perception_config_from_mapping` builds the whole tree from a nested mapping
+raises :class:`fusion.errors.FusionConfigError` with one line naming the field and what was
+expected. :func:`fusion_config_from_mapping` builds the whole tree from a nested mapping
 (a ``[perception]`` TOML table) and rejects unknown keys, naming the allowed ones.
 
 Defaults follow the paper (section III-A: SICK LMS151 at 50 Hz, 270 deg, 0.5 deg, 50 m;
@@ -15,23 +15,27 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import MISSING, dataclass, field, fields
 from typing import Any
 
-from sumo_net.errors import InputError
+from fusion.errors import FusionConfigError
+
+
+def _bad(name: str, expected: str) -> FusionConfigError:
+    """The error for field ``name`` (dotted path): ``"<name> <expected>"``."""
+    return FusionConfigError(f"{name} {expected}", field=name)
 
 
 def _pos(name: str, value: float, allow_zero: bool = False) -> None:
     ok = value >= 0 if allow_zero else value > 0
     if not (ok and math.isfinite(value)):
         want = ">= 0" if allow_zero else "> 0"
-        raise InputError(f"perception config: {name} must be a finite number {want}, got {value!r}")
+        raise _bad(name, f"must be a finite number {want}, got {value!r}")
 
 
 def _prob(name: str, value: float) -> None:
     if not (0.0 <= value <= 1.0):
-        raise InputError(f"perception config: {name} must be a probability in [0, 1], "
-                         f"got {value!r}")
+        raise _bad(name, f"must be a probability in [0, 1], got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -68,10 +72,9 @@ class LidarConfig:
         _pos("lidar.range_sigma_m", self.range_sigma_m, allow_zero=True)
         _prob("lidar.dropout_prob", self.dropout_prob)
         if self.fov_deg > 360:
-            raise InputError(f"perception config: lidar.fov_deg must be <= 360, got {self.fov_deg}")
+            raise _bad("lidar.fov_deg", f"must be <= 360, got {self.fov_deg}")
         if self.body not in ("circle", "legs"):
-            raise InputError(f"perception config: lidar.body must be 'circle' or 'legs', "
-                             f"got {self.body!r}")
+            raise _bad("lidar.body", f"must be 'circle' or 'legs', got {self.body!r}")
 
     @property
     def n_beams(self) -> int:
@@ -135,17 +138,18 @@ class CameraConfig:
             _pos(f"camera.{n}", getattr(self, n), allow_zero=True)
         for n in ("detect_prob_near", "lookalike_prob"):
             _prob(f"camera.{n}", getattr(self, n))
-        if self.width_px <= 0 or self.height_px <= 0:
-            raise InputError("perception config: camera.width_px and camera.height_px must be "
-                             "positive integers")
-        if not self.yaws_deg or self.hfov_deg >= 180:
-            raise InputError("perception config: camera.yaws_deg must list at least one yaw and "
-                             "camera.hfov_deg must be < 180")
+        for n in ("width_px", "height_px"):
+            if getattr(self, n) <= 0:
+                raise _bad(f"camera.{n}", f"must be a positive integer, got {getattr(self, n)!r}")
+        if not self.yaws_deg:
+            raise _bad("camera.yaws_deg", "must list at least one yaw (deg)")
+        if self.hfov_deg >= 180:
+            raise _bad("camera.hfov_deg", f"must be < 180, got {self.hfov_deg}")
         object.__setattr__(self, "yaws_deg", tuple(float(y) for y in self.yaws_deg))
         off = tuple(float(y) for y in self.calib_yaw_offset_deg)
         if off and len(off) != len(self.yaws_deg):
-            raise InputError(f"perception config: camera.calib_yaw_offset_deg must list one value "
-                             f"per camera ({len(self.yaws_deg)}), got {len(off)}")
+            raise _bad("camera.calib_yaw_offset_deg",
+                       f"must list one value per camera ({len(self.yaws_deg)}), got {len(off)}")
         object.__setattr__(self, "calib_yaw_offset_deg", off)
 
     @property
@@ -216,19 +220,17 @@ class DynamicMeansConfig:
     def __post_init__(self) -> None:
         _pos("dynamic_means.lambda_m2", self.lambda_m2)
         if not self.t_q_frames > 1:
-            raise InputError(f"perception config: dynamic_means.t_q_frames must be > 1, "
-                             f"got {self.t_q_frames}")
+            raise _bad("dynamic_means.t_q_frames", f"must be > 1, got {self.t_q_frames}")
         if not self.k_tau >= 1:
-            raise InputError(f"perception config: dynamic_means.k_tau must be >= 1, "
-                             f"got {self.k_tau}")
+            raise _bad("dynamic_means.k_tau", f"must be >= 1, got {self.k_tau}")
         if self.max_iterations < 1:
-            raise InputError("perception config: dynamic_means.max_iterations must be >= 1")
+            raise _bad("dynamic_means.max_iterations", f"must be >= 1, got {self.max_iterations}")
         _pos("dynamic_means.blob_gap_m", self.blob_gap_m, allow_zero=True)
         _pos("dynamic_means.max_range_m", self.max_range_m)
         for n in ("alpha", "beta"):
             v = getattr(self, n)
             if not 0 < v <= 1:
-                raise InputError(f"perception config: dynamic_means.{n} must be in (0, 1], got {v}")
+                raise _bad(f"dynamic_means.{n}", f"must be in (0, 1], got {v}")
 
     @property
     def q(self) -> float:
@@ -242,7 +244,7 @@ class DynamicMeansConfig:
 
 
 @dataclass(frozen=True)
-class FusionConfig:
+class AssociationConfig:
     """Association of camera boxes with LIDAR clusters (eq. 1) and track confirmation."""
 
     method: str = "df"
@@ -256,19 +258,19 @@ class FusionConfig:
     this (rad)."""
     hit_threshold: float = 45.0
     """Accumulated hits that make a cluster a pedestrian track (default: DF's operating point
-    at about 1.5 false tracks per minute on the synthetic ROC scene, ``fusion.roc``)."""
+    at about 1.5 false tracks per minute on the synthetic ROC scene,
+    :mod:`fusion.synthetic_roc`)."""
 
     def __post_init__(self) -> None:
         if self.method not in ("df", "mlf"):
-            raise InputError(f"perception config: fusion.method must be 'df' or 'mlf', "
-                             f"got {self.method!r}")
+            raise _bad("fusion.method", f"must be 'df' or 'mlf', got {self.method!r}")
         for n in ("df_sigma_rad2", "df_gate_rad", "mlf_gate_rad"):
             _pos(f"fusion.{n}", getattr(self, n))
         _pos("fusion.hit_threshold", self.hit_threshold, allow_zero=True)
 
 
 @dataclass(frozen=True)
-class PerceptionConfig:
+class FusionPerceptionConfig:
     """The whole fusion perception pipeline."""
 
     lidar: LidarConfig = field(default_factory=LidarConfig)
@@ -281,7 +283,7 @@ class PerceptionConfig:
     """Static-map filter."""
     dynamic_means: DynamicMeansConfig = field(default_factory=DynamicMeansConfig)
     """LIDAR clustering."""
-    fusion: FusionConfig = field(default_factory=FusionConfig)
+    fusion: AssociationConfig = field(default_factory=AssociationConfig)
     """Association and confirmation."""
     noise: bool = True
     """False turns off every random error (range noise, dropouts, pixel noise, misses, false
@@ -299,29 +301,50 @@ _SECTIONS: dict[str, type] = {
     "localization": LocalizationConfig,
     "static_map": StaticMapConfig,
     "dynamic_means": DynamicMeansConfig,
-    "fusion": FusionConfig,
+    "fusion": AssociationConfig,
 }
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+def _checked(cls: type, name: str, value: Any, where: str) -> Any:
+    """``value`` for field ``name`` of ``cls`` if its type fits the field's default's type
+    (tables from TOML give lists for tuples, ints for floats); else a :class:`FusionConfigError`."""
+    f = next(f for f in fields(cls) if f.name == name)
+    default = f.default if f.default is not MISSING else f.default_factory()
+    path = f"{where}{name}"
+    if isinstance(default, bool):
+        ok, want = isinstance(value, bool), "true or false"
+    elif isinstance(default, int):
+        ok, want = isinstance(value, int) and not isinstance(value, bool), "an integer"
+    elif isinstance(default, float):
+        ok, want = _is_number(value), "a number"
+    elif isinstance(default, str):
+        ok, want = isinstance(value, str), "a string"
+    elif isinstance(default, tuple):
+        ok = isinstance(value, list | tuple) and all(_is_number(x) for x in value)
+        want = "a list of numbers"
+        value = tuple(value) if ok else value
+    else:  # a nested section, checked by its own loader
+        ok, want = True, ""
+    if not ok:
+        raise _bad(path, f"must be {want}, got {value!r}")
+    return value
 
 
 def _build(cls: type, data: Mapping[str, Any], where: str) -> Any:
     allowed = [f.name for f in fields(cls)]
     for k in data:
         if k not in allowed:
-            raise InputError(f"perception config: unknown key {where}{k!r}; allowed: "
-                             f"{', '.join(allowed)}")
-    kw = {}
-    for k, v in data.items():
-        if isinstance(v, list):
-            v = tuple(v)
-        kw[k] = v
-    try:
-        return cls(**kw)
-    except TypeError as exc:  # pragma: no cover - wrong value types
-        raise InputError(f"perception config: {where.rstrip('.')}: {exc}") from None
+            raise FusionConfigError(f"unknown key {where}{k!r}; allowed: {', '.join(allowed)}",
+                                    field=f"{where}{k}")
+    return cls(**{k: _checked(cls, k, v, where) for k, v in data.items()})
 
 
-def perception_config_from_mapping(data: Mapping[str, Any] | None) -> PerceptionConfig:
-    """Build a :class:`PerceptionConfig` from a nested mapping (a parsed TOML table).
+def fusion_config_from_mapping(data: Mapping[str, Any] | None) -> FusionPerceptionConfig:
+    """Build a :class:`FusionPerceptionConfig` from a nested mapping (a parsed TOML table).
 
     Parameters
     ----------
@@ -331,19 +354,21 @@ def perception_config_from_mapping(data: Mapping[str, Any] | None) -> Perception
 
     Raises
     ------
-    sumo_net.errors.InputError
-        Unknown key or invalid value, naming it.
+    FusionConfigError
+        Unknown key, value of the wrong type or invalid value: one line naming its dotted
+        path (``lidar.rate_hz``) and what was expected.
     """
     data = dict(data or {})
     kw: dict[str, Any] = {}
+    top = [f.name for f in fields(FusionPerceptionConfig) if f.name not in _SECTIONS]
     for k, v in data.items():
         if k in _SECTIONS:
             if not isinstance(v, Mapping):
-                raise InputError(f"perception config: {k} must be a table")
+                raise _bad(k, f"must be a table, got {v!r}")
             kw[k] = _build(_SECTIONS[k], v, f"{k}.")
-        elif k in ("noise", "batch_s"):
-            kw[k] = v
+        elif k in top:
+            kw[k] = _checked(FusionPerceptionConfig, k, v, "")
         else:
-            allowed = [*_SECTIONS, "noise", "batch_s"]
-            raise InputError(f"perception config: unknown key {k!r}; allowed: {', '.join(allowed)}")
-    return PerceptionConfig(**kw)
+            allowed = [*_SECTIONS, *top]
+            raise FusionConfigError(f"unknown key {k!r}; allowed: {', '.join(allowed)}", field=k)
+    return FusionPerceptionConfig(**kw)

@@ -2,7 +2,7 @@
 
 Three layers:
 
-- :func:`dynamic_means_reference` is the algorithm as published (``notes/algorithms.md``):
+- :func:`dynamic_means_reference` is the algorithm as published (Campbell et al. 2013):
   points one by one in random order, a revived old cluster moves at once, iterate
   assignment/update until the objective stops decreasing, keep the best of several random
   restarts. It is the yardstick; it is too slow for 50 Hz x hours.
@@ -32,6 +32,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from fusion.config import DynamicMeansConfig
+
+#: An iteration must lower the objective by more than this (m^2) to be kept: stops the
+#: assignment/update loop on changes that are rounding, not improvement.
+_OBJ_TOL = 1e-12
+#: Floor of the time between two observations of a cluster in the alpha-beta filter (s).
+_MIN_DT_S = 1e-6
 
 
 @dataclass
@@ -210,7 +216,7 @@ def dynamic_means_step(
         if obj is None:
             obj = _objective(lab, sums, counts, sse, theta, gamma, phi, age, q, lam, k_old)
         obj2 = _objective(cand, sums, counts, sse, th2, gamma, phi, age, q, lam, k_old)
-        if obj2 >= obj - 1e-12:
+        if obj2 >= obj - _OBJ_TOL:
             break
         lab, theta, n, k, obj = cand, th2, n2, kc, obj2
     return lab, theta, n
@@ -223,7 +229,10 @@ def end_of_step(
     new_ids: np.ndarray,
     config: DynamicMeansConfig,
 ) -> tuple[ClusterState, np.ndarray, np.ndarray]:
-    """Weights, ages and deaths after a step (rule 5 of the notes).
+    """Weights, ages and deaths after a step (the paper's end-of-step update).
+
+    Observed old clusters: ``w <- gamma + n``, age 1; new clusters: ``w <- n``, age 1;
+    unobserved ones: age + 1. A cluster dies when its age exceeds ``T_Q``.
 
     Parameters
     ----------
@@ -350,10 +359,10 @@ def dynamic_means_reference(
             kc = int(used.sum())
             th2, n2 = _centres(nl, y, ones, gamma, phi, k_old, kc)
             o2 = _objective(nl, y, ones, zeros, th2, gamma, phi, age, q, lam, k_old)
-            if o2 >= obj - 1e-12:
+            if o2 >= obj - _OBJ_TOL:
                 break
             lab, theta, n, k, obj = nl, th2, n2, kc, o2
-        if best is None or obj < best[3] - 1e-12:
+        if best is None or obj < best[3] - _OBJ_TOL:
             best = (lab, theta, n, obj)
     if best is None or p == 0:
         return np.zeros(0, np.int64), phi.copy(), np.zeros(k_old), 0.0
@@ -512,7 +521,7 @@ class DynamicMeans:
             o = obs.copy()
             o[k_old:] = False
             fo = f[o]
-            dt = np.maximum(t_s - fo[:, 4], 1e-6)[:, None]
+            dt = np.maximum(t_s - fo[:, 4], _MIN_DT_S)[:, None]
             pred = fo[:, 0:2] + dt * fo[:, 2:4]
             r = theta[o] - pred
             fo[:, 0:2] = pred + cfg.alpha * r

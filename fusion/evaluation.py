@@ -26,9 +26,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
+
+from fusion.tracker import confirmed_rows
+
+if TYPE_CHECKING:
+    from fusion.perception import FusionPerception
 
 
 @dataclass(frozen=True)
@@ -311,3 +317,47 @@ def clear_mot(
             else float("nan"), "idf1": float(r["idf1"]), "num_switches": int(r["num_switches"]),
             "num_false_positives": int(r["num_false_positives"]),
             "num_misses": int(r["num_misses"]), "num_objects": int(r["num_objects"])}
+
+
+def evaluate_perception(
+    perception: FusionPerception,
+    duration_s: float,
+    rule: MatchRule = DEFAULT_RULE,
+    at_false_per_min: float = 1.5,
+) -> tuple[dict[str, RocCurve], dict]:
+    """ROC curves of every associator of a perception that has run, and a summary.
+
+    Parameters
+    ----------
+    perception : FusionPerception
+        After its run: its history, truth table and per-associator final hits are used.
+    duration_s : float
+        Length of the evaluated run (s), for false tracks per minute.
+    rule : MatchRule
+        Ground-truth set and matching rule.
+    at_false_per_min : float
+        Operating point of the summary (false tracks per minute).
+
+    Returns
+    -------
+    curves : dict of str to RocCurve
+        One curve per associator.
+    summary : dict
+        ``n_truth``, ``duration_min`` and, per associator, the hit rate, detected count, false
+        tracks and threshold at the operating point with the CLEAR-MOT/IDF1 metrics there.
+    """
+    hist = perception.history()
+    truth = perception.truth_table()
+    gt = ground_truth_set(truth, rule)
+    matches = match_tracks(hist, truth, rule)
+    curves, summary = {}, {"n_truth": len(gt), "duration_min": duration_s / 60.0}
+    for name in perception.associators:
+        c = roc_curve(perception.final_hits(name), matches, gt, duration_s)
+        curves[name] = c
+        hr, nd, nf, th = c.at_false_rate(at_false_per_min)
+        rows = confirmed_rows(hist, perception.final_hits(name), th, name, True)
+        mot = (clear_mot(rows, truth, gt, rule, sensor=perception.sensor_table())
+               if np.isfinite(th) else {})
+        summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
+                         **mot}
+    return curves, summary

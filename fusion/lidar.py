@@ -18,7 +18,14 @@ LABEL_NONE = NO_HIT
 LABEL_BUILDING = -2
 LABEL_CLUTTER = -3
 
-_STRIDE_M = 1.4
+# Leg model of ``body = "legs"`` (our choice, typical adult gait): the legs stand
+# LEG_SPACING_M / 2 either side of the walking line and swing along it in antiphase, each by
+# up to LEG_SWING_M / 2, one full cycle per LEG_STRIDE_M walked; below STANDING_SPEED_MPS a
+# person stands with both legs together.
+LEG_STRIDE_M = 1.4
+LEG_SWING_M = 0.3
+LEG_SPACING_M = 0.2
+STANDING_SPEED_MPS = 0.1
 
 
 def person_circles(
@@ -54,12 +61,13 @@ def person_circles(
         return np.c_[xy, np.full(n, config.body_radius_m)], np.arange(n)
     v = np.asarray(vxy, float).reshape(-1, 2)
     sp = np.hypot(v[:, 0], v[:, 1])
+    # Walking direction (+x for a person at rest, whose legs do not swing anyway).
     u = np.where(sp[:, None] > 1e-6, v / np.maximum(sp, 1e-6)[:, None], np.array([1.0, 0.0]))
     nrm = np.c_[-u[:, 1], u[:, 0]]
-    swing = 0.3 * np.sin(2 * np.pi * sp * np.asarray(t_s) / _STRIDE_M + phase_rad)
-    swing = np.where(sp > 0.1, swing, 0.0)
-    left = xy + 0.1 * nrm + 0.5 * swing[:, None] * u
-    right = xy - 0.1 * nrm - 0.5 * swing[:, None] * u
+    swing = LEG_SWING_M * np.sin(2 * np.pi * sp * np.asarray(t_s) / LEG_STRIDE_M + phase_rad)
+    swing = np.where(sp > STANDING_SPEED_MPS, swing, 0.0)
+    left = xy + (LEG_SPACING_M / 2) * nrm + 0.5 * swing[:, None] * u
+    right = xy - (LEG_SPACING_M / 2) * nrm - 0.5 * swing[:, None] * u
     circles = np.r_[np.c_[left, np.full(n, config.leg_radius_m)],
                     np.c_[right, np.full(n, config.leg_radius_m)]]
     return circles, np.r_[np.arange(n), np.arange(n)]
@@ -72,10 +80,13 @@ class Lidar:
     ----------
     config : LidarConfig
         Sensor parameters.
+    rng : numpy.random.Generator, optional
+        Source of the range noise and dropouts, used when :meth:`measure` is not given one.
     """
 
-    def __init__(self, config: LidarConfig) -> None:
+    def __init__(self, config: LidarConfig, rng: np.random.Generator | None = None) -> None:
         self.config = config
+        self.rng = rng
 
     @property
     def beam_angles_rad(self) -> np.ndarray:
@@ -114,7 +125,7 @@ class Lidar:
         t_s : (f,) float array
             Frame times (s).
         rng : numpy.random.Generator, optional
-            Needed when ``noise``.
+            Needed when ``noise`` (default: the sensor's own).
         noise : bool
             Range noise and dropouts on (True) or an exact scan (False).
         person_phase_rad : (n,) float array, optional
@@ -154,6 +165,7 @@ class Lidar:
         is_p = hit & (lab >= ns + nc)
         code[is_p] = prow[lab[is_p] - ns - nc]
         if noise and c.range_sigma_m + c.dropout_prob > 0:
+            rng = self.rng if rng is None else rng
             if rng is None:
                 raise ValueError("Lidar.measure: rng is required when noise=True")
             rng_m = rng_m + rng.normal(0.0, c.range_sigma_m, rng_m.shape)

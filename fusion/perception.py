@@ -5,7 +5,7 @@ Contract with the co-simulation loop
 One :class:`FusionPerception` per shuttle (each has its own calibration error and noise).
 Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the persons near it::
 
-    perception = FusionPerception(config, buildings, clutter, rng)
+    perception = FusionPerception.from_config(config, buildings, clutter, rng)
     for each SUMO step:
         tracks = perception.step(t_s, pose, person_ids, person_xy, person_vxy)
     rows = perception.tracks_table()          # retroactive confirmed tracks, for tracks.csv
@@ -20,17 +20,16 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
   ``(t_prev, t_s]``, with shuttle pose (yaw unwrapped) and persons linearly interpolated
   between the two snapshots; a person present in only one snapshot is extrapolated from it
   with its velocity. The first call only records its snapshot.
-- ``step`` returns the *online* :class:`Tracks` at ``t_s``: clusters observed in a LIDAR frame
-  in ``(t_prev, t_s]`` whose accumulated hits (of ``fusion.method``) have reached
-  ``fusion.hit_threshold``. Track ids are Dynamic Means cluster ids (ints, unique per
+- ``step`` returns the *online* :class:`~fusion.tracker.Tracks` at ``t_s``: clusters observed
+  in a LIDAR frame in ``(t_prev, t_s]`` whose accumulated hits (of ``fusion.method``) have
+  reached ``fusion.hit_threshold``. Track ids are Dynamic Means cluster ids (ints, unique per
   perception object).
 - :meth:`FusionPerception.process` takes many snapshots at once and is the same computation
   in larger vectorised batches (up to ``batch_s`` of sensor time each): perception does not
   feed back into SUMO, so the loop should collect snapshots and call it every simulated
-  second or so (about 80x faster than real time on one core, against ~30x for ``step`` every
-  0.1 s; ``benchmarks/bench_fusion.py``). Without noise both give identical output; with noise
-  the random streams are consumed per batch, so the same seed and the same calling pattern
-  give the same output, byte for byte.
+  second or so (``benchmarks/bench_fusion.py`` measures both). Without noise both give
+  identical output; with noise the random streams are consumed per batch, so the same seed
+  and the same calling pattern give the same output, byte for byte.
 - Several shuttles: one perception per shuttle, each with its own ``rng`` child; track ids are
   unique per perception only (offset or prefix them per vehicle).
 - :meth:`FusionPerception.tracks_table` gives rows ``time_s, track_id, x_m, y_m, vx_mps,
@@ -42,7 +41,17 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
   each person's position and how many LIDAR returns it produced (who was sensed).
 - Localization is emulated as pose error (:mod:`fusion.localization`), used for the LIDAR
   transform, the static filter and the camera projection. Randomness only from ``rng``
-  (children spawned in ``__init__``).
+  (children spawned in :meth:`FusionPerception.from_config`).
+
+Composition
+-----------
+The pipeline is assembled from its parts, each usable alone: the :class:`~fusion.lidar.Lidar`,
+the :class:`~fusion.camera.CameraRig`, the static filter (an
+:class:`~fusion.static_map.OccupancyGrid`), the clusterer
+(:class:`~fusion.dynamic_means.DynamicMeans`), the associators (MLF, DF), the
+:class:`~fusion.tracker.HitTracker`, the :class:`~fusion.localization.LocalizationError` and
+the :class:`~fusion.world.StaticWorld`. :meth:`FusionPerception.from_config` builds them all
+from a :class:`~fusion.config.FusionPerceptionConfig`.
 """
 
 from __future__ import annotations
@@ -62,56 +71,159 @@ from fusion.association import (
     pair_boxes_with_clusters,
 )
 from fusion.camera import Calibration, CameraRig
-from fusion.config import PerceptionConfig
+from fusion.config import FusionPerceptionConfig
 from fusion.dynamic_means import DynamicMeans, scan_blobs
+from fusion.geometry import mount_pose
 from fusion.lidar import Lidar, scan_points
 from fusion.localization import LocalizationError
 from fusion.static_map import OccupancyGrid, rasterize
+from fusion.tracker import HitEvents, HitTracker, Tracks
 from fusion.world import Clutter, StaticWorld
-from sumo_net.errors import InputError
+
+#: Tolerance (in frames) when turning times into sensor frame indices: ``k / rate * rate`` can
+#: land a rounding error below the integer ``k``.
+_FRAME_TOL = 1e-9
+#: Two snapshots this close in time (s) still count as one batch of ``batch_s``.
+_TIME_TOL_S = 1e-9
+#: Gait phase offset between consecutive person rows (rad): the golden angle, so that no two
+#: persons of a batch walk in step (``body = "legs"``).
+_GOLDEN_ANGLE_RAD = 2.399963
+#: Extra radius (m) of the static world kept around the LIDAR for a batch: the cameras range
+#: from their own centre, which sits up to 0.8 m behind the LIDAR with the default mounts.
+_CULL_MARGIN_M = 1.0
 
 
-@dataclass(frozen=True)
-class Tracks:
-    """Confirmed pedestrian tracks at one instant.
-
-    Attributes
-    ----------
-    t_s : float
-        Time (s).
-    track_id : (m,) int array
-    xy : (m, 2) float array
-        Map-frame positions (m).
-    vxy : (m, 2) float array
-        Velocities (m/s).
-    """
-
-    t_s: float
-    track_id: np.ndarray
-    xy: np.ndarray
-    vxy: np.ndarray
-
-    def __len__(self) -> int:
-        return len(self.track_id)
-
-
-def default_associators(config: PerceptionConfig) -> dict[str, Associator]:
-    """MLF and DF built from ``config.fusion``."""
+def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]:
+    """DF and MLF built from ``config.fusion``, in that order."""
     f = config.fusion
     return {"df": DistributedFusion(f.df_sigma_rad2, f.df_gate_rad),
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
 
 
-def _compose(pose: np.ndarray, mx: float, my: float) -> np.ndarray:
-    c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
-    return np.c_[pose[:, 0] + c * mx - s * my, pose[:, 1] + s * mx + c * my, pose[:, 2]]
-
-
 def _frame_times(t0: float, t1: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
-    k0 = int(np.floor(t0 * rate + 1e-9)) + 1
-    k1 = int(np.floor(t1 * rate + 1e-9))
+    """Indices ``k`` and times ``k / rate`` of the sensor frames in ``(t0, t1]``."""
+    k0 = int(np.floor(t0 * rate + _FRAME_TOL)) + 1
+    k1 = int(np.floor(t1 * rate + _FRAME_TOL))
     k = np.arange(k0, k1 + 1, dtype=np.int64)
     return k, k / rate
+
+
+@dataclass(frozen=True)
+class _SnapshotBatch:
+    """Consecutive snapshots as arrays over the union of their persons.
+
+    ``t`` (s,) step times; ``pose`` (s, 3) with yaw unwrapped; ``person_id`` (n,) sorted ids;
+    ``xy``, ``vxy`` (n, s, 2); ``present`` (n, s) bool.
+    """
+
+    t: np.ndarray
+    pose: np.ndarray
+    person_id: np.ndarray
+    xy: np.ndarray
+    vxy: np.ndarray
+    present: np.ndarray
+
+    @staticmethod
+    def of(snaps: list[tuple]) -> _SnapshotBatch:
+        t = np.array([s[0] for s in snaps])
+        pose = np.array([s[1] for s in snaps])
+        pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
+        all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
+        uid, inv = np.unique(all_ids, return_inverse=True)
+        npers, ns = len(uid), len(t)
+        xy = np.zeros((npers, ns, 2))
+        vxy = np.zeros((npers, ns, 2))
+        present = np.zeros((npers, ns), bool)
+        off = 0
+        for j, s in enumerate(snaps):
+            k = len(s[2])
+            rows = inv[off:off + k]
+            xy[rows, j] = s[3]
+            vxy[rows, j] = s[4]
+            present[rows, j] = True
+            off += k
+        return _SnapshotBatch(t, pose, uid, xy, vxy, present)
+
+    @property
+    def n_out(self) -> int:
+        """Output steps of the batch (every snapshot but the first, which is the previous
+        batch's last)."""
+        return len(self.t) - 1
+
+    def output_step(self, times: np.ndarray) -> np.ndarray:
+        """Output step (0..n_out-1) whose interval ``(t[j], t[j+1]]`` holds each time."""
+        return np.searchsorted(self.t, times, "left") - 1
+
+    def at(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                             np.ndarray]:
+        """Vehicle pose and persons interpolated at sensor frame times.
+
+        Returns
+        -------
+        pose : (f, 3) float array
+            Vehicle pose per frame.
+        frame, person : (r,) int arrays
+            Frame and person row (into ``person_id``) of every person present at either end
+            of the frame's snapshot interval.
+        xy, vxy : (r, 2) float arrays
+            Their positions (m) and velocities (m/s).
+        """
+        t, x, v = self.t, self.xy, self.vxy
+        j = np.clip(np.searchsorted(t, times, "left") - 1, 0, len(t) - 2)
+        w = (times - t[j]) / (t[j + 1] - t[j])
+        pose = self.pose[j] * (1 - w)[:, None] + self.pose[j + 1] * w[:, None]
+        a = self.present[:, j]
+        b = self.present[:, j + 1]
+        dt0 = (times - t[j])[None, :, None]
+        dt1 = (t[j + 1] - times)[None, :, None]
+        wx = w[None, :, None]
+        xy = np.where((a & b)[..., None], x[:, j] * (1 - wx) + x[:, j + 1] * wx,
+                      np.where(b[..., None], x[:, j + 1] - v[:, j + 1] * dt1,
+                               x[:, j] + v[:, j] * dt0))
+        vxy = np.where(b[..., None], v[:, j + 1], v[:, j])
+        p_i, f_i = np.nonzero(a | b)
+        return pose, f_i, p_i, xy[p_i, f_i], vxy[p_i, f_i]
+
+
+@dataclass(frozen=True)
+class _LidarFrames:
+    """One batch's LIDAR frames and what they saw.
+
+    ``k``, ``t`` (f,) frame indices and times; ``person`` (r,) for each person scanned in a
+    frame, its row in the batch's ``person_id``; ``label`` (f, beams) what each beam truly hit
+    (an index into ``person``, or a negative :mod:`fusion.lidar` code); ``world`` the static
+    world near the batch.
+    """
+
+    k: np.ndarray
+    t: np.ndarray
+    person: np.ndarray
+    label: np.ndarray
+    world: StaticWorld
+
+
+@dataclass(frozen=True)
+class _ClusterRows:
+    """Clusters observed in a run of LIDAR frames: frame index ``k``, ``id``, ``xy``, ``vxy``
+    and point count ``n``, one row per (frame, cluster), frames in order."""
+
+    k: np.ndarray
+    id: np.ndarray
+    xy: np.ndarray
+    vxy: np.ndarray
+    n: np.ndarray
+
+    @staticmethod
+    def empty() -> _ClusterRows:
+        z = np.zeros(0, np.int64)
+        return _ClusterRows(z, z, np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))
+
+    def last_frame(self) -> _ClusterRows:
+        """The rows of the last frame (all rows if empty)."""
+        if not len(self.k):
+            return self
+        m = self.k == self.k[-1]
+        return _ClusterRows(self.k[m], self.id[m], self.xy[m], self.vxy[m], self.n[m])
 
 
 class FusionPerception:
@@ -119,70 +231,116 @@ class FusionPerception:
 
     Parameters
     ----------
-    config : PerceptionConfig
-        Sensors, filters and fusion parameters.
-    buildings : sequence of shapely.Polygon
-        Mapped static obstacles: seen by the sensors and in the static map.
-    clutter : Clutter, optional
-        Unmapped static objects: seen by the sensors, not in the static map.
-    rng : numpy.random.Generator
-        Root generator of this perception (children are spawned for each noise source).
-    associators : mapping of str to Associator, optional
-        Fusion methods whose hits are accumulated side by side (default MLF and DF);
-        ``config.fusion.method`` names the one that confirms online tracks.
+    lidar : Lidar
+        The tracking LIDAR (with its own noise generator).
+    cameras : CameraRig
+        The camera rig and detector (with its calibration and noise generator).
+    static_filter : OccupancyGrid
+        Static map: LIDAR points in occupied cells are dropped before clustering.
+    clusterer : DynamicMeans
+        Clusters the remaining points frame by frame.
+    associators : mapping of str to Associator
+        Fusion methods whose hits are accumulated side by side (the tracker's ``methods``).
+    tracker : HitTracker
+        Accumulates hits, confirms tracks, keeps the history.
+    localization : LocalizationError
+        The believed-minus-true pose error.
+    world : StaticWorld
+        Everything static the sensors see (buildings and clutter).
+    noise : bool
+        False turns off the sensors' random errors (see ``FusionPerceptionConfig.noise``).
+    batch_s : float
+        Longest stretch of sensor time processed in one vectorised batch (s).
     """
 
     def __init__(
         self,
-        config: PerceptionConfig,
-        buildings: Sequence[Polygon],
-        clutter: Clutter | None = None,
-        rng: np.random.Generator | None = None,
-        associators: Mapping[str, Associator] | None = None,
+        lidar: Lidar,
+        cameras: CameraRig,
+        static_filter: OccupancyGrid,
+        clusterer: DynamicMeans,
+        associators: Mapping[str, Associator],
+        tracker: HitTracker,
+        localization: LocalizationError,
+        world: StaticWorld,
+        *,
+        noise: bool = True,
+        batch_s: float = 1.0,
     ) -> None:
-        if rng is None:
-            raise InputError("FusionPerception: rng (a numpy Generator) is required")
-        self.config = config
-        self.buildings = tuple(buildings)
-        self.clutter = clutter if clutter is not None else Clutter.empty()
-        self.associators = dict(associators or default_associators(config))
-        if config.fusion.method not in self.associators:
-            raise InputError(f"perception config: fusion.method {config.fusion.method!r} is not "
-                             f"one of the associators {sorted(self.associators)}")
-        r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
-        self._rng_lidar, self._rng_cam = r_lidar, r_cam
-        noise = config.noise
-        self.calibration = (Calibration.draw(config.camera, r_cal) if noise
-                            else Calibration.exact(len(config.camera.yaws_deg)))
-        self.localization = LocalizationError(config.localization, r_loc, noise)
-        self.lidar = Lidar(config.lidar)
-        self.cameras = CameraRig(config.camera, self.calibration)
-        self.clusterer = DynamicMeans(config.dynamic_means)
-        self._world: StaticWorld | None = None
-        self._grid: OccupancyGrid | None = None
+        self.lidar = lidar
+        self.cameras = cameras
+        self.static_filter = static_filter
+        self.clusterer = clusterer
+        self.associators = dict(associators)
+        self.tracker = tracker
+        self.localization = localization
+        self.world = world
+        self.noise = noise
+        self.batch_s = batch_s
         self._prev: tuple | None = None
-        self._hits = {k: np.zeros(0) for k in self.associators}
-        self._carry = (np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 2)))
-        self._hist: list[dict[str, np.ndarray]] = []
+        # Clusters of the last LIDAR frame of the previous batch: camera boxes taken before
+        # the next LIDAR frame are fused with them.
+        self._carry = _ClusterRows.empty()
         self._truth: list[tuple[np.ndarray, ...]] = []
         self._sensor: list[np.ndarray] = []
         self.n_lidar_frames = 0
         self.n_camera_frames = 0
 
-    # ----------------------------------------------------------------- lazy static parts
-    @property
-    def world(self) -> StaticWorld:
-        """Primitive arrays of buildings and clutter (built on first use)."""
-        if self._world is None:
-            self._world = StaticWorld.build(self.buildings, self.clutter)
-        return self._world
+    @classmethod
+    def from_config(
+        cls,
+        config: FusionPerceptionConfig,
+        buildings: Sequence[Polygon],
+        clutter: Clutter | None = None,
+        rng: np.random.Generator | None = None,
+        associators: Mapping[str, Associator] | None = None,
+    ) -> FusionPerception:
+        """The pipeline of ``config`` on a map.
+
+        Parameters
+        ----------
+        config : FusionPerceptionConfig
+            Sensors, filters and fusion parameters.
+        buildings : sequence of shapely.Polygon
+            Mapped static obstacles: seen by the sensors and in the static map.
+        clutter : Clutter, optional
+            Unmapped static objects: seen by the sensors, not in the static map.
+        rng : numpy.random.Generator
+            Root generator of this perception; children are spawned for the LIDAR, the
+            cameras, the localization error and the calibration error, in that order.
+        associators : mapping of str to Associator, optional
+            Default :func:`default_associators`; ``config.fusion.method`` names the one that
+            confirms online tracks.
+
+        Raises
+        ------
+        FusionConfigError
+            ``config.fusion.method`` is not one of the associators.
+        """
+        if rng is None:
+            raise ValueError("FusionPerception.from_config: rng (a numpy Generator) is required")
+        assoc = dict(associators or default_associators(config))
+        tracker = HitTracker(list(assoc), config.fusion.method, config.fusion.hit_threshold)
+        r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
+        calibration = (Calibration.draw(config.camera, r_cal) if config.noise
+                       else Calibration.exact(len(config.camera.yaws_deg)))
+        return cls(
+            Lidar(config.lidar, r_lidar),
+            CameraRig(config.camera, calibration, r_cam),
+            rasterize(buildings, config.static_map),
+            DynamicMeans(config.dynamic_means),
+            assoc,
+            tracker,
+            LocalizationError(config.localization, r_loc, config.noise),
+            StaticWorld.build(tuple(buildings), clutter),
+            noise=config.noise,
+            batch_s=config.batch_s,
+        )
 
     @property
-    def grid(self) -> OccupancyGrid:
-        """The static-map occupancy grid (rasterised on first use)."""
-        if self._grid is None:
-            self._grid = rasterize(self.buildings, self.config.static_map)
-        return self._grid
+    def calibration(self) -> Calibration:
+        """The camera rig's true-minus-nominal calibration."""
+        return self.cameras.calibration
 
     # ----------------------------------------------------------------- public API
     def step(
@@ -238,6 +396,11 @@ class FusionPerception:
         -------
         list of Tracks
             Online tracks at every step time.
+
+        Raises
+        ------
+        ValueError
+            A time is not after the previous one.
         """
         times = np.asarray(times_s, float).reshape(-1)
         poses_a = np.asarray(poses, float).reshape(-1, 3)
@@ -251,18 +414,17 @@ class FusionPerception:
         i = 0
         if self._prev is None and snaps:
             self._prev = snaps[0]
-            empty = np.zeros((0, 2))
-            results.append(Tracks(snaps[0][0], np.zeros(0, np.int64), empty, empty))
+            results.append(Tracks.empty(snaps[0][0]))
             i = 1
         while i < len(snaps):
             t0 = self._prev[0]
             j = i
-            while j + 1 < len(snaps) and snaps[j + 1][0] - t0 <= self.config.batch_s + 1e-9:
+            while j + 1 < len(snaps) and snaps[j + 1][0] - t0 <= self.batch_s + _TIME_TOL_S:
                 j += 1
             if snaps[i][0] <= t0:
-                raise InputError(f"FusionPerception: times must increase, got {snaps[i][0]} "
+                raise ValueError(f"FusionPerception: times must increase, got {snaps[i][0]} "
                                  f"after {t0}")
-            results.extend(self._chunk([self._prev, *snaps[i:j + 1]]))
+            results.extend(self._batch(_SnapshotBatch.of([self._prev, *snaps[i:j + 1]])))
             self._prev = snaps[j]
             i = j + 1
         return results
@@ -273,16 +435,11 @@ class FusionPerception:
         Columns ``time_s, track_id, x_m, y_m, vx_mps, vy_mps, n_points`` and ``hits_<name>``
         for each associator (cumulative up to that step).
         """
-        cols = ["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps", "n_points",
-                *[f"hits_{k}" for k in self.associators]]
-        if not self._hist:
-            return pd.DataFrame({c: [] for c in cols})
-        data = {c: np.concatenate([h[c] for h in self._hist]) for c in cols}
-        return pd.DataFrame(data)
+        return self.tracker.history()
 
     def final_hits(self, method: str | None = None) -> np.ndarray:
         """Total hits per cluster id so far (index = track id) for one associator."""
-        return self._hits[method or self.config.fusion.method].copy()
+        return self.tracker.final_hits(method)
 
     def tracks_table(
         self,
@@ -290,22 +447,9 @@ class FusionPerception:
         method: str | None = None,
         retroactive: bool = True,
     ) -> pd.DataFrame:
-        """Confirmed tracks as rows ``time_s, track_id, x_m, y_m, vx_mps, vy_mps``.
-
-        Parameters
-        ----------
-        threshold : float, optional
-            Hits that confirm a cluster (default ``fusion.hit_threshold``).
-        method : str, optional
-            Associator (default ``fusion.method``).
-        retroactive : bool
-            True: a cluster confirmed at any time is output over its whole life; False: only
-            from the step its hits reached the threshold (what :meth:`step` returned).
-        """
-        h = self.history()
-        return confirmed_rows(h, self.final_hits(method), threshold
-                              if threshold is not None else self.config.fusion.hit_threshold,
-                              method or self.config.fusion.method, retroactive)
+        """Confirmed tracks as rows ``time_s, track_id, x_m, y_m, vx_mps, vy_mps``
+        (see :meth:`fusion.tracker.HitTracker.tracks_table`)."""
+        return self.tracker.tracks_table(threshold, method, retroactive)
 
     def truth_table(self) -> pd.DataFrame:
         """Per step time, each candidate person: ``time_s, person_id, x_m, y_m, lidar_returns,
@@ -332,229 +476,120 @@ class FusionPerception:
                              "yaw_rad": a[:, 3]})
 
     # ----------------------------------------------------------------- one batch
-    def _chunk(self, snaps: list[tuple]) -> list[Tracks]:
-        cfg = self.config
-        lc, cc = cfg.lidar, cfg.camera
-        noise = cfg.noise
-        T = np.array([s[0] for s in snaps])
-        P = np.array([s[1] for s in snaps])
-        P[:, 2] = P[0, 2] + np.unwrap(P[:, 2] - P[0, 2])
-        n_out = len(T) - 1
-        # Union of persons over the chunk's snapshots.
-        all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
-        uid, inv = np.unique(all_ids, return_inverse=True)
-        npers, ns = len(uid), len(T)
-        X = np.zeros((npers, ns, 2))
-        V = np.zeros((npers, ns, 2))
-        present = np.zeros((npers, ns), bool)
-        off = 0
-        for j, s in enumerate(snaps):
-            k = len(s[2])
-            rows = inv[off:off + k]
-            X[rows, j] = s[3]
-            V[rows, j] = s[4]
-            present[rows, j] = True
-            off += k
-
-        def interp(times: np.ndarray):
-            j = np.clip(np.searchsorted(T, times, "left") - 1, 0, ns - 2)
-            w = (times - T[j]) / (T[j + 1] - T[j])
-            pose = P[j] * (1 - w)[:, None] + P[j + 1] * w[:, None]
-            a = present[:, j]
-            b = present[:, j + 1]
-            dt0 = (times - T[j])[None, :, None]
-            dt1 = (T[j + 1] - times)[None, :, None]
-            wx = w[None, :, None]
-            xy = np.where((a & b)[..., None], X[:, j] * (1 - wx) + X[:, j + 1] * wx,
-                          np.where(b[..., None], X[:, j + 1] - V[:, j + 1] * dt1,
-                                   X[:, j] + V[:, j] * dt0))
-            vxy = np.where(b[..., None], V[:, j + 1], V[:, j])
-            ex = a | b
-            p_i, f_i = np.nonzero(ex)
-            return pose, f_i, p_i, xy[p_i, f_i], vxy[p_i, f_i], j
-
-        kl, tl = _frame_times(T[0], T[-1], lc.rate_hz)
-        _, tc = _frame_times(T[0], T[-1], cc.rate_hz)
+    def _batch(self, batch: _SnapshotBatch) -> list[Tracks]:
+        """Every sensor frame between a batch's first and last snapshot, in named steps."""
+        kl, tl = _frame_times(batch.t[0], batch.t[-1], self.lidar.config.rate_hz)
+        _, tc = _frame_times(batch.t[0], batch.t[-1], self.cameras.config.rate_hz)
         self.n_lidar_frames += len(tl)
         self.n_camera_frames += len(tc)
         err_l, err_c = self.localization.sample(tl, tc)
+        frames, points = self._scan(batch, kl, tl, err_l)
+        clusters = self._cluster(frames, *points)
+        self._record_truth(batch, frames)
+        events = self._camera_hits(batch, tc, err_c, frames.world, clusters)
+        if len(clusters.k):
+            self._carry = clusters.last_frame()
+        obs_step = batch.output_step(kl / self.lidar.config.rate_hz)
+        obs_step = (obs_step[np.searchsorted(kl, clusters.k)] if len(clusters.k)
+                    else np.zeros(0, np.int64))
+        return self.tracker.update(batch.t[1:], obs_step, clusters.id, clusters.xy,
+                                   clusters.vxy, clusters.n, self.clusterer.n_ids, events)
 
-        # ---------------- LIDAR
-        pose_l, pf, prow, pxy, pvxy, _ = interp(tl)
-        sensor_true = _compose(pose_l, lc.mount_x_m, lc.mount_y_m)
-        dmc = cfg.dynamic_means
+    def _scan(self, batch: _SnapshotBatch, kl: np.ndarray, tl: np.ndarray, err_l: np.ndarray):
+        """Cast the batch's LIDAR scans from the true pose; return the frames and their
+        returns in the map frame of the believed pose, without static-map points."""
+        lc = self.lidar.config
+        pose_l, pf, prow, pxy, pvxy = batch.at(tl)
+        sensor_true = mount_pose(pose_l, lc.mount_x_m, lc.mount_y_m)
         # Returns beyond the clustering range are dropped below, so cast only that far (the
         # output is the same); the camera's occluders and lookalikes need its range too.
-        reach = min(dmc.max_range_m, lc.max_range_m)
-        world = (self.world.near(sensor_true[:, :2], max(reach, cc.max_range_m) + 1.0)
+        reach = min(self.clusterer.config.max_range_m, lc.max_range_m)
+        world = (self.world.near(sensor_true[:, :2],
+                                 max(reach, self.cameras.config.max_range_m) + _CULL_MARGIN_M)
                  if len(tl) else self.world)
-        phase = (prow * 2.399963) % (2 * np.pi)
+        phase = (prow * _GOLDEN_ANGLE_RAD) % (2 * np.pi)
         rng_m, lab = self.lidar.measure(sensor_true[:, :2], sensor_true[:, 2], world, pf, pxy,
-                                        pvxy, tl, self._rng_lidar, noise, phase, reach)
-        sensor_bel = _compose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m)
+                                        pvxy, tl, None, self.noise, phase, reach)
+        sensor_bel = mount_pose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m)
         pts, fr, bm = scan_points(rng_m, self.lidar.beam_angles_rad, sensor_bel[:, :2],
                                   sensor_bel[:, 2])
-        keep = ~self.grid.is_occupied(pts)
-        pts, fr, bm = pts[keep], fr[keep], bm[keep]
+        keep = ~self.static_filter.is_occupied(pts)
+        return (_LidarFrames(kl, tl, prow, lab, world),
+                (pts[keep], fr[keep], bm[keep], sensor_bel))
+
+    def _cluster(self, frames: _LidarFrames, pts: np.ndarray, fr: np.ndarray, bm: np.ndarray,
+                 sensor_bel: np.ndarray) -> _ClusterRows:
+        """Dynamic Means frame by frame over the batch's filtered points."""
+        dmc = self.clusterer.config
         if dmc.use_blobs:
             bf, sums, cnts, sse, _ = scan_blobs(pts, fr, bm, dmc.blob_gap_m,
                                                 0.5 * np.sqrt(dmc.lambda_m2), sensor_bel[:, :2],
-                                                np.radians(lc.resolution_deg))
+                                                np.radians(self.lidar.config.resolution_deg))
         else:
             bf, sums, cnts, sse = fr, pts, np.ones(len(pts)), np.zeros(len(pts))
-        bounds = np.searchsorted(bf, np.arange(len(tl) + 1))
+        nf = len(frames.t)
+        bounds = np.searchsorted(bf, np.arange(nf + 1))
         c_frame, c_id, c_xy, c_v, c_n = [], [], [], [], []
-        for f in range(len(tl)):
+        for f in range(nf):
             a, b = bounds[f], bounds[f + 1]
-            _, ids, xy, vxy, n = self.clusterer.step(float(tl[f]), sums[a:b], cnts[a:b], sse[a:b])
-            c_frame.append(np.full(len(ids), kl[f], np.int64))
+            _, ids, xy, vxy, n = self.clusterer.step(float(frames.t[f]), sums[a:b], cnts[a:b],
+                                                     sse[a:b])
+            c_frame.append(np.full(len(ids), frames.k[f], np.int64))
             c_id.append(ids)
             c_xy.append(xy)
             c_v.append(vxy)
             c_n.append(n)
-        cl_k = np.concatenate(c_frame) if c_frame else np.zeros(0, np.int64)
-        cl_id = np.concatenate(c_id) if c_id else np.zeros(0, np.int64)
-        cl_xy = np.concatenate(c_xy) if c_xy else np.zeros((0, 2))
-        cl_v = np.concatenate(c_v) if c_v else np.zeros((0, 2))
-        cl_n = np.concatenate(c_n) if c_n else np.zeros(0)
-        max_id = self.clusterer.n_ids
-        for k in self._hits:
-            if len(self._hits[k]) < max_id:
-                self._hits[k] = np.r_[self._hits[k], np.zeros(max_id - len(self._hits[k]))]
+        if not nf:
+            return _ClusterRows.empty()
+        return _ClusterRows(np.concatenate(c_frame), np.concatenate(c_id), np.concatenate(c_xy),
+                            np.concatenate(c_v), np.concatenate(c_n))
 
-        # Truth: LIDAR returns per person per output step.
-        lf_out = np.searchsorted(T, tl, "left") - 1  # output index (0..n_out-1) per frame
-        hitp = lab >= 0
+    def _record_truth(self, batch: _SnapshotBatch, frames: _LidarFrames) -> None:
+        """Per output step: each person's position, LIDAR returns and range (evaluation)."""
+        lc = self.lidar.config
+        n_out, npers = batch.n_out, len(batch.person_id)
+        hitp = frames.label >= 0
         if hitp.any():
-            fi, _bi = np.nonzero(hitp)
-            pr = prow[lab[hitp]]
-            ret = np.bincount(pr * n_out + lf_out[fi], minlength=npers * n_out)
+            fi, _ = np.nonzero(hitp)
+            pr = frames.person[frames.label[hitp]]
+            ret = np.bincount(pr * n_out + batch.output_step(frames.t)[fi],
+                              minlength=npers * n_out)
         else:
             ret = np.zeros(npers * n_out, np.int64)
         ret = ret.reshape(npers, n_out)
-        lid = _compose(P, lc.mount_x_m, lc.mount_y_m)
-        self._sensor.append(np.c_[T[1:], lid[1:]])
-        for j in range(1, ns):
-            rows = np.nonzero(present[:, j])[0]
-            rr = np.hypot(*(X[rows, j] - lid[j, :2]).T)
-            self._truth.append((np.full(len(rows), T[j]), uid[rows], X[rows, j],
-                                ret[rows, j - 1], rr))
+        lid = mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m)
+        self._sensor.append(np.c_[batch.t[1:], lid[1:]])
+        for j in range(1, len(batch.t)):
+            rows = np.nonzero(batch.present[:, j])[0]
+            rr = np.hypot(*(batch.xy[rows, j] - lid[j, :2]).T)
+            self._truth.append((np.full(len(rows), batch.t[j]), batch.person_id[rows],
+                                batch.xy[rows, j], ret[rows, j - 1], rr))
 
-        # ---------------- cameras
-        events: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-        if len(tc):
-            pose_c, cpf, _cprow, cpxy, _cv, _ = interp(tc)
-            look = world.circles[world.lookalike, :2]
-            bld = world.segments[: world.n_building_segments]
-            boxes = self.cameras.detect(pose_c, pose_c + err_c, cpf, cpxy, bld, look,
-                                        self._rng_cam, noise, lc.body_radius_m)
-            # Fuse each box with the clusters of the latest LIDAR frame at or before it.
-            box_k = np.floor(tc[boxes.frame] * lc.rate_hz + 1e-9).astype(np.int64)
-            ck = np.r_[self._carry[0], cl_k]
-            cid = np.r_[self._carry[1], cl_id]
-            cxy = np.r_[self._carry[2], cl_xy]
-            bi, ci = pair_boxes_with_clusters(box_k, ck)
-            d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
-                                      cc.person_halfwidth_m)
-            inr = r <= cc.max_range_m
-            bi, ci, d = bi[inr], ci[inr], d[inr]
-            ev_out = np.searchsorted(T, tc[boxes.frame[bi]], "left") - 1
-            for name, assoc in self.associators.items():
-                h = assoc.hits(d, bi, len(boxes))
-                nz = h > 0
-                events[name] = (cid[ci[nz]], ev_out[nz], h[nz])
-        if len(cl_k):
-            last = cl_k == cl_k[-1]
-            self._carry = (cl_k[last], cl_id[last], cl_xy[last])
-
-        # ---------------- output per step: clusters observed in (T[j-1], T[j]]
-        row_out = np.searchsorted(T, kl / lc.rate_hz, "left") - 1
-        ro = row_out[np.searchsorted(kl, cl_k)] if len(cl_k) else np.zeros(0, np.int64)
-        # last row per (output, id)
-        key = ro * (max_id + 1) + cl_id
-        order = np.lexsort((np.arange(len(key)), key))
-        ks = key[order]
-        lastm = np.r_[ks[1:] != ks[:-1], True] if len(ks) else np.zeros(0, bool)
-        sel = order[lastm]
-        o_out, o_id = ro[sel], cl_id[sel]
-        cum = {}
-        for name in self.associators:
-            base = self._hits[name][o_id] if len(o_id) else np.zeros(0)
-            if name in events and len(events[name][0]):
-                eid, eo, ev = events[name]
-                cum[name] = base + _cumulative_at(eid, eo, ev, o_id, o_out, n_out)
-                np.add.at(self._hits[name], eid, ev)
-            else:
-                cum[name] = base
-        rec = {"time_s": T[1:][o_out], "track_id": o_id, "x_m": cl_xy[sel, 0],
-               "y_m": cl_xy[sel, 1], "vx_mps": cl_v[sel, 0], "vy_mps": cl_v[sel, 1],
-               "n_points": cl_n[sel]}
-        for name in self.associators:
-            rec[f"hits_{name}"] = cum[name]
-        self._hist.append(rec)
-        prim = cum[cfg.fusion.method]
-        conf = prim >= cfg.fusion.hit_threshold
-        out = []
-        bnd = np.searchsorted(o_out, np.arange(n_out + 1))
-        # rows are sorted by (output, id) via the key sort
-        for j in range(n_out):
-            a, b = bnd[j], bnd[j + 1]
-            m = conf[a:b]
-            s = sel[a:b][m]
-            out.append(Tracks(float(T[j + 1]), cl_id[s], cl_xy[s], cl_v[s]))
-        return out
-
-
-def _cumulative_at(eid, eo, ev, qid, qo, n_out):
-    """Sum of event values with the same id and output index <= the query's, per query."""
-    key_e = eid * (n_out + 1) + eo
-    order = np.argsort(key_e, kind="stable")
-    ke = key_e[order]
-    cs = np.cumsum(ev[order])
-    key_q = qid * (n_out + 1) + qo
-    pos = np.searchsorted(ke, key_q, "right") - 1
-    start = np.searchsorted(ke, qid * (n_out + 1), "left") - 1
-    hi = np.where(pos >= 0, cs[np.maximum(pos, 0)], 0.0)
-    lo = np.where(start >= 0, cs[np.maximum(start, 0)], 0.0)
-    return np.where(pos > start, hi - lo, 0.0)
-
-
-def confirmed_rows(
-    history: pd.DataFrame,
-    final_hits: np.ndarray,
-    threshold: float,
-    method: str,
-    retroactive: bool = True,
-) -> pd.DataFrame:
-    """Rows of confirmed clusters from a :meth:`FusionPerception.history` table.
-
-    Parameters
-    ----------
-    history : DataFrame
-        From :meth:`FusionPerception.history`.
-    final_hits : (n_ids,) float array
-        Total hits per cluster id (``FusionPerception.final_hits``).
-    threshold : float
-        Hits that confirm a cluster.
-    method : str
-        Associator name (column ``hits_<method>``).
-    retroactive : bool
-        Whole life of confirmed clusters (True) or from confirmation on (False).
-
-    Returns
-    -------
-    DataFrame
-        ``time_s, track_id, x_m, y_m, vx_mps, vy_mps``.
-    """
-    cols = ["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps"]
-    if len(history) == 0:
-        return pd.DataFrame({c: [] for c in cols})
-    tid = history["track_id"].to_numpy().astype(np.int64)
-    if retroactive:
-        fh = np.asarray(final_hits)
-        m = fh[np.minimum(tid, len(fh) - 1)] >= threshold if len(fh) else np.zeros(len(tid), bool)
-    else:
-        m = history[f"hits_{method}"].to_numpy() >= threshold
-    out = history.loc[m, cols].reset_index(drop=True)
-    out["track_id"] = out["track_id"].astype(np.int64)
-    return out
+    def _camera_hits(self, batch: _SnapshotBatch, tc: np.ndarray, err_c: np.ndarray,
+                     world: StaticWorld, clusters: _ClusterRows) -> dict[str, HitEvents]:
+        """Camera boxes of the batch fused with the clusters: hits per associator."""
+        if not len(tc):
+            return {}
+        lc, cc = self.lidar.config, self.cameras.config
+        pose_c, cpf, _, cpxy, _ = batch.at(tc)
+        look = world.circles[world.lookalike, :2]
+        bld = world.segments[: world.n_building_segments]
+        boxes = self.cameras.detect(pose_c, pose_c + err_c, cpf, cpxy, bld, look, None,
+                                    self.noise, lc.body_radius_m)
+        # Fuse each box with the clusters of the latest LIDAR frame at or before it.
+        box_k = np.floor(tc[boxes.frame] * lc.rate_hz + _FRAME_TOL).astype(np.int64)
+        ck = np.r_[self._carry.k, clusters.k]
+        cid = np.r_[self._carry.id, clusters.id]
+        cxy = np.r_[self._carry.xy, clusters.xy]
+        bi, ci = pair_boxes_with_clusters(box_k, ck)
+        d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
+                                  cc.person_halfwidth_m)
+        inr = r <= cc.max_range_m
+        bi, ci, d = bi[inr], ci[inr], d[inr]
+        ev_out = batch.output_step(tc[boxes.frame[bi]])
+        events = {}
+        for name, assoc in self.associators.items():
+            h = assoc.hits(d, bi, len(boxes))
+            nz = h > 0
+            events[name] = HitEvents(cid[ci[nz]], ev_out[nz], h[nz])
+        return events

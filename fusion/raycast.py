@@ -15,17 +15,24 @@ Ray: ``o + t d`` with ``|d| = 1`` and ``t >= 0`` (m). Segment ``a -> b``: ``e = 
 ``den = cross(d, e)``, ``t = cross(a - o, e) / den``, ``u = cross(a - o, d) / den``, hit if
 ``den != 0``, ``t >= 0`` and ``0 <= u <= 1``. Circle ``(c, r)``: ``m = o - c``, ``b = m.d``,
 ``D = b^2 - (m.m - r^2)``, hit if ``D >= 0`` at ``t = -b - sqrt(D)`` (``-b + sqrt(D)`` from
-inside). See ``notes/algorithms.md``.
+inside).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from fusion.geometry import wrap_angle
+
 #: Label of a beam that hit nothing within range.
 NO_HIT = -1
 
+#: Parallel-ray threshold of the segment test and floor of squared lengths and distances, so
+#: degenerate geometry gives no hit instead of a division by zero.
 _EPS = 1e-12
+#: Beam indices of a culling interval are padded by this fraction of a beam (on top of one
+#: whole beam each side, see :func:`_intervals_to_pairs`) against rounding in the division.
+_BEAM_TOL = 1e-6
 
 
 def _segment_t(ox, oy, dx, dy, ax, ay, bx, by):
@@ -103,10 +110,6 @@ def cast_rays(
     return rng, lab
 
 
-def _wrap(a: np.ndarray) -> np.ndarray:
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
-
-
 def _intervals_to_pairs(
     frame: np.ndarray,
     prim: np.ndarray,
@@ -116,9 +119,13 @@ def _intervals_to_pairs(
     step_rad: float,
     n_beams: int,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Expand relative-angle intervals ``[lo, hi]`` (rad, no wrap) into (frame, beam, prim)."""
-    i0 = np.ceil((lo - start_rad) / step_rad - 1e-6).astype(np.int64) - 1
-    i1 = np.floor((hi - start_rad) / step_rad + 1e-6).astype(np.int64) + 1
+    """Expand relative-angle intervals ``[lo, hi]`` (rad, no wrap) into (frame, beam, prim).
+
+    The beams tested are those inside the interval plus one more on each side: culling only
+    has to keep every beam that can hit, the exact intersection test decides.
+    """
+    i0 = np.ceil((lo - start_rad) / step_rad - _BEAM_TOL).astype(np.int64) - 1
+    i1 = np.floor((hi - start_rad) / step_rad + _BEAM_TOL).astype(np.int64) + 1
     np.clip(i0, 0, n_beams - 1, out=i0)
     np.clip(i1, 0, n_beams - 1, out=i1)
     keep = (i1 >= i0) & (hi >= start_rad - step_rad) & (lo <= start_rad + n_beams * step_rad)
@@ -213,8 +220,8 @@ def cast_scans(
         f_idx, s_idx = np.nonzero(near)
         if len(f_idx):
             ox, oy, yaw = sxy[f_idx, 0], sxy[f_idx, 1], syaw[f_idx]
-            a0 = _wrap(np.arctan2(ay[s_idx] - oy, ax[s_idx] - ox) - yaw)
-            a1 = _wrap(np.arctan2(by[s_idx] - oy, bx[s_idx] - ox) - yaw)
+            a0 = wrap_angle(np.arctan2(ay[s_idx] - oy, ax[s_idx] - ox) - yaw)
+            a1 = wrap_angle(np.arctan2(by[s_idx] - oy, bx[s_idx] - ox) - yaw)
             lo = np.minimum(a0, a1)
             hi = np.maximum(a0, a1)
             # A segment not through the sensor subtends < pi: a wider gap means it wraps.
@@ -246,11 +253,11 @@ def cast_scans(
         f_idx, c_idx, dx, dy, dist, r = (f_idx[keep], c_idx[keep], dx[keep], dy[keep],
                                          dist[keep], r[keep])
         if len(f_idx):
-            bear = _wrap(np.arctan2(dy, dx) - syaw[f_idx])
+            bear = wrap_angle(np.arctan2(dy, dx) - syaw[f_idx])
             inside = dist <= r
             half = np.where(inside, np.pi, np.arcsin(np.minimum(1.0, r / np.maximum(dist, _EPS))))
-            lo = _wrap(bear - half)
-            hi = _wrap(bear + half)
+            lo = wrap_angle(bear - half)
+            hi = wrap_angle(bear + half)
             lo = np.where(inside, -np.pi, lo)
             hi = np.where(inside, np.pi, hi)
             f2, p2, lo2, hi2 = _split_wrapped(f_idx, c_idx + ns, lo, hi)

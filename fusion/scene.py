@@ -17,8 +17,8 @@ import pandas as pd
 import shapely
 from shapely.geometry import LineString, Polygon, box
 
+from fusion.errors import FusionConfigError
 from fusion.world import Clutter, place_clutter
-from sumo_net.errors import InputError
 
 
 @dataclass(frozen=True)
@@ -68,14 +68,18 @@ class SceneConfig:
         for n in ("duration_s", "step_s", "loop_length_m", "loop_width_m", "shuttle_speed_mps",
                   "sidewalk_offset_m", "walk_speed_mean_mps", "candidate_radius_m"):
             if not getattr(self, n) > 0:
-                raise InputError(f"scene config: {n} must be > 0, got {getattr(self, n)}")
+                raise FusionConfigError(f"scene config: {n} must be > 0, got {getattr(self, n)}",
+                                        field=n)
         if not 0 <= self.group_prob <= 1:
-            raise InputError(f"scene config: group_prob must be in [0, 1], got {self.group_prob}")
+            raise FusionConfigError(f"scene config: group_prob must be in [0, 1], got "
+                                    f"{self.group_prob}", field="group_prob")
         if 2 * self.corner_radius_m >= min(self.loop_length_m, self.loop_width_m):
-            raise InputError("scene config: corner_radius_m must be < half the loop size")
+            raise FusionConfigError("scene config: corner_radius_m must be < half the loop size",
+                                    field="corner_radius_m")
         if self.sidewalk_offset_m >= self.corner_radius_m + min(self.loop_length_m,
                                                                 self.loop_width_m) / 2:
-            raise InputError("scene config: sidewalk_offset_m too large for the loop")
+            raise FusionConfigError("scene config: sidewalk_offset_m must be < corner_radius_m + "
+                                    "half the smaller loop extent", field="sidewalk_offset_m")
 
 
 @dataclass(frozen=True)

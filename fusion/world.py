@@ -17,7 +17,7 @@ import shapely
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.polygon import orient
 
-from sumo_net.errors import InputError
+from fusion.errors import FusionConfigError
 
 #: Clutter kinds and their shape: circles (cx, cy, r) or segments (ax, ay, bx, by).
 CIRCLE_KINDS = ("tree", "pole")
@@ -199,11 +199,12 @@ def place_clutter(
     Clutter
     """
     if density_per_100m < 0:
-        raise InputError(f"clutter: density_per_100m must be >= 0, got {density_per_100m}")
+        raise FusionConfigError(f"clutter: density_per_100m must be >= 0, got {density_per_100m}",
+                                field="density_per_100m")
     p = np.asarray(kinds_prob, float)
     if p.shape != (4,) or (p < 0).any() or p.sum() <= 0:
-        raise InputError("clutter: kinds_prob must be 4 non-negative numbers (tree, pole, "
-                         "bench, bicycle)")
+        raise FusionConfigError("clutter: kinds_prob must be 4 non-negative numbers (tree, pole, "
+                                "bench, bicycle)", field="kinds_prob")
     p = p / p.sum()
     if (isinstance(network_or_paths, tuple) and len(network_or_paths) == 4
             and all(np.isscalar(v) for v in network_or_paths)):

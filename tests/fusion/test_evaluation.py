@@ -87,7 +87,7 @@ def test_scene_is_seeded_and_realistic():
 
 @pytest.mark.slow
 def test_roc_experiment_df_beats_mlf_under_calibration_error():
-    from fusion.roc import ROC_SCENE, roc_experiment
+    from fusion.synthetic_roc import ROC_SCENE, roc_experiment
 
     res = roc_experiment(0, replace(ROC_SCENE, duration_s=240.0))
     df, mlf = res.summary["df"], res.summary["mlf"]

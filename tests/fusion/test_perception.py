@@ -7,17 +7,23 @@ import pandas as pd
 import pytest
 from shapely.geometry import box
 
+from fusion.camera import Calibration, CameraRig
 from fusion.config import (
     CameraConfig,
+    FusionPerceptionConfig,
     LidarConfig,
     LocalizationConfig,
-    PerceptionConfig,
-    perception_config_from_mapping,
+    fusion_config_from_mapping,
 )
+from fusion.dynamic_means import DynamicMeans
+from fusion.errors import FusionConfigError
 from fusion.evaluation import ground_truth_set, match_tracks, roc_curve
-from fusion.perception import FusionPerception
-from fusion.world import Clutter
-from sumo_net.errors import InputError
+from fusion.lidar import Lidar
+from fusion.localization import LocalizationError
+from fusion.perception import FusionPerception, default_associators
+from fusion.static_map import rasterize
+from fusion.tracker import HitTracker
+from fusion.world import Clutter, StaticWorld
 
 
 def straight_scene(duration_s=20.0, step_s=0.1):
@@ -43,7 +49,7 @@ def exact_config(**camera):
                   lookalike_prob=0.0, detect_prob_near=1.0, detect_range50_m=1e3,
                   calib_yaw_sigma_deg=0.0, calib_xy_sigma_m=0.0, calib_focal_rel_sigma=0.0,
                   **camera)
-    return PerceptionConfig(
+    return FusionPerceptionConfig(
         lidar=replace(LidarConfig(), range_sigma_m=0.0, dropout_prob=0.0),
         camera=cam,
         localization=LocalizationConfig(sigma_xy_m=0.0, sigma_yaw_deg=0.0),
@@ -52,7 +58,7 @@ def exact_config(**camera):
 
 def run(cfg, seed=0, batched=True):
     times, poses, ids, xy, vxy, bld, clu = straight_scene()
-    p = FusionPerception(cfg, bld, clu, np.random.default_rng(seed))
+    p = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(seed))
     if batched:
         p.process(times, poses, ids, xy, vxy)
     else:
@@ -62,7 +68,7 @@ def run(cfg, seed=0, batched=True):
 
 
 def test_same_seed_same_output_and_step_equals_process_without_noise():
-    cfg = PerceptionConfig()
+    cfg = FusionPerceptionConfig()
     a = run(cfg, 5).history()
     pd.testing.assert_frame_equal(a, run(cfg, 5).history())
     pd.testing.assert_frame_equal(run(cfg, 5, batched=False).history(),
@@ -70,13 +76,13 @@ def test_same_seed_same_output_and_step_equals_process_without_noise():
     assert not a.equals(run(cfg, 6).history())
     # Random streams are consumed per batch, so step() and process() draw differently with
     # noise; without noise they are the same computation.
-    exact = PerceptionConfig(noise=False)
+    exact = FusionPerceptionConfig(noise=False)
     pd.testing.assert_frame_equal(run(exact, batched=True).history(),
                                   run(exact, batched=False).history())
 
 
 def test_noise_free_tracks_follow_pedestrians_exactly():
-    p = run(PerceptionConfig(noise=False))
+    p = run(FusionPerceptionConfig(noise=False))
     hist, truth = p.history(), p.truth_table()
     gt = ground_truth_set(truth)
     m = match_tracks(hist, truth)
@@ -89,7 +95,7 @@ def test_noise_free_tracks_follow_pedestrians_exactly():
     d = d[d < 1.0]
     assert d.max() <= 0.4 and np.median(d) <= LidarConfig().body_radius_m
     # Noise-free perception is deterministic regardless of the seed.
-    pd.testing.assert_frame_equal(hist, run(PerceptionConfig(noise=False), seed=9).history())
+    pd.testing.assert_frame_equal(hist, run(FusionPerceptionConfig(noise=False), seed=9).history())
 
 
 def _hit_rate(p, method, threshold):
@@ -108,15 +114,63 @@ def test_df_beats_mlf_under_calibration_error():
     assert off.final_hits("df").max() > 10
 
 
-def test_config_errors_are_one_line_input_errors():
-    with pytest.raises(InputError, match="unknown key 'lidarr'"):
-        perception_config_from_mapping({"lidarr": {}})
-    with pytest.raises(InputError, match=r"lidar\.rate_hz"):
-        perception_config_from_mapping({"lidar": {"rate_hz": -1}})
-    with pytest.raises(InputError, match="allowed"):
-        perception_config_from_mapping({"camera": {"fps": 30}})
-    cfg = perception_config_from_mapping({"camera": {"yaws_deg": [40, -40]},
-                                          "fusion": {"method": "mlf"}})
+def test_config_errors_are_one_line_and_name_the_field():
+    def message(data):
+        with pytest.raises(FusionConfigError) as exc:
+            fusion_config_from_mapping(data)
+        assert "\n" not in str(exc.value)
+        return str(exc.value), exc.value.field
+
+    assert message({"lidarr": {}}) == (
+        "unknown key 'lidarr'; allowed: lidar, camera, localization, static_map, "
+        "dynamic_means, fusion, noise, batch_s", "lidarr")
+    assert message({"lidar": {"rate_hz": -1}}) == (
+        "lidar.rate_hz must be a finite number > 0, got -1", "lidar.rate_hz")
+    assert message({"lidar": {"rate_hz": "fast"}}) == (
+        "lidar.rate_hz must be a number, got 'fast'", "lidar.rate_hz")
+    assert message({"camera": {"fps": 30}})[1] == "camera.fps"
+    assert message({"camera": {"yaws_deg": [40, "x"]}})[1] == "camera.yaws_deg"
+    assert message({"dynamic_means": {"max_iterations": 2.5}})[1] == "dynamic_means.max_iterations"
+    assert message({"noise": "yes"}) == ("noise must be true or false, got 'yes'", "noise")
+    assert message({"fusion": {"method": "best"}})[1] == "fusion.method"
+    assert message({"camera": 3})[1] == "camera"
+    cfg = fusion_config_from_mapping({"camera": {"yaws_deg": [40, -40]},
+                                      "fusion": {"method": "mlf"}})
     assert cfg.camera.yaws_deg == (40.0, -40.0) and cfg.fusion.method == "mlf"
-    with pytest.raises(InputError):
-        FusionPerception(PerceptionConfig(), [], None, None)
+    assert issubclass(FusionConfigError, ValueError)
+    with pytest.raises(ValueError, match="rng"):
+        FusionPerception.from_config(FusionPerceptionConfig(), [], None, None)
+
+
+class _EveryPairHits:
+    """A stub associator: every (box, cluster) pair in range gets one hit."""
+
+    name = "all"
+
+    def hits(self, d_rad, box, n_boxes):
+        return np.ones(len(d_rad))
+
+
+def test_pipeline_is_composed_of_the_parts_it_is_given():
+    times, poses, ids, xy, vxy, bld, clu = straight_scene(duration_s=5.0)
+    cfg = FusionPerceptionConfig(noise=False)
+    built = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(0))
+    # The same parts assembled by hand give the same output.
+    by_hand = FusionPerception(
+        Lidar(cfg.lidar), CameraRig(cfg.camera, Calibration.exact(3)),
+        rasterize(bld, cfg.static_map), DynamicMeans(cfg.dynamic_means),
+        default_associators(cfg), HitTracker(["df", "mlf"], "df", cfg.fusion.hit_threshold),
+        LocalizationError(cfg.localization, np.random.default_rng(1), noise=False),
+        StaticWorld.build(bld, clu), noise=False, batch_s=cfg.batch_s)
+    for p in (built, by_hand):
+        p.process(times, poses, ids, xy, vxy)
+    pd.testing.assert_frame_equal(built.history(), by_hand.history())
+    # A different associator and tracker plug in: the stub's hits count boxes per cluster.
+    stub = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(0),
+                                        associators={"all": _EveryPairHits(), **
+                                                     default_associators(cfg)})
+    stub.process(times, poses, ids, xy, vxy)
+    h = stub.history()
+    assert list(h.columns)[-3:] == ["hits_all", "hits_df", "hits_mlf"]
+    assert (h.hits_all >= h.hits_mlf).all() and h.hits_all.max() > h.hits_mlf.max()
+    pd.testing.assert_frame_equal(h.drop(columns="hits_all"), built.history())

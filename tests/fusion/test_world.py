@@ -7,10 +7,10 @@ import pytest
 from shapely.geometry import LineString, box
 
 from fusion.config import LidarConfig, LocalizationConfig
+from fusion.errors import FusionConfigError
 from fusion.lidar import Lidar
 from fusion.localization import LocalizationError
 from fusion.world import StaticWorld, building_segments, place_clutter
-from sumo_net.errors import InputError
 
 
 @dataclass
@@ -38,7 +38,7 @@ def test_place_clutter_beside_paths_outside_buildings():
     assert not any(bld[0].buffer(0.5).contains(__import__("shapely").Point(p)) for p in xy)
     again = place_clutter(net, bld, np.random.default_rng(0), density_per_100m=20)
     np.testing.assert_array_equal(c.circles, again.circles)
-    with pytest.raises(InputError):
+    with pytest.raises(FusionConfigError, match="density_per_100m"):
         place_clutter(net, bld, np.random.default_rng(0), density_per_100m=-1)
     assert len(place_clutter((0.0, 0.0, 100.0, 100.0), [], np.random.default_rng(1), 5.0)) > 0
 

@@ -1,10 +1,11 @@
 """The paper's ROC experiment (Fig. 4) on a synthetic scene: MLF vs DF under calibration error.
 
-``python -m fusion.roc [--seed N] [--duration S] [--out DIR]`` generates the scene
-(:mod:`fusion.scene`), runs :class:`~fusion.perception.FusionPerception` once (the LIDAR,
+``python -m fusion.synthetic_roc [--seed N] [--duration S] [--out DIR]`` generates the
+scene (:mod:`fusion.scene`), runs :class:`~fusion.perception.FusionPerception` once (the LIDAR,
 static filter and Dynamic Means are shared; MLF and DF hits accumulate side by side on the
 same clusters and boxes), and prints both curves' hit rate at 1.5 false tracks per minute.
-For a SUMO run, call :func:`evaluate` on the run's perception object instead.
+For a SUMO run, call :func:`fusion.evaluation.evaluate_perception` on the run's
+perception object instead.
 
 Measured (seed 0, default ROC_SCENE: 22 min, 508 pedestrians generated, 237 in the GT set;
 ROC_PERCEPTION: camera yaw errors 2 deg + N(0, 0.5 deg), 5 cm, 2 % focal), at 1.5 false
@@ -24,18 +25,9 @@ from pathlib import Path
 
 import numpy as np
 
-from fusion.config import PerceptionConfig
-from fusion.evaluation import (
-    DEFAULT_RULE,
-    MatchRule,
-    RocCurve,
-    clear_mot,
-    ground_truth_set,
-    match_tracks,
-    plot_roc,
-    roc_curve,
-)
-from fusion.perception import FusionPerception, confirmed_rows
+from fusion.config import FusionPerceptionConfig
+from fusion.evaluation import DEFAULT_RULE, MatchRule, RocCurve, evaluate_perception, plot_roc
+from fusion.perception import FusionPerception
 from fusion.scene import SceneConfig, make_scene
 
 
@@ -51,31 +43,11 @@ class RocResult:
     summary: dict
 
 
-def evaluate(perception: FusionPerception, duration_s: float, rule: MatchRule = DEFAULT_RULE,
-             at_false_per_min: float = 1.5) -> tuple[dict[str, RocCurve], dict]:
-    """ROC curves of every associator of a perception that has run, and a summary dict."""
-    hist = perception.history()
-    truth = perception.truth_table()
-    gt = ground_truth_set(truth, rule)
-    matches = match_tracks(hist, truth, rule)
-    curves, summary = {}, {"n_truth": len(gt), "duration_min": duration_s / 60.0}
-    for name in perception.associators:
-        c = roc_curve(perception.final_hits(name), matches, gt, duration_s)
-        curves[name] = c
-        hr, nd, nf, th = c.at_false_rate(at_false_per_min)
-        rows = confirmed_rows(hist, perception.final_hits(name), th, name, True)
-        mot = (clear_mot(rows, truth, gt, rule, sensor=perception.sensor_table())
-               if np.isfinite(th) else {})
-        summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
-                         **mot}
-    return curves, summary
-
-
 #: The ROC scene's "realistic calibration error": every camera's extrinsic yaw off by about 2 deg
 #: (fixed offsets plus the random 0.5 deg draw), 5 cm mount position, 2 % focal length.
 ROC_PERCEPTION = replace(
-    PerceptionConfig(),
-    camera=replace(PerceptionConfig().camera, calib_yaw_offset_deg=(2.0, -2.0, 2.0),
+    FusionPerceptionConfig(),
+    camera=replace(FusionPerceptionConfig().camera, calib_yaw_offset_deg=(2.0, -2.0, 2.0),
                    calib_yaw_sigma_deg=0.5),
 )
 ROC_SCENE = replace(SceneConfig(), arrivals_per_min=9.0)
@@ -84,7 +56,7 @@ ROC_SCENE = replace(SceneConfig(), arrivals_per_min=9.0)
 def roc_experiment(
     seed: int = 0,
     scene: SceneConfig = ROC_SCENE,
-    perception: PerceptionConfig = ROC_PERCEPTION,
+    perception: FusionPerceptionConfig = ROC_PERCEPTION,
     rule: MatchRule = DEFAULT_RULE,
 ) -> RocResult:
     """Generate a scene, run perception, return the MLF and DF curves."""
@@ -92,11 +64,11 @@ def roc_experiment(
     r_scene, r_perc = root.spawn(2)
     sc = make_scene(scene, r_scene)
     t = time.perf_counter()
-    p = FusionPerception(perception, sc.buildings, sc.clutter, r_perc)
+    p = FusionPerception.from_config(perception, sc.buildings, sc.clutter, r_perc)
     p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy)
     wall = time.perf_counter() - t
     dur = float(sc.times_s[-1] - sc.times_s[0])
-    curves, summary = evaluate(p, dur, rule)
+    curves, summary = evaluate_perception(p, dur, rule)
     summary.update({"seed": seed, "pedestrians_generated": sc.n_pedestrians, "wall_s": wall,
                     "realtime_ratio": dur / wall,
                     "calibration_yaw_err_deg": np.degrees(p.calibration.yaw_err_rad).tolist()})
@@ -104,7 +76,8 @@ def roc_experiment(
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m fusion.roc", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m fusion.synthetic_roc",
+                                 description=__doc__.split("\n")[0])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--duration", type=float, default=SceneConfig().duration_s)
     ap.add_argument("--calib-deg", type=float, default=None,

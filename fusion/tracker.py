@@ -1,0 +1,279 @@
+"""The tracker: hit accumulation per cluster, track confirmation and retroactive tracks.
+
+Every LIDAR cluster keeps its Dynamic Means id for its whole life. Each fusion method
+(:mod:`fusion.association`) turns camera boxes into *hits* on clusters; the tracker sums them
+per cluster id and method. A cluster whose accumulated hits of the confirming method reach
+``hit_threshold`` is a pedestrian track (the paper: "clusters that have accumulated high
+enough hit counts are labeled as pedestrians and the cluster trajectories are recorded").
+
+The tracker works on the output steps of the perception (the SUMO step times): per step it
+records every cluster observed since the previous step (its last LIDAR observation in that
+interval) with the cumulative hits of every method up to that step. From that history:
+
+- *online* tracks (:meth:`HitTracker.update` returns them per step): clusters whose hits have
+  reached the threshold by that step;
+- *retroactive* tracks (:meth:`HitTracker.tracks_table` with ``retroactive=True``): the whole
+  life of every cluster confirmed at any time, which is what the paper records.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from fusion.errors import FusionConfigError
+
+#: Columns of a track table (map frame, SI units).
+TRACK_COLUMNS = ("time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps")
+
+
+@dataclass(frozen=True)
+class Tracks:
+    """Confirmed pedestrian tracks at one instant.
+
+    Attributes
+    ----------
+    t_s : float
+        Time (s).
+    track_id : (m,) int array
+    xy : (m, 2) float array
+        Map-frame positions (m).
+    vxy : (m, 2) float array
+        Velocities (m/s).
+    """
+
+    t_s: float
+    track_id: np.ndarray
+    xy: np.ndarray
+    vxy: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.track_id)
+
+    @staticmethod
+    def empty(t_s: float) -> Tracks:
+        """No tracks at ``t_s``."""
+        z = np.zeros((0, 2))
+        return Tracks(t_s, np.zeros(0, np.int64), z, z)
+
+
+@dataclass(frozen=True)
+class HitEvents:
+    """Hits one fusion method gave to clusters in a batch.
+
+    Attributes
+    ----------
+    cluster_id : (e,) int array
+        Cluster that got the hit.
+    step : (e,) int array
+        Output step of the batch (0-based) the hit belongs to.
+    hits : (e,) float array
+        Hit value (> 0).
+    """
+
+    cluster_id: np.ndarray
+    step: np.ndarray
+    hits: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.cluster_id)
+
+
+class HitTracker:
+    """Accumulates hits per cluster id and method, confirms tracks, records their history.
+
+    Parameters
+    ----------
+    methods : sequence of str
+        Fusion methods whose hits are accumulated side by side (e.g. ``("df", "mlf")``).
+    confirm_method : str
+        The method whose hits confirm online tracks (``fusion.method``).
+    hit_threshold : float
+        Accumulated hits that make a cluster a pedestrian track (``fusion.hit_threshold``).
+    """
+
+    def __init__(self, methods: Sequence[str], confirm_method: str, hit_threshold: float) -> None:
+        self.methods = tuple(methods)
+        if confirm_method not in self.methods:
+            raise FusionConfigError(f"fusion.method {confirm_method!r} is not one of the "
+                                    f"associators {sorted(self.methods)}", field="fusion.method")
+        self.confirm_method = confirm_method
+        self.hit_threshold = hit_threshold
+        self._hits = {k: np.zeros(0) for k in self.methods}
+        self._hist: list[dict[str, np.ndarray]] = []
+
+    def update(
+        self,
+        step_times_s: np.ndarray,
+        obs_step: np.ndarray,
+        obs_id: np.ndarray,
+        obs_xy: np.ndarray,
+        obs_vxy: np.ndarray,
+        obs_n: np.ndarray,
+        n_ids: int,
+        events: Mapping[str, HitEvents],
+    ) -> list[Tracks]:
+        """Take a batch of cluster observations and hits; return the online tracks per step.
+
+        Parameters
+        ----------
+        step_times_s : (s,) float array
+            The batch's output step times (s).
+        obs_step : (r,) int array
+            Output step (0..s-1) of each cluster observation, non-decreasing.
+        obs_id : (r,) int array
+            Cluster id of each observation (< ``n_ids``).
+        obs_xy, obs_vxy : (r, 2) float arrays
+            Filtered centre (m) and velocity (m/s).
+        obs_n : (r,) float array
+            LIDAR points of the cluster in that frame.
+        n_ids : int
+            Cluster ids handed out so far (ids are ``0..n_ids-1``).
+        events : mapping of method name to HitEvents
+            This batch's hits; a missing method got none.
+
+        Returns
+        -------
+        list of Tracks
+            Per output step, the clusters observed in it whose cumulative hits of
+            ``confirm_method`` have reached ``hit_threshold``, sorted by id.
+        """
+        self._grow(n_ids)
+        n_out = len(step_times_s)
+        sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
+        o_out, o_id = obs_step[sel], obs_id[sel]
+        cum = {}
+        for name in self.methods:
+            base = self._hits[name][o_id] if len(o_id) else np.zeros(0)
+            ev = events.get(name)
+            if ev is not None and len(ev):
+                cum[name] = base + _cumulative_at(ev.cluster_id, ev.step, ev.hits, o_id, o_out,
+                                                  n_out)
+                np.add.at(self._hits[name], ev.cluster_id, ev.hits)
+            else:
+                cum[name] = base
+        rec = {"time_s": step_times_s[o_out], "track_id": o_id, "x_m": obs_xy[sel, 0],
+               "y_m": obs_xy[sel, 1], "vx_mps": obs_vxy[sel, 0], "vy_mps": obs_vxy[sel, 1],
+               "n_points": obs_n[sel]}
+        for name in self.methods:
+            rec[f"hits_{name}"] = cum[name]
+        self._hist.append(rec)
+        conf = cum[self.confirm_method] >= self.hit_threshold
+        out = []
+        bnd = np.searchsorted(o_out, np.arange(n_out + 1))
+        # The selected rows are sorted by (step, id).
+        for j in range(n_out):
+            a, b = bnd[j], bnd[j + 1]
+            s = sel[a:b][conf[a:b]]
+            out.append(Tracks(float(step_times_s[j]), obs_id[s], obs_xy[s], obs_vxy[s]))
+        return out
+
+    def _grow(self, n_ids: int) -> None:
+        for k, h in self._hits.items():
+            if len(h) < n_ids:
+                self._hits[k] = np.r_[h, np.zeros(n_ids - len(h))]
+
+    def history(self) -> pd.DataFrame:
+        """Every cluster observed at every step time, with cumulative hits per method.
+
+        Columns ``time_s, track_id, x_m, y_m, vx_mps, vy_mps, n_points`` and ``hits_<name>``
+        for each method (cumulative up to that step).
+        """
+        cols = [*TRACK_COLUMNS, "n_points", *[f"hits_{k}" for k in self.methods]]
+        if not self._hist:
+            return pd.DataFrame({c: [] for c in cols})
+        data = {c: np.concatenate([h[c] for h in self._hist]) for c in cols}
+        return pd.DataFrame(data)
+
+    def final_hits(self, method: str | None = None) -> np.ndarray:
+        """Total hits per cluster id so far (index = track id) for one method."""
+        return self._hits[method or self.confirm_method].copy()
+
+    def tracks_table(
+        self,
+        threshold: float | None = None,
+        method: str | None = None,
+        retroactive: bool = True,
+    ) -> pd.DataFrame:
+        """Confirmed tracks as rows ``time_s, track_id, x_m, y_m, vx_mps, vy_mps``.
+
+        Parameters
+        ----------
+        threshold : float, optional
+            Hits that confirm a cluster (default ``hit_threshold``).
+        method : str, optional
+            Method (default ``confirm_method``).
+        retroactive : bool
+            True: a cluster confirmed at any time is output over its whole life; False: only
+            from the step its hits reached the threshold (what :meth:`update` returned).
+        """
+        return confirmed_rows(self.history(), self.final_hits(method),
+                              threshold if threshold is not None else self.hit_threshold,
+                              method or self.confirm_method, retroactive)
+
+
+def _last_per_step_and_id(step: np.ndarray, cid: np.ndarray, n_ids: int) -> np.ndarray:
+    """Indices of the last observation of each (step, id), sorted by (step, id)."""
+    key = step * (n_ids + 1) + cid
+    order = np.lexsort((np.arange(len(key)), key))
+    ks = key[order]
+    last = np.r_[ks[1:] != ks[:-1], True] if len(ks) else np.zeros(0, bool)
+    return order[last]
+
+
+def _cumulative_at(eid, eo, ev, qid, qo, n_out):
+    """Sum of event values with the same id and output index <= the query's, per query."""
+    key_e = eid * (n_out + 1) + eo
+    order = np.argsort(key_e, kind="stable")
+    ke = key_e[order]
+    cs = np.cumsum(ev[order])
+    key_q = qid * (n_out + 1) + qo
+    pos = np.searchsorted(ke, key_q, "right") - 1
+    start = np.searchsorted(ke, qid * (n_out + 1), "left") - 1
+    hi = np.where(pos >= 0, cs[np.maximum(pos, 0)], 0.0)
+    lo = np.where(start >= 0, cs[np.maximum(start, 0)], 0.0)
+    return np.where(pos > start, hi - lo, 0.0)
+
+
+def confirmed_rows(
+    history: pd.DataFrame,
+    final_hits: np.ndarray,
+    threshold: float,
+    method: str,
+    retroactive: bool = True,
+) -> pd.DataFrame:
+    """Rows of confirmed clusters from a :meth:`HitTracker.history` table.
+
+    Parameters
+    ----------
+    history : DataFrame
+        From :meth:`HitTracker.history`.
+    final_hits : (n_ids,) float array
+        Total hits per cluster id (:meth:`HitTracker.final_hits`).
+    threshold : float
+        Hits that confirm a cluster.
+    method : str
+        Method name (column ``hits_<method>``).
+    retroactive : bool
+        Whole life of confirmed clusters (True) or from confirmation on (False).
+
+    Returns
+    -------
+    DataFrame
+        ``time_s, track_id, x_m, y_m, vx_mps, vy_mps``.
+    """
+    cols = list(TRACK_COLUMNS)
+    if len(history) == 0:
+        return pd.DataFrame({c: [] for c in cols})
+    tid = history["track_id"].to_numpy().astype(np.int64)
+    if retroactive:
+        fh = np.asarray(final_hits)
+        m = fh[np.minimum(tid, len(fh) - 1)] >= threshold if len(fh) else np.zeros(len(tid), bool)
+    else:
+        m = history[f"hits_{method}"].to_numpy() >= threshold
+    out = history.loc[m, cols].reset_index(drop=True)
+    out["track_id"] = out["track_id"].astype(np.int64)
+    return out
