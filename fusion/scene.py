@@ -20,6 +20,29 @@ from shapely.geometry import LineString, Polygon, box
 from fusion.errors import FusionConfigError
 from fusion.world import Clutter, place_clutter
 
+# Fixed traits of the synthetic scene (our choices):
+#: Walking speeds are clipped to at least this (m/s); the longest trip at it sets how long
+#: before t = 0 arrivals start, so the scene is in steady state from the start.
+MIN_WALK_SPEED_MPS = 0.5
+#: The two persons of a pair walk this far apart side by side (m), offset along the
+#: sidewalk by a normal of this standard deviation (m).
+PAIR_SPACING_M = 0.7
+PAIR_ALONG_SD_M = 0.2
+#: Clutter stands at this lateral distance range from a sidewalk centre line (m), and never
+#: within ROAD_CLEARANCE_M of the road centre line.
+CLUTTER_OFFSET_M = (1.3, 3.0)
+ROAD_CLEARANCE_M = 1.6
+#: Buildings stand only along straight stretches: the road direction at both ends of the
+#: building differs by less than arccos(STRAIGHT_COS) and the chord is at least
+#: STRAIGHT_CHORD_FRACTION of the length. They keep BUILDING_SPACING_M from each other and
+#: come at most SETBACK_TOLERANCE_M closer to the road than the setback.
+STRAIGHT_COS = 0.999
+STRAIGHT_CHORD_FRACTION = 0.95
+BUILDING_SPACING_M = 1.0
+SETBACK_TOLERANCE_M = 0.5
+#: The shuttle's heading is the direction to its position this far ahead on the loop (m).
+HEADING_LOOKAHEAD_M = 0.5
+
 
 @dataclass(frozen=True)
 class SceneConfig:
@@ -46,9 +69,9 @@ class SceneConfig:
     walk_speed_mean_mps: float = 1.5
     """Mean walking speed (m/s)."""
     walk_speed_sd_mps: float = 0.4
-    """Walking speed standard deviation (m/s); speeds are clipped to >= 0.5."""
+    """Walking speed standard deviation (m/s); speeds are clipped to >= MIN_WALK_SPEED_MPS."""
     group_prob: float = 0.0
-    """Probability that an arrival is a pair walking side by side (0.7 m apart)."""
+    """Probability that an arrival is a pair walking side by side (PAIR_SPACING_M apart)."""
     trip_m: tuple[float, float] = (60.0, 250.0)
     """Range of walking distance of one pedestrian (m)."""
     building_setback_m: float = 10.0
@@ -154,7 +177,8 @@ def _buildings_along(line: _Polyline, side: float, cfg: SceneConfig, rng, keep_o
     while s < line.length:
         length = float(rng.uniform(*cfg.building_length_m))
         a, t = line.at(np.array([s, s + length]))
-        if abs(float(np.dot(t[0], t[1]))) > 0.999 and np.hypot(*(a[1] - a[0])) > 0.95 * length:
+        if (abs(float(np.dot(t[0], t[1]))) > STRAIGHT_COS
+                and np.hypot(*(a[1] - a[0])) > STRAIGHT_CHORD_FRACTION * length):
             n = np.array([-t[0][1], t[0][0]]) * side
             p0 = a[0] + n * cfg.building_setback_m
             p1 = a[1] + n * cfg.building_setback_m
@@ -195,23 +219,23 @@ def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
     buildings: list[Polygon] = []
     for b in (_buildings_along(route, -1.0, c, r_b, None)
               + _buildings_along(route, +1.0, c, r_b, None)):
-        if road_line.distance(b) < c.building_setback_m - 0.5:
+        if road_line.distance(b) < c.building_setback_m - SETBACK_TOLERANCE_M:
             continue
-        if any(b.distance(o) < 1.0 for o in buildings):
+        if any(b.distance(o) < BUILDING_SPACING_M for o in buildings):
             continue
         buildings.append(b)
     clutter = place_clutter([LineString(walk_out.xy), LineString(walk_in.xy)], buildings, r_c,
-                            density_per_100m=c.clutter_per_100m, offset_m=(1.3, 3.0))
+                            density_per_100m=c.clutter_per_100m, offset_m=CLUTTER_OFFSET_M)
     # Keep clutter off the road.
     if len(clutter.circles) or len(clutter.segments):
-        road_band = road_line.buffer(1.6)
+        road_band = road_line.buffer(ROAD_CLEARANCE_M)
         kc = ~shapely.intersects_xy(road_band, clutter.circles[:, 0], clutter.circles[:, 1])
         mid = 0.5 * (clutter.segments[:, :2] + clutter.segments[:, 2:])
         ks = ~shapely.intersects_xy(road_band, mid[:, 0], mid[:, 1])
         clutter = Clutter(clutter.circles[kc], clutter.circle_kind[kc], clutter.segments[ks],
                           clutter.segment_kind[ks], clutter.lookalike[kc])
     # Pedestrians: Poisson arrivals on each sidewalk, from before t = 0 for a steady state.
-    t_lead = c.trip_m[1] / 0.5
+    t_lead = c.trip_m[1] / MIN_WALK_SPEED_MPS
     starts, walks = [], []
     for w in (walk_out, walk_in):
         n = r_p.poisson(c.arrivals_per_min * (c.duration_s + t_lead) / 60.0)
@@ -223,7 +247,8 @@ def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
     s0 = r_p.uniform(0, walk_out.length, n) * np.where(which == 0, 1.0,
                                                         walk_in.length / walk_out.length)
     direction = r_p.choice([-1.0, 1.0], n)
-    speed = np.maximum(r_p.normal(c.walk_speed_mean_mps, c.walk_speed_sd_mps, n), 0.5)
+    speed = np.maximum(r_p.normal(c.walk_speed_mean_mps, c.walk_speed_sd_mps, n),
+                       MIN_WALK_SPEED_MPS)
     trip = r_p.uniform(*c.trip_m, n)
     lateral = np.clip(r_p.normal(0.0, c.sidewalk_halfwidth_m / 2, n), -c.sidewalk_halfwidth_m,
                       c.sidewalk_halfwidth_m)
@@ -232,18 +257,18 @@ def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
         side = np.where(lateral[g] > 0, -1.0, 1.0)
         t0 = np.r_[t0, t0[g]]
         which = np.r_[which, which[g]]
-        s0 = np.r_[s0, s0[g] + r_p.normal(0.0, 0.2, len(g))]
+        s0 = np.r_[s0, s0[g] + r_p.normal(0.0, PAIR_ALONG_SD_M, len(g))]
         direction = np.r_[direction, direction[g]]
         speed = np.r_[speed, speed[g]]
         trip = np.r_[trip, trip[g]]
-        lateral = np.r_[lateral, lateral[g] + 0.7 * side]
+        lateral = np.r_[lateral, lateral[g] + PAIR_SPACING_M * side]
         n = len(t0)
     t1 = t0 + trip / speed
     ids = np.array([f"ped{k}" for k in range(n)])
     # Shuttle.
     times = np.arange(round(c.duration_s / c.step_s) + 1) * c.step_s
     p, _ = route.at(c.shuttle_speed_mps * times)
-    p2, _ = route.at(c.shuttle_speed_mps * times + 0.5)
+    p2, _ = route.at(c.shuttle_speed_mps * times + HEADING_LOOKAHEAD_M)
     yaw = np.arctan2(p2[:, 1] - p[:, 1], p2[:, 0] - p[:, 0])
     poses = np.c_[p, yaw]
     pid, pxy, pvxy = [], [], []

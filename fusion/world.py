@@ -23,6 +23,18 @@ from fusion.errors import FusionConfigError
 CIRCLE_KINDS = ("tree", "pole")
 SEGMENT_KINDS = ("bench", "bicycle")
 
+# Clutter sizes in the LIDAR's beam plane (our choice, typical street furniture): tree trunks
+# of a radius uniform in TREE_RADIUS_M, poles of POLE_RADIUS_M, benches and parked bicycles as
+# segments of BENCH_LENGTH_M and BICYCLE_LENGTH_M; benches stand along the path, bicycles at up
+# to BICYCLE_SKEW_RAD from it.
+TREE_RADIUS_M = (0.12, 0.3)
+POLE_RADIUS_M = 0.06
+BENCH_LENGTH_M = 1.6
+BICYCLE_LENGTH_M = 1.75
+BICYCLE_SKEW_RAD = 0.3
+#: The path direction at an object is taken over this distance either side of it (m).
+_TANGENT_HALF_BASE_M = 0.5
+
 
 @dataclass(frozen=True)
 class Clutter:
@@ -220,8 +232,9 @@ def place_clutter(
                 continue
             s = rng.uniform(0, line.length, n)
             a = shapely.line_interpolate_point(line, s)
-            b = shapely.line_interpolate_point(line, np.minimum(s + 0.5, line.length))
-            a0 = shapely.line_interpolate_point(line, np.maximum(s - 0.5, 0.0))
+            b = shapely.line_interpolate_point(line, np.minimum(s + _TANGENT_HALF_BASE_M,
+                                                                line.length))
+            a0 = shapely.line_interpolate_point(line, np.maximum(s - _TANGENT_HALF_BASE_M, 0.0))
             pa = shapely.get_coordinates(a)
             tb = shapely.get_coordinates(b) - shapely.get_coordinates(a0)
             tb /= np.maximum(np.hypot(*tb.T), 1e-9)[:, None]
@@ -234,9 +247,10 @@ def place_clutter(
         heading = np.concatenate(hds) if hds else np.zeros(0)
     n = len(xy)
     kind = rng.choice(4, size=n, p=p)
-    radius = np.where(kind == 0, rng.uniform(0.12, 0.3, n), 0.06)
-    length = np.where(kind == 2, 1.6, 1.75)
-    heading = heading + np.where(kind == 3, rng.uniform(-0.3, 0.3, n), 0.0)
+    radius = np.where(kind == 0, rng.uniform(*TREE_RADIUS_M, n), POLE_RADIUS_M)
+    length = np.where(kind == 2, BENCH_LENGTH_M, BICYCLE_LENGTH_M)
+    heading = heading + np.where(kind == 3, rng.uniform(-BICYCLE_SKEW_RAD, BICYCLE_SKEW_RAD, n),
+                                 0.0)
     if buildings and n:
         union = shapely.union_all([b.buffer(clearance_m) for b in buildings])
         bad = shapely.intersects_xy(union, xy[:, 0], xy[:, 1])
