@@ -534,3 +534,84 @@ class DynamicMeans:
         fo = f[oi]
         return ids[lab], ids[oi], fo[:, 0:2], fo[:, 2:4], n[oi]
 
+
+    def cluster_frames(
+        self,
+        frame_t_s: np.ndarray,
+        bounds: np.ndarray,
+        sums: np.ndarray,
+        counts: np.ndarray,
+        sse: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`step` over consecutive frames, with the observed clusters of all of them.
+
+        Parameters
+        ----------
+        frame_t_s : (f,) float array
+            Frame times (s), increasing.
+        bounds : (f + 1,) int array
+            Frame ``i`` has the blobs ``bounds[i]:bounds[i + 1]``.
+        sums, counts, sse : arrays
+            Blobs of all frames, as in :meth:`step`.
+
+        Returns
+        -------
+        frame : (r,) int array
+            Frame index (into ``frame_t_s``) of each observed cluster, frames in order.
+        ids : (r,) int array
+            Cluster ids, ascending within a frame.
+        xy, vxy : (r, 2) float arrays
+            Filtered centres (m) and velocities (m/s).
+        n : (r,) float array
+            Points of each cluster in its frame.
+        """
+        c_frame, c_id, c_xy, c_v, c_n = [], [], [], [], []
+        for f in range(len(frame_t_s)):
+            a, b = bounds[f], bounds[f + 1]
+            _, ids, xy, vxy, n = self.step(float(frame_t_s[f]), sums[a:b], counts[a:b], sse[a:b])
+            c_frame.append(np.full(len(ids), f, np.int64))
+            c_id.append(ids)
+            c_xy.append(xy)
+            c_v.append(vxy)
+            c_n.append(n)
+        if not c_frame:
+            z = np.zeros(0, np.int64)
+            return z, z, np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
+        return (np.concatenate(c_frame), np.concatenate(c_id), np.concatenate(c_xy),
+                np.concatenate(c_v), np.concatenate(c_n))
+
+
+class CompiledDynamicMeans(DynamicMeans):
+    """:class:`DynamicMeans` whose :meth:`cluster_frames` runs in one compiled call.
+
+    Same state, same results bit for bit (:mod:`fusion.kernels.dynamic_means`); :meth:`step`
+    is inherited (the numpy reference), so both can be mixed on one object.
+    """
+
+    def cluster_frames(
+        self,
+        frame_t_s: np.ndarray,
+        bounds: np.ndarray,
+        sums: np.ndarray,
+        counts: np.ndarray,
+        sse: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        from fusion.kernels.dynamic_means import dm_frames
+
+        cfg = self.config
+        s = self.state
+        f64 = np.float64
+        out = dm_frames(
+            np.ascontiguousarray(frame_t_s, f64), np.ascontiguousarray(bounds, np.int64),
+            np.ascontiguousarray(sums, f64).reshape(-1, 2), np.ascontiguousarray(counts, f64),
+            np.ascontiguousarray(sse, f64), np.ascontiguousarray(s.ids, np.int64),
+            np.ascontiguousarray(s.phi, f64).reshape(-1, 2), np.ascontiguousarray(s.weight, f64),
+            np.ascontiguousarray(s.age, f64), np.ascontiguousarray(self._filt, f64),
+            self._next_id, float(cfg.lambda_m2), float(cfg.q), float(cfg.tau),
+            float(cfg.t_q_frames), int(cfg.max_iterations), float(cfg.alpha), float(cfg.beta),
+            _OBJ_TOL, _MIN_DT_S, 2.0)
+        ids, phi, weight, age, filt, next_id, *rows = out
+        self.state = ClusterState(ids, phi, weight, age)
+        self._filt = filt
+        self._next_id = int(next_id)
+        return tuple(rows)

@@ -72,7 +72,7 @@ from fusion.association import (
 )
 from fusion.camera import Calibration, CameraRig
 from fusion.config import FusionPerceptionConfig
-from fusion.dynamic_means import DynamicMeans, scan_blobs
+from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.geometry import mount_pose
 from fusion.lidar import Lidar, scan_points
 from fusion.localization import LocalizationError
@@ -215,6 +215,7 @@ class _ClusterRows:
 
     @staticmethod
     def empty() -> _ClusterRows:
+        """No rows."""
         z = np.zeros(0, np.int64)
         return _ClusterRows(z, z, np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))
 
@@ -294,6 +295,7 @@ class FusionPerception:
         clutter: Clutter | None = None,
         rng: np.random.Generator | None = None,
         associators: Mapping[str, Associator] | None = None,
+        compiled: bool = True,
     ) -> FusionPerception:
         """The pipeline of ``config`` on a map.
 
@@ -311,6 +313,9 @@ class FusionPerception:
         associators : mapping of str to Associator, optional
             Default :func:`default_associators`; ``config.fusion.method`` names the one that
             confirms online tracks.
+        compiled : bool
+            Compiled kernels (:mod:`fusion.kernels`) for the hot paths, or the numpy
+            reference implementations; both give the same output, bit for bit.
 
         Raises
         ------
@@ -320,6 +325,7 @@ class FusionPerception:
         if rng is None:
             raise ValueError("FusionPerception.from_config: rng (a numpy Generator) is required")
         assoc = dict(associators or default_associators(config))
+        dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
         tracker = HitTracker(list(assoc), config.fusion.method, config.fusion.hit_threshold)
         r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
         calibration = (Calibration.draw(config.camera, r_cal) if config.noise
@@ -328,7 +334,7 @@ class FusionPerception:
             Lidar(config.lidar, r_lidar),
             CameraRig(config.camera, calibration, r_cam),
             rasterize(buildings, config.static_map),
-            DynamicMeans(config.dynamic_means),
+            dm,
             assoc,
             tracker,
             LocalizationError(config.localization, r_loc, config.noise),
@@ -527,22 +533,9 @@ class FusionPerception:
                                                 np.radians(self.lidar.config.resolution_deg))
         else:
             bf, sums, cnts, sse = fr, pts, np.ones(len(pts)), np.zeros(len(pts))
-        nf = len(frames.t)
-        bounds = np.searchsorted(bf, np.arange(nf + 1))
-        c_frame, c_id, c_xy, c_v, c_n = [], [], [], [], []
-        for f in range(nf):
-            a, b = bounds[f], bounds[f + 1]
-            _, ids, xy, vxy, n = self.clusterer.step(float(frames.t[f]), sums[a:b], cnts[a:b],
-                                                     sse[a:b])
-            c_frame.append(np.full(len(ids), frames.k[f], np.int64))
-            c_id.append(ids)
-            c_xy.append(xy)
-            c_v.append(vxy)
-            c_n.append(n)
-        if not nf:
-            return _ClusterRows.empty()
-        return _ClusterRows(np.concatenate(c_frame), np.concatenate(c_id), np.concatenate(c_xy),
-                            np.concatenate(c_v), np.concatenate(c_n))
+        bounds = np.searchsorted(bf, np.arange(len(frames.t) + 1))
+        f, ids, xy, vxy, n = self.clusterer.cluster_frames(frames.t, bounds, sums, cnts, sse)
+        return _ClusterRows(frames.k[f], ids, xy, vxy, n)
 
     def _record_truth(self, batch: _SnapshotBatch, frames: _LidarFrames) -> None:
         """Per output step: each person's position, LIDAR returns and range (evaluation)."""
