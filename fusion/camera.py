@@ -167,13 +167,17 @@ class CameraRig:
     rng : numpy.random.Generator, optional
         Source of the detector's randomness (misses, false boxes, pixel noise), used when
         :meth:`detect` is not given one.
+    compiled : bool
+        Detect with compiled loops (:func:`fusion.kernels.camera.detect`) instead of this
+        module's numpy reference; the boxes are the same.
     """
 
     def __init__(self, config: CameraConfig, calibration: Calibration,
-                 rng: np.random.Generator | None = None) -> None:
+                 rng: np.random.Generator | None = None, compiled: bool = False) -> None:
         self.config = config
         self.calibration = calibration
         self.rng = rng
+        self.compiled = compiled
         self._yaw = np.radians(np.asarray(config.yaws_deg))
 
     def detect(
@@ -215,9 +219,14 @@ class CameraRig:
         -------
         Boxes
         """
+        rng = self.rng if rng is None else rng
+        if self.compiled:
+            from fusion.kernels.camera import detect
+
+            return detect(self, true_pose, believed_pose, person_frame, person_xy, segments,
+                          lookalike_xy, rng, noise, body_radius_m)
         c = self.config
         cal = self.calibration
-        rng = self.rng if rng is None else rng
         true_pose = np.asarray(true_pose, float).reshape(-1, 3)
         believed_pose = np.asarray(believed_pose, float).reshape(-1, 3)
         nf, nc = len(true_pose), len(self._yaw)

@@ -11,6 +11,7 @@ import numpy as np
 
 from fusion.config import LidarConfig
 from fusion.raycast import NO_HIT, cast_scans
+from fusion.static_map import OccupancyGrid
 from fusion.world import StaticWorld
 
 #: Beam label codes besides person row indices (>= 0).
@@ -82,11 +83,16 @@ class Lidar:
         Sensor parameters.
     rng : numpy.random.Generator, optional
         Source of the range noise and dropouts, used when :meth:`measure` is not given one.
+    compiled : bool
+        Cast with the compiled kernel (:func:`fusion.kernels.raycast.cast_scans`) instead of
+        the numpy reference :func:`fusion.raycast.cast_scans`; the scans are the same.
     """
 
-    def __init__(self, config: LidarConfig, rng: np.random.Generator | None = None) -> None:
+    def __init__(self, config: LidarConfig, rng: np.random.Generator | None = None,
+                 compiled: bool = False) -> None:
         self.config = config
         self.rng = rng
+        self.compiled = compiled
 
     @property
     def beam_angles_rad(self) -> np.ndarray:
@@ -152,11 +158,32 @@ class Lidar:
         circle_frame = np.r_[np.full(len(world.circles), -1, np.int64), pf[prow]]
         step = np.radians(c.resolution_deg)
         reach = c.max_range_m if max_range_m is None else min(max_range_m, c.max_range_m)
-        rng_m, lab = cast_scans(
+        if self.compiled:
+            from fusion.kernels.raycast import cast_scans as cast
+        else:
+            cast = cast_scans
+        rng_m, lab = cast(
             sensor_xy, sensor_yaw, -np.radians(c.fov_deg) / 2, step, c.n_beams,
             reach, world.segments, circles, circle_frame, world.one_sided,
         )
         ns, nc = len(world.segments), len(world.circles)
+        noisy = noise and c.range_sigma_m + c.dropout_prob > 0
+        if noisy:
+            rng = self.rng if rng is None else rng
+            if rng is None:
+                raise ValueError("Lidar.measure: rng is required when noise=True")
+        if self.compiled:
+            from fusion.kernels.lidar import add_noise, label_returns
+
+            code = label_returns(lab, world.n_building_segments, ns, nc,
+                                 np.ascontiguousarray(prow, np.int64), LABEL_NONE,
+                                 LABEL_BUILDING, LABEL_CLUTTER)
+            if noisy:
+                nz = rng.normal(0.0, c.range_sigma_m, rng_m.shape)
+                u = rng.random(rng_m.shape)
+                rng_m = add_noise(rng_m, code, nz, u, float(c.dropout_prob), float(reach),
+                                  LABEL_NONE)
+            return rng_m, code
         code = np.full(lab.shape, LABEL_NONE, np.int64)
         hit = lab >= 0
         is_bld = hit & (lab < world.n_building_segments)
@@ -164,10 +191,7 @@ class Lidar:
         code[hit & (lab >= world.n_building_segments) & (lab < ns + nc)] = LABEL_CLUTTER
         is_p = hit & (lab >= ns + nc)
         code[is_p] = prow[lab[is_p] - ns - nc]
-        if noise and c.range_sigma_m + c.dropout_prob > 0:
-            rng = self.rng if rng is None else rng
-            if rng is None:
-                raise ValueError("Lidar.measure: rng is required when noise=True")
+        if noisy:
             rng_m = rng_m + rng.normal(0.0, c.range_sigma_m, rng_m.shape)
             drop = rng.random(rng_m.shape) < c.dropout_prob
             drop |= rng_m > reach
@@ -209,3 +233,43 @@ def scan_points(
     a = np.asarray(sensor_yaw, float)[f] + np.asarray(beam_angles_rad, float)[b]
     xy = np.c_[sensor_xy[f, 0] + r * np.cos(a), sensor_xy[f, 1] + r * np.sin(a)]
     return xy, f, b
+
+
+def free_points(
+    range_m: np.ndarray,
+    beam_angles_rad: np.ndarray,
+    sensor_xy: np.ndarray,
+    sensor_yaw: np.ndarray,
+    static_map: OccupancyGrid,
+    compiled: bool = False,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`scan_points` without the points in occupied cells of the static map.
+
+    Parameters
+    ----------
+    range_m, beam_angles_rad, sensor_xy, sensor_yaw
+        As in :func:`scan_points` (the localized sensor pose).
+    static_map : OccupancyGrid
+        The static-map filter.
+    compiled : bool
+        One compiled loop (:func:`fusion.kernels.lidar.free_points`) instead of numpy; same
+        points.
+
+    Returns
+    -------
+    xy, frame, beam
+        As in :func:`scan_points`, free points only.
+    """
+    if compiled:
+        from fusion.kernels.lidar import free_points as kernel
+
+        g = static_map
+        return kernel(np.ascontiguousarray(range_m, np.float64),
+                      np.ascontiguousarray(beam_angles_rad, np.float64),
+                      np.ascontiguousarray(sensor_xy, np.float64).reshape(-1, 2),
+                      np.ascontiguousarray(sensor_yaw, np.float64),
+                      np.ascontiguousarray(g.origin_xy, np.float64), float(g.resolution_m),
+                      np.ascontiguousarray(g.occupied, np.bool_))
+    pts, fr, bm = scan_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw)
+    keep = ~static_map.is_occupied(pts)
+    return pts[keep], fr[keep], bm[keep]

@@ -74,7 +74,7 @@ from fusion.camera import Calibration, CameraRig
 from fusion.config import FusionPerceptionConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.geometry import mount_pose
-from fusion.lidar import Lidar, scan_points
+from fusion.lidar import Lidar, free_points
 from fusion.localization import LocalizationError
 from fusion.static_map import OccupancyGrid, rasterize
 from fusion.tracker import HitEvents, HitTracker, Tracks
@@ -331,8 +331,8 @@ class FusionPerception:
         calibration = (Calibration.draw(config.camera, r_cal) if config.noise
                        else Calibration.exact(len(config.camera.yaws_deg)))
         return cls(
-            Lidar(config.lidar, r_lidar),
-            CameraRig(config.camera, calibration, r_cam),
+            Lidar(config.lidar, r_lidar, compiled=compiled),
+            CameraRig(config.camera, calibration, r_cam, compiled=compiled),
             rasterize(buildings, config.static_map),
             dm,
             assoc,
@@ -517,11 +517,9 @@ class FusionPerception:
         rng_m, lab = self.lidar.measure(sensor_true[:, :2], sensor_true[:, 2], world, pf, pxy,
                                         pvxy, tl, None, self.noise, phase, reach)
         sensor_bel = mount_pose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m)
-        pts, fr, bm = scan_points(rng_m, self.lidar.beam_angles_rad, sensor_bel[:, :2],
-                                  sensor_bel[:, 2])
-        keep = ~self.static_filter.is_occupied(pts)
-        return (_LidarFrames(kl, tl, prow, lab, world),
-                (pts[keep], fr[keep], bm[keep], sensor_bel))
+        pts, fr, bm = free_points(rng_m, self.lidar.beam_angles_rad, sensor_bel[:, :2],
+                                  sensor_bel[:, 2], self.static_filter, self.lidar.compiled)
+        return _LidarFrames(kl, tl, prow, lab, world), (pts, fr, bm, sensor_bel)
 
     def _cluster(self, frames: _LidarFrames, pts: np.ndarray, fr: np.ndarray, bm: np.ndarray,
                  sensor_bel: np.ndarray) -> _ClusterRows:

@@ -1,0 +1,86 @@
+"""LIDAR returns in compiled loops: labels, noise and dropouts; map-frame points through the
+static filter. Same results as the numpy code in :mod:`fusion.lidar`, bit for bit."""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from fusion.kernels.common import JIT
+
+
+@numba.njit(**JIT)
+def label_returns(lab, n_building_segments, n_segments, n_circles, person_row, label_none,
+                  label_building, label_clutter):
+    """Truth code of every beam from the primitive it hit (:meth:`fusion.lidar.Lidar.measure`)."""
+    nf, nb = lab.shape
+    code = np.empty((nf, nb), np.int64)
+    n_static = n_segments + n_circles
+    for f in range(nf):
+        for b in range(nb):
+            p = lab[f, b]
+            if p < 0:
+                code[f, b] = label_none
+            elif p < n_building_segments:
+                code[f, b] = label_building
+            elif p < n_static:
+                code[f, b] = label_clutter
+            else:
+                code[f, b] = person_row[p - n_static]
+    return code
+
+
+@numba.njit(**JIT)
+def add_noise(range_m, code, noise, uniform, dropout_prob, reach_m, label_none):
+    """``range_m + noise``; beams whose ``uniform < dropout_prob`` or beyond ``reach_m``
+    return nothing (``inf``, ``label_none``). ``code`` is updated in place."""
+    nf, nb = range_m.shape
+    out = np.empty((nf, nb))
+    for f in range(nf):
+        for b in range(nb):
+            r = range_m[f, b] + noise[f, b]
+            if uniform[f, b] < dropout_prob or r > reach_m:
+                r = np.inf
+                code[f, b] = label_none
+            out[f, b] = r
+    return out
+
+
+@numba.njit(**JIT)
+def free_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw, origin_xy, resolution_m,
+                occupied):
+    """Map-frame points of the finite returns that fall outside occupied static-map cells.
+
+    ``fusion.lidar.scan_points`` followed by ``~OccupancyGrid.is_occupied``: returns in scan
+    order (frame-major), with the frame and beam of each point.
+    """
+    nf, nb = range_m.shape
+    ny, nx = occupied.shape
+    n = 0
+    for f in range(nf):
+        for b in range(nb):
+            n += math.isfinite(range_m[f, b])
+    xy = np.empty((n, 2))
+    fr = np.empty(n, np.int64)
+    bm = np.empty(n, np.int64)
+    k = 0
+    for f in range(nf):
+        for b in range(nb):
+            r = range_m[f, b]
+            if not math.isfinite(r):
+                continue
+            a = sensor_yaw[f] + beam_angles_rad[b]
+            x = sensor_xy[f, 0] + r * math.cos(a)
+            y = sensor_xy[f, 1] + r * math.sin(a)
+            i = math.floor((x - origin_xy[0]) / resolution_m)
+            j = math.floor((y - origin_xy[1]) / resolution_m)
+            if 0 <= i < nx and 0 <= j < ny and occupied[j, i]:
+                continue
+            xy[k, 0] = x
+            xy[k, 1] = y
+            fr[k] = f
+            bm[k] = b
+            k += 1
+    return xy[:k], fr[:k], bm[:k]
