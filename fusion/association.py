@@ -72,7 +72,7 @@ class MaximumLikelihoodFusion:
         idx = np.nonzero(win)[0]
         if len(idx) == 0:
             return out
-        first = np.r_[True, box[idx][1:] != box[idx][:-1]]
+        first = np.concatenate([[True], box[idx][1:] != box[idx][:-1]])
         out[idx[first]] = 1.0
         return out
 

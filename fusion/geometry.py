@@ -50,4 +50,4 @@ def mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float) -> np.ndarr
     (n, 3) float array
         Sensor x (m), y (m) and the vehicle's yaw (rad).
     """
-    return np.c_[mount_xy(pose, mount_x_m, mount_y_m), pose[:, 2]]
+    return np.column_stack([mount_xy(pose, mount_x_m, mount_y_m), pose[:, 2]])

@@ -59,7 +59,7 @@ def person_circles(
     xy = np.asarray(xy, float).reshape(-1, 2)
     n = len(xy)
     if config.body == "circle":
-        return np.c_[xy, np.full(n, config.body_radius_m)], np.arange(n)
+        return np.column_stack([xy, np.full(n, config.body_radius_m)]), np.arange(n)
     v = np.asarray(vxy, float).reshape(-1, 2)
     sp = np.hypot(v[:, 0], v[:, 1])
     # Walking direction (+x for a person at rest, whose legs do not swing anyway).
@@ -155,7 +155,7 @@ class Lidar:
                  else np.asarray(person_phase_rad, float))
         pc, prow = person_circles(c, person_xy, person_vxy, t_s[pf] if len(pf) else pf, phase)
         circles = np.vstack([world.circles, pc])
-        circle_frame = np.r_[np.full(len(world.circles), -1, np.int64), pf[prow]]
+        circle_frame = np.concatenate([np.full(len(world.circles), -1, np.int64), pf[prow]])
         step = np.radians(c.resolution_deg)
         reach = c.max_range_m if max_range_m is None else min(max_range_m, c.max_range_m)
         if self.compiled:

@@ -75,7 +75,7 @@ class LocalizationError:
             err = lfilter([1.0], [1.0, -rho], xi * sig * np.sqrt(1 - rho**2), axis=0,
                           zi=(rho * self._e_last)[None, :])[0]
             start_t, start_e = self._t_last, self._e_last
-        tt = np.r_[start_t, g] if self._t_last is not None else g
+        tt = np.concatenate([[start_t], g]) if self._t_last is not None else g
         ee = np.vstack([start_e, err]) if self._t_last is not None else err
         qe = np.column_stack([np.interp(q, tt, ee[:, k]) for k in range(3)]) if len(q) else \
             np.zeros((0, 3))

@@ -131,17 +131,13 @@ class _SnapshotBatch:
         all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
         uid, inv = np.unique(all_ids, return_inverse=True)
         npers, ns = len(uid), len(t)
+        col = np.repeat(np.arange(ns), [len(s[2]) for s in snaps])
         xy = np.zeros((npers, ns, 2))
         vxy = np.zeros((npers, ns, 2))
         present = np.zeros((npers, ns), bool)
-        off = 0
-        for j, s in enumerate(snaps):
-            k = len(s[2])
-            rows = inv[off:off + k]
-            xy[rows, j] = s[3]
-            vxy[rows, j] = s[4]
-            present[rows, j] = True
-            off += k
+        xy[inv, col] = np.concatenate([s[3] for s in snaps])
+        vxy[inv, col] = np.concatenate([s[4] for s in snaps])
+        present[inv, col] = True
         return _SnapshotBatch(t, pose, uid, xy, vxy, present)
 
     @property
@@ -154,9 +150,10 @@ class _SnapshotBatch:
         """Output step (0..n_out-1) whose interval ``(t[j], t[j+1]]`` holds each time."""
         return np.searchsorted(self.t, times, "left") - 1
 
-    def at(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                             np.ndarray]:
-        """Vehicle pose and persons interpolated at sensor frame times.
+    def at(self, times: np.ndarray, compiled: bool = False) -> tuple[
+            np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Vehicle pose and persons interpolated at sensor frame times (``compiled``: one
+        compiled loop, :func:`fusion.kernels.snapshots.interpolate`, same values).
 
         Returns
         -------
@@ -168,6 +165,11 @@ class _SnapshotBatch:
         xy, vxy : (r, 2) float arrays
             Their positions (m) and velocities (m/s).
         """
+        if compiled:
+            from fusion.kernels.snapshots import interpolate
+
+            return interpolate(self.t, self.pose, self.xy, self.vxy, self.present,
+                               np.ascontiguousarray(times, np.float64))
         t, x, v = self.t, self.xy, self.vxy
         j = np.clip(np.searchsorted(t, times, "left") - 1, 0, len(t) - 2)
         w = (times - t[j]) / (t[j + 1] - t[j])
@@ -505,7 +507,7 @@ class FusionPerception:
         """Cast the batch's LIDAR scans from the true pose; return the frames and their
         returns in the map frame of the believed pose, without static-map points."""
         lc = self.lidar.config
-        pose_l, pf, prow, pxy, pvxy = batch.at(tl)
+        pose_l, pf, prow, pxy, pvxy = batch.at(tl, self.lidar.compiled)
         sensor_true = mount_pose(pose_l, lc.mount_x_m, lc.mount_y_m)
         # Returns beyond the clustering range are dropped below, so cast only that far (the
         # output is the same); the camera's occluders and lookalikes need its range too.
@@ -549,12 +551,12 @@ class FusionPerception:
             ret = np.zeros(npers * n_out, np.int64)
         ret = ret.reshape(npers, n_out)
         lid = mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m)
-        self._sensor.append(np.c_[batch.t[1:], lid[1:]])
-        for j in range(1, len(batch.t)):
-            rows = np.nonzero(batch.present[:, j])[0]
-            rr = np.hypot(*(batch.xy[rows, j] - lid[j, :2]).T)
-            self._truth.append((np.full(len(rows), batch.t[j]), batch.person_id[rows],
-                                batch.xy[rows, j], ret[rows, j - 1], rr))
+        self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
+        # Step by step, the persons present at each step (ascending rows).
+        step, rows = np.nonzero(batch.present[:, 1:].T)
+        xy = batch.xy[rows, step + 1]
+        rr = np.hypot(xy[:, 0] - lid[step + 1, 0], xy[:, 1] - lid[step + 1, 1])
+        self._truth.append((batch.t[1:][step], batch.person_id[rows], xy, ret[rows, step], rr))
 
     def _camera_hits(self, batch: _SnapshotBatch, tc: np.ndarray, err_c: np.ndarray,
                      world: StaticWorld, clusters: _ClusterRows) -> dict[str, HitEvents]:
@@ -562,16 +564,16 @@ class FusionPerception:
         if not len(tc):
             return {}
         lc, cc = self.lidar.config, self.cameras.config
-        pose_c, cpf, _, cpxy, _ = batch.at(tc)
+        pose_c, cpf, _, cpxy, _ = batch.at(tc, self.cameras.compiled)
         look = world.circles[world.lookalike, :2]
         bld = world.segments[: world.n_building_segments]
         boxes = self.cameras.detect(pose_c, pose_c + err_c, cpf, cpxy, bld, look, None,
                                     self.noise, lc.body_radius_m)
         # Fuse each box with the clusters of the latest LIDAR frame at or before it.
         box_k = np.floor(tc[boxes.frame] * lc.rate_hz + _FRAME_TOL).astype(np.int64)
-        ck = np.r_[self._carry.k, clusters.k]
-        cid = np.r_[self._carry.id, clusters.id]
-        cxy = np.r_[self._carry.xy, clusters.xy]
+        ck = np.concatenate([self._carry.k, clusters.k])
+        cid = np.concatenate([self._carry.id, clusters.id])
+        cxy = np.concatenate([self._carry.xy, clusters.xy])
         bi, ci = pair_boxes_with_clusters(box_k, ck)
         d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
                                   cc.person_halfwidth_m)

@@ -174,7 +174,7 @@ class HitTracker:
     def _grow(self, n_ids: int) -> None:
         for k, h in self._hits.items():
             if len(h) < n_ids:
-                self._hits[k] = np.r_[h, np.zeros(n_ids - len(h))]
+                self._hits[k] = np.concatenate([h, np.zeros(n_ids - len(h))])
 
     def history(self) -> pd.DataFrame:
         """Every cluster observed at every step time, with cumulative hits per method.
@@ -220,7 +220,7 @@ def _last_per_step_and_id(step: np.ndarray, cid: np.ndarray, n_ids: int) -> np.n
     key = step * (n_ids + 1) + cid
     order = np.lexsort((np.arange(len(key)), key))
     ks = key[order]
-    last = np.r_[ks[1:] != ks[:-1], True] if len(ks) else np.zeros(0, bool)
+    last = np.concatenate([ks[1:] != ks[:-1], [True]]) if len(ks) else np.zeros(0, bool)
     return order[last]
 
 
