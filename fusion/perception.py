@@ -100,6 +100,12 @@ def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
 
 
+def _as_str(ids) -> np.ndarray:
+    """Person ids as a 1-D str array (no copy when they already are one)."""
+    a = np.asarray(ids)
+    return (a if a.dtype.kind == "U" else a.astype(str)).reshape(-1)
+
+
 def _frame_times(t0: float, t1: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
     """Indices ``k`` and times ``k / rate`` of the sensor frames in ``(t0, t1]``."""
     k0 = int(np.floor(t0 * rate + _FRAME_TOL)) + 1
@@ -129,7 +135,13 @@ class _SnapshotBatch:
         pose = np.array([s[1] for s in snaps])
         pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
         all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
-        uid, inv = np.unique(all_ids, return_inverse=True)
+        # np.unique(all_ids, return_inverse=True), by a set and a dict (the same order: str
+        # and numpy unicode arrays both compare by code point).
+        ids = all_ids.tolist()
+        order = sorted(set(ids))
+        row = {p: i for i, p in enumerate(order)}
+        uid = np.array(order, dtype=all_ids.dtype)
+        inv = np.array([row[p] for p in ids], dtype=np.int64)
         npers, ns = len(uid), len(t)
         col = np.repeat(np.arange(ns), [len(s[2]) for s in snaps])
         xy = np.zeros((npers, ns, 2))
@@ -413,7 +425,7 @@ class FusionPerception:
         times = np.asarray(times_s, float).reshape(-1)
         poses_a = np.asarray(poses, float).reshape(-1, 3)
         snaps = [
-            (float(times[i]), poses_a[i], np.asarray(person_ids[i]).astype(str).reshape(-1),
+            (float(times[i]), poses_a[i], _as_str(person_ids[i]),
              np.asarray(person_xy[i], float).reshape(-1, 2),
              np.asarray(person_vxy[i], float).reshape(-1, 2))
             for i in range(len(times))
@@ -541,15 +553,21 @@ class FusionPerception:
         """Per output step: each person's position, LIDAR returns and range (evaluation)."""
         lc = self.lidar.config
         n_out, npers = batch.n_out, len(batch.person_id)
-        hitp = frames.label >= 0
-        if hitp.any():
-            fi, _ = np.nonzero(hitp)
-            pr = frames.person[frames.label[hitp]]
-            ret = np.bincount(pr * n_out + batch.output_step(frames.t)[fi],
-                              minlength=npers * n_out)
+        if self.lidar.compiled:
+            from fusion.kernels.lidar import count_returns
+
+            ret = count_returns(frames.label, np.ascontiguousarray(frames.person, np.int64),
+                                batch.output_step(frames.t), npers, n_out)
         else:
-            ret = np.zeros(npers * n_out, np.int64)
-        ret = ret.reshape(npers, n_out)
+            hitp = frames.label >= 0
+            if hitp.any():
+                fi, _ = np.nonzero(hitp)
+                pr = frames.person[frames.label[hitp]]
+                ret = np.bincount(pr * n_out + batch.output_step(frames.t)[fi],
+                                  minlength=npers * n_out)
+            else:
+                ret = np.zeros(npers * n_out, np.int64)
+            ret = ret.reshape(npers, n_out)
         lid = mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m)
         self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
         # Step by step, the persons present at each step (ascending rows).

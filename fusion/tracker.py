@@ -162,14 +162,13 @@ class HitTracker:
             rec[f"hits_{name}"] = cum[name]
         self._hist.append(rec)
         conf = cum[self.confirm_method] >= self.hit_threshold
-        out = []
-        bnd = np.searchsorted(o_out, np.arange(n_out + 1))
-        # The selected rows are sorted by (step, id).
-        for j in range(n_out):
-            a, b = bnd[j], bnd[j + 1]
-            s = sel[a:b][conf[a:b]]
-            out.append(Tracks(float(step_times_s[j]), obs_id[s], obs_xy[s], obs_vxy[s]))
-        return out
+        # The selected rows are sorted by (step, id): each step's confirmed tracks are a slice.
+        s = sel[conf]
+        c_id, c_xy, c_vxy = obs_id[s], obs_xy[s], obs_vxy[s]
+        bnd = np.searchsorted(o_out[conf], np.arange(n_out + 1)).tolist()
+        times = step_times_s.tolist()
+        return [Tracks(times[j], c_id[bnd[j]:bnd[j + 1]], c_xy[bnd[j]:bnd[j + 1]],
+                       c_vxy[bnd[j]:bnd[j + 1]]) for j in range(n_out)]
 
     def _grow(self, n_ids: int) -> None:
         for k, h in self._hits.items():

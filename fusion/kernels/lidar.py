@@ -84,3 +84,17 @@ def free_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw, origin_xy, reso
             bm[k] = b
             k += 1
     return xy[:k], fr[:k], bm[:k]
+
+
+@numba.njit(**JIT)
+def count_returns(code, person_row, step_of_frame, n_persons, n_steps):
+    """Beams per (person, step) that hit a person: ``code >= 0`` indexes ``person_row``."""
+    ret = np.zeros((n_persons, n_steps), np.int64)
+    nf, nb = code.shape
+    for f in range(nf):
+        s = step_of_frame[f]
+        for b in range(nb):
+            c = code[f, b]
+            if c >= 0:
+                ret[person_row[c], s] += 1
+    return ret
