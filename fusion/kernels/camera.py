@@ -14,7 +14,6 @@ import math
 import numba
 import numpy as np
 
-from fusion.geometry import wrap_angle
 from fusion.kernels.common import JIT
 from fusion.kernels.raycast import _circle_t, _segment_t
 
@@ -145,6 +144,154 @@ def camera_vectors(true_pose, frame, xy, mount_x_m, mount_y_m):
     return vx, vy, r
 
 
+@numba.njit(**JIT)
+def _wrap(a):
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+@numba.njit(**JIT)
+def image_angles(atan, true_pose, frame, yaw_rad, yaw_err_rad, r, halfwidth_m):
+    """Bearing of each target off each camera's true axis, and the sine of its silhouette's
+    angular half-width (for numpy's ``arcsin``): (c, n) arrays."""
+    nc, n = atan.shape
+    b = np.empty((nc, n))
+    ratio = np.empty((nc, n))
+    for j in range(nc):
+        for i in range(n):
+            yaw_t = (true_pose[frame[i], 2] + yaw_rad[j]) + yaw_err_rad[j]
+            b[j, i] = _wrap(atan[j, i] - yaw_t)
+            ratio[j, i] = min(1.0, halfwidth_m / max(r[j, i], 1e-9))
+    return b, ratio
+
+
+@numba.njit(**JIT)
+def edge_angles(b, h, half_fov_rad, max_edge_rad):
+    """Left, middle, right edge bearings (c, n, 3) and whether all lie in the image."""
+    nc, n = b.shape
+    ang = np.empty((nc, n, 3))
+    ok = np.empty((nc, n), np.bool_)
+    for j in range(nc):
+        for i in range(n):
+            ang[j, i, 0] = b[j, i] + h[j, i]
+            ang[j, i, 1] = b[j, i]
+            ang[j, i, 2] = b[j, i] - h[j, i]
+            m = max(abs(ang[j, i, 0]), abs(ang[j, i, 1]), abs(ang[j, i, 2]))
+            ok[j, i] = abs(b[j, i]) < half_fov_rad and m < max_edge_rad
+    return ang, ok
+
+
+@numba.njit(**JIT)
+def image_columns(tan, fx, width_px, ok, r, range50_m, range_scale_m):
+    """Columns ``u = W/2 - fx tan(angle)`` of the edges; ``ok`` also needs the middle column
+    inside the image. With the detector's logistic argument ``(r - r50) / scale``."""
+    nc, n, _ = tan.shape
+    u = np.empty((nc, n, 3))
+    z = np.empty((nc, n))
+    for j in range(nc):
+        for i in range(n):
+            for k in range(3):
+                u[j, i, k] = width_px / 2.0 - fx[j] * tan[j, i, k]
+            ok[j, i] = ok[j, i] and u[j, i, 1] >= 0 and u[j, i, 1] <= width_px
+            z[j, i] = (r[j, i] - range50_m) / range_scale_m
+    return u, ok, z
+
+
+@numba.njit(**JIT)
+def assemble(frame, kind, ok, u, noise, detect_near, exp_z, lookalike_prob, uniform, n_false,
+             false_u, false_range, fx0, halfwidth_m, width_px, n_frames, box_false):
+    """Boxes camera by camera: the detected targets (``uniform < p_detect`` with noise, true
+    persons without), then the camera's false boxes; columns clipped to the image."""
+    nc, n = ok.shape
+    m = 0
+    det = np.zeros((nc, n), np.bool_)
+    for j in range(nc):
+        for i in range(n):
+            if noise:
+                if kind[i] >= 0:
+                    p = detect_near / (1 + exp_z[j, i])
+                else:
+                    p = lookalike_prob
+                det[j, i] = ok[j, i] and uniform[j, i] < p
+            else:
+                det[j, i] = ok[j, i] and kind[i] >= 0
+            m += det[j, i]
+    m += n_false.sum()
+    out_f = np.empty(m, np.int64)
+    out_c = np.empty(m, np.int64)
+    out_u = np.empty((m, 3))
+    out_t = np.empty(m, np.int64)
+    r = 0
+    q = 0
+    for j in range(nc):
+        for i in range(n):
+            if det[j, i]:
+                out_f[r] = frame[i]
+                out_c[r] = j
+                for k in range(3):
+                    out_u[r, k] = min(max(u[j, i, k], 0.0), width_px)
+                out_t[r] = kind[i]
+                r += 1
+        for f in range(n_frames):
+            for _ in range(n_false[j, f]):
+                um = false_u[q]
+                w = 2 * fx0 * halfwidth_m / false_range[q]
+                out_f[r] = f
+                out_c[r] = j
+                out_u[r, 0] = min(max(um - w / 2, 0.0), width_px)
+                out_u[r, 1] = min(max(um, 0.0), width_px)
+                out_u[r, 2] = min(max(um + w / 2, 0.0), width_px)
+                out_t[r] = box_false
+                q += 1
+                r += 1
+    return out_f, out_c, out_u, out_t
+
+
+@numba.njit(**JIT)
+def add_pixel_noise(u, noise):
+    """``np.sort(u + noise, axis=1)`` for (m, 3) arrays."""
+    m = len(u)
+    out = np.empty((m, 3))
+    for i in range(m):
+        a = u[i, 0] + noise[i, 0]
+        b = u[i, 1] + noise[i, 1]
+        c = u[i, 2] + noise[i, 2]
+        if a > b:
+            a, b = b, a
+        if b > c:
+            b, c = c, b
+        if a > b:
+            a, b = b, a
+        out[i, 0] = a
+        out[i, 1] = b
+        out[i, 2] = c
+    return out
+
+
+@numba.njit(**JIT)
+def back_project_origin(believed_pose, frame, u, mount_x_m, mount_y_m, width_px, fx_px):
+    """Believed camera centre of each box, and ``(W/2 - u) / fx`` for numpy's ``arctan``."""
+    m = len(frame)
+    origin = np.empty((m, 2))
+    arg = np.empty((m, 3))
+    for i in range(m):
+        origin[i, 0], origin[i, 1] = _mount(believed_pose[frame[i]], mount_x_m, mount_y_m)
+        for k in range(3):
+            arg[i, k] = (width_px / 2.0 - u[i, k]) / fx_px
+    return origin, arg
+
+
+@numba.njit(**JIT)
+def back_project_bearing(believed_pose, frame, camera, yaw_rad, b):
+    """Map-frame bearings ``wrap(yaw + camera yaw + b)`` of the box edges."""
+    m = len(frame)
+    out = np.empty((m, 3))
+    for i in range(m):
+        base = believed_pose[frame[i], 2] + yaw_rad[camera[i]]
+        for k in range(3):
+            out[i, k] = _wrap(base + b[i, k])
+    return out
+
+
 def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, lookalike_xy,
            rng, noise, body_radius_m):
     """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes)."""
@@ -170,6 +317,8 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     pf = np.ascontiguousarray(person_frame, np.int64).reshape(-1)
     pxy = np.ascontiguousarray(person_xy, f64).reshape(-1, 2)
     look = np.ascontiguousarray(lookalike_xy, f64).reshape(-1, 2)
+    if noise and rng is None:
+        raise ValueError("CameraRig.detect: rng is required when noise=True")
     tgt_frame, tgt_xy, tgt_kind, o, v, rng_m = targets(
         true_pose, pf, pxy, look, float(c.mount_x_m), float(c.mount_y_m), float(c.max_range_m),
         MIN_TARGET_RANGE_M, BOX_LOOKALIKE)
@@ -185,55 +334,44 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
                   nf, _EPS)
     tgt_frame, tgt_xy, tgt_kind = tgt_frame[vis], tgt_xy[vis], tgt_kind[vis]
     nt = len(tgt_frame)
-    # Every visible target in every camera's image: (camera, target) arrays.
+    # Every visible target in every camera's image: (camera, target) arrays; numpy evaluates
+    # the arc tangents, arc sines, tangents and exponentials.
     mx = c.mount_x_m + cal.xy_err_m[:, 0]
     my = c.mount_y_m + cal.xy_err_m[:, 1]
     vx, vy, r = camera_vectors(true_pose, tgt_frame, np.ascontiguousarray(tgt_xy), mx, my)
-    yaw_t = (true_pose[tgt_frame, 2][None, :] + rig._yaw[:, None]) + cal.yaw_err_rad[:, None]
-    b = wrap_angle(np.arctan2(vy, vx) - yaw_t)
-    h = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / np.maximum(r, 1e-9)))
+    b, ratio = image_angles(np.arctan2(vy, vx), true_pose, tgt_frame, rig._yaw,
+                            np.ascontiguousarray(cal.yaw_err_rad, f64), r,
+                            float(c.person_halfwidth_m))
+    ang, ok = edge_angles(b, np.arcsin(ratio), float(np.radians(c.hfov_deg) / 2),
+                          MAX_EDGE_ANGLE_RAD)
     fx0 = c.fx_px
-    fx = fx0 * cal.focal_scale
-    ang = np.stack([b + h, b, b - h], axis=-1)
-    ok = ((np.abs(b) < np.radians(c.hfov_deg) / 2)
-          & (np.abs(ang).max(axis=2) < MAX_EDGE_ANGLE_RAD))
-    u = c.width_px / 2.0 - fx[:, None, None] * np.tan(ang)
-    ok &= (u[:, :, 1] >= 0) & (u[:, :, 1] <= c.width_px)
+    u, ok, z = image_columns(np.tan(ang), fx0 * cal.focal_scale, float(c.width_px), ok, r,
+                             float(c.detect_range50_m), float(c.detect_range_scale_m))
+    # The detector's draws, camera by camera in the reference's order.
+    uniform = np.empty((nc, nt))
+    n_false = np.zeros((nc, nf), np.int64)
+    false_u, false_range = [], []
     if noise:
-        if rng is None:
-            raise ValueError("CameraRig.detect: rng is required when noise=True")
-        pdet = np.where(tgt_kind[None, :] >= 0,
-                        c.detect_prob_near / (1 + np.exp((r - c.detect_range50_m)
-                                                         / c.detect_range_scale_m)),
-                        c.lookalike_prob)
+        exp_z = np.exp(z)
+        for j in range(nc):
+            uniform[j] = rng.random(nt)
+            if c.false_boxes_per_frame > 0:
+                n_false[j] = rng.poisson(c.false_boxes_per_frame, nf)
+                tot = int(n_false[j].sum())
+                if tot:
+                    false_u.append(rng.uniform(0, c.width_px, tot))
+                    false_range.append(rng.uniform(*FALSE_BOX_RANGE_M, tot))
     else:
-        ok &= tgt_kind[None, :] >= 0
-    rows_f, rows_c, rows_u, rows_truth = [], [], [], []
-    for j in range(nc):
-        okj = ok[j]
-        if noise:
-            okj = okj & (rng.random(nt) < pdet[j])
-        rows_f.append(tgt_frame[okj])
-        rows_c.append(np.full(int(okj.sum()), j))
-        rows_u.append(np.clip(u[j][okj], 0.0, c.width_px))
-        rows_truth.append(tgt_kind[okj])
-        if noise and c.false_boxes_per_frame > 0:
-            nfp = rng.poisson(c.false_boxes_per_frame, nf)
-            tot = int(nfp.sum())
-            if tot:
-                um = rng.uniform(0, c.width_px, tot)
-                w = 2 * fx0 * c.person_halfwidth_m / rng.uniform(*FALSE_BOX_RANGE_M, tot)
-                rows_f.append(np.repeat(np.arange(nf), nfp))
-                rows_c.append(np.full(tot, j))
-                rows_u.append(np.clip(np.column_stack([um - w / 2, um, um + w / 2]), 0.0,
-                                      c.width_px))
-                rows_truth.append(np.full(tot, BOX_FALSE))
-    fr = np.concatenate(rows_f)
-    cm = np.concatenate(rows_c)
-    u = np.concatenate(rows_u)
-    tr = np.concatenate(rows_truth)
+        exp_z = z
+    fr, cm, u, tr = assemble(
+        tgt_frame, tgt_kind, ok, u, bool(noise), float(c.detect_prob_near), exp_z,
+        float(c.lookalike_prob), uniform, n_false,
+        np.concatenate(false_u) if false_u else np.zeros(0),
+        np.concatenate(false_range) if false_range else np.zeros(0), fx0,
+        float(c.person_halfwidth_m), float(c.width_px), nf, BOX_FALSE)
     if noise and len(u) and c.pixel_sigma_px > 0:
-        u = np.sort(u + rng.normal(0.0, c.pixel_sigma_px, u.shape), axis=1)
-    origin, bearing = rig.back_project(u, fr, cm, believed_pose)
-    return Boxes(fr.astype(np.int64), cm.astype(np.int64), u, origin, bearing,
-                 tr.astype(np.int64))
+        u = add_pixel_noise(u, rng.normal(0.0, c.pixel_sigma_px, u.shape))
+    origin, arg = back_project_origin(believed_pose, fr, u, float(c.mount_x_m),
+                                      float(c.mount_y_m), float(c.width_px), fx0)
+    bearing = back_project_bearing(believed_pose, fr, cm, rig._yaw, np.arctan(arg))
+    return Boxes(fr, cm, u, origin, bearing, tr)
