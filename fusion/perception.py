@@ -100,6 +100,17 @@ def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
 
 
+def _mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float,
+                compiled: bool) -> np.ndarray:
+    """:func:`fusion.geometry.mount_pose`, in a compiled loop if ``compiled`` (same values)."""
+    if compiled:
+        from fusion.kernels.world import mount_pose as kernel
+
+        return kernel(np.ascontiguousarray(pose, np.float64), float(mount_x_m),
+                      float(mount_y_m))
+    return mount_pose(pose, mount_x_m, mount_y_m)
+
+
 def _as_str(ids) -> np.ndarray:
     """Person ids as a 1-D str array (no copy when they already are one)."""
     a = np.asarray(ids)
@@ -519,18 +530,20 @@ class FusionPerception:
         """Cast the batch's LIDAR scans from the true pose; return the frames and their
         returns in the map frame of the believed pose, without static-map points."""
         lc = self.lidar.config
-        pose_l, pf, prow, pxy, pvxy = batch.at(tl, self.lidar.compiled)
-        sensor_true = mount_pose(pose_l, lc.mount_x_m, lc.mount_y_m)
+        compiled = self.lidar.compiled
+        pose_l, pf, prow, pxy, pvxy = batch.at(tl, compiled)
+        sensor_true = _mount_pose(pose_l, lc.mount_x_m, lc.mount_y_m, compiled)
         # Returns beyond the clustering range are dropped below, so cast only that far (the
         # output is the same); the camera's occluders and lookalikes need its range too.
         reach = min(self.clusterer.config.max_range_m, lc.max_range_m)
         world = (self.world.near(sensor_true[:, :2],
-                                 max(reach, self.cameras.config.max_range_m) + _CULL_MARGIN_M)
+                                 max(reach, self.cameras.config.max_range_m) + _CULL_MARGIN_M,
+                                 compiled)
                  if len(tl) else self.world)
         phase = (prow * _GOLDEN_ANGLE_RAD) % (2 * np.pi)
         rng_m, lab = self.lidar.measure(sensor_true[:, :2], sensor_true[:, 2], world, pf, pxy,
                                         pvxy, tl, None, self.noise, phase, reach)
-        sensor_bel = mount_pose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m)
+        sensor_bel = _mount_pose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m, compiled)
         pts, fr, bm = free_points(rng_m, self.lidar.beam_angles_rad, sensor_bel[:, :2],
                                   sensor_bel[:, 2], self.static_filter, self.lidar.compiled)
         return _LidarFrames(kl, tl, prow, lab, world), (pts, fr, bm, sensor_bel)
@@ -568,7 +581,7 @@ class FusionPerception:
             else:
                 ret = np.zeros(npers * n_out, np.int64)
             ret = ret.reshape(npers, n_out)
-        lid = mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m)
+        lid = _mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m, self.lidar.compiled)
         self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
         # Step by step, the persons present at each step (ascending rows).
         step, rows = np.nonzero(batch.present[:, 1:].T)

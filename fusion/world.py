@@ -140,10 +140,23 @@ class StaticWorld:
             look = np.ones(len(cir), bool)
         return StaticWorld(seg, one, cir, len(bseg), look)
 
-    def near(self, xy: np.ndarray, radius_m: float) -> StaticWorld:
-        """The primitives within ``radius_m`` of any of the points ``xy`` ((n, 2), m)."""
+    def near(self, xy: np.ndarray, radius_m: float, compiled: bool = False) -> StaticWorld:
+        """The primitives within ``radius_m`` of any of the points ``xy`` ((n, 2), m).
+
+        Kept: those within ``radius_m`` plus the points' largest distance from their mean, of
+        that mean. ``compiled``: the distances in one compiled loop
+        (:func:`fusion.kernels.world.near_masks`), same selection.
+        """
         xy = np.asarray(xy, float).reshape(-1, 2)
         c = xy.mean(axis=0)
+        if compiled and len(xy):
+            from fusion.kernels.world import near_masks
+
+            ks, kc = near_masks(np.ascontiguousarray(xy), np.ascontiguousarray(c),
+                                float(radius_m), self.segments, self.circles)
+            nb = int(ks[: self.n_building_segments].sum())
+            return StaticWorld(self.segments[ks], self.one_sided[ks], self.circles[kc], nb,
+                               self.lookalike[kc])
         rad = radius_m + float(np.max(np.hypot(*(xy - c).T))) if len(xy) else radius_m
         seg = self.segments
         if len(seg):
