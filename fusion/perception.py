@@ -605,12 +605,21 @@ class FusionPerception:
         ck = np.concatenate([self._carry.k, clusters.k])
         cid = np.concatenate([self._carry.id, clusters.id])
         cxy = np.concatenate([self._carry.xy, clusters.xy])
-        bi, ci = pair_boxes_with_clusters(box_k, ck)
-        d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
-                                  cc.person_halfwidth_m)
-        inr = r <= cc.max_range_m
-        bi, ci, d = bi[inr], ci[inr], d[inr]
-        ev_out = batch.output_step(tc[boxes.frame[bi]])
+        if self.cameras.compiled:
+            from fusion.kernels.association import pair_distance, pair_vectors
+
+            bi, ci, vx, vy, r, ratio = pair_vectors(box_k, ck, boxes.origin_xy, cxy,
+                                                     float(cc.person_halfwidth_m))
+            bi, ci, d, ev_out = pair_distance(bi, ci, boxes.bearing_rad, np.arctan2(vy, vx),
+                                              np.arcsin(ratio), r, float(cc.max_range_m),
+                                              batch.output_step(tc[boxes.frame]))
+        else:
+            bi, ci = pair_boxes_with_clusters(box_k, ck)
+            d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
+                                      cc.person_halfwidth_m)
+            inr = r <= cc.max_range_m
+            bi, ci, d = bi[inr], ci[inr], d[inr]
+            ev_out = batch.output_step(tc[boxes.frame[bi]])
         events = {}
         for name, assoc in self.associators.items():
             h = assoc.hits(d, bi, len(boxes))
