@@ -351,7 +351,8 @@ class FusionPerception:
             raise ValueError("FusionPerception.from_config: rng (a numpy Generator) is required")
         assoc = dict(associators or default_associators(config))
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
-        tracker = HitTracker(list(assoc), config.fusion.method, config.fusion.hit_threshold)
+        tracker = HitTracker(list(assoc), config.fusion.method, config.fusion.hit_threshold,
+                             compiled=compiled)
         r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
         calibration = (Calibration.draw(config.camera, r_cal) if config.noise
                        else Calibration.exact(len(config.camera.yaws_deg)))

@@ -93,10 +93,15 @@ class HitTracker:
         The method whose hits confirm online tracks (``fusion.method``).
     hit_threshold : float
         Accumulated hits that make a cluster a pedestrian track (``fusion.hit_threshold``).
+    compiled : bool
+        Do the per-batch bookkeeping in compiled loops (:mod:`fusion.kernels.tracker`); the
+        same numbers.
     """
 
-    def __init__(self, methods: Sequence[str], confirm_method: str, hit_threshold: float) -> None:
+    def __init__(self, methods: Sequence[str], confirm_method: str, hit_threshold: float,
+                 compiled: bool = False) -> None:
         self.methods = tuple(methods)
+        self.compiled = compiled
         if confirm_method not in self.methods:
             raise FusionConfigError(f"fusion.method {confirm_method!r} is not one of the "
                                     f"associators {sorted(self.methods)}", field="fusion.method")
@@ -143,8 +148,22 @@ class HitTracker:
         """
         self._grow(n_ids)
         n_out = len(step_times_s)
-        sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
-        o_out, o_id = obs_step[sel], obs_id[sel]
+        if self.compiled:
+            from fusion.kernels.tracker import accumulate, last_per_step_and_id
+
+            sel = last_per_step_and_id(obs_step, obs_id, n_ids)
+            o_out, o_id = obs_step[sel], obs_id[sel]
+            none = HitEvents(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0))
+            cum = {name: accumulate(self._hits[name], o_id, o_out,
+                                    *_event_arrays(events.get(name, none)), n_out)
+                   for name in self.methods}
+        else:
+            sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
+            o_out, o_id = obs_step[sel], obs_id[sel]
+            cum = self._cumulative(o_id, o_out, n_out, events)
+        return self._record(step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum)
+
+    def _cumulative(self, o_id, o_out, n_out, events):
         cum = {}
         for name in self.methods:
             base = self._hits[name][o_id] if len(o_id) else np.zeros(0)
@@ -155,6 +174,10 @@ class HitTracker:
                 np.add.at(self._hits[name], ev.cluster_id, ev.hits)
             else:
                 cum[name] = base
+        return cum
+
+    def _record(self, step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum):
+        n_out = len(step_times_s)
         rec = {"time_s": step_times_s[o_out], "track_id": o_id, "x_m": obs_xy[sel, 0],
                "y_m": obs_xy[sel, 1], "vx_mps": obs_vxy[sel, 0], "vy_mps": obs_vxy[sel, 1],
                "n_points": obs_n[sel]}
@@ -164,7 +187,7 @@ class HitTracker:
         conf = cum[self.confirm_method] >= self.hit_threshold
         # The selected rows are sorted by (step, id): each step's confirmed tracks are a slice.
         s = sel[conf]
-        c_id, c_xy, c_vxy = obs_id[s], obs_xy[s], obs_vxy[s]
+        c_id, c_xy, c_vxy = o_id[conf], obs_xy[s], obs_vxy[s]
         bnd = np.searchsorted(o_out[conf], np.arange(n_out + 1)).tolist()
         times = step_times_s.tolist()
         return [Tracks(times[j], c_id[bnd[j]:bnd[j + 1]], c_xy[bnd[j]:bnd[j + 1]],
@@ -212,6 +235,11 @@ class HitTracker:
         return confirmed_rows(self.history(), self.final_hits(method),
                               threshold if threshold is not None else self.hit_threshold,
                               method or self.confirm_method, retroactive)
+
+
+def _event_arrays(ev: HitEvents) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    return (np.ascontiguousarray(ev.cluster_id, np.int64), np.ascontiguousarray(ev.step, np.int64),
+            np.ascontiguousarray(ev.hits, np.float64))
 
 
 def _last_per_step_and_id(step: np.ndarray, cid: np.ndarray, n_ids: int) -> np.ndarray:
