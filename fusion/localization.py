@@ -25,13 +25,17 @@ class LocalizationError:
         Source of randomness.
     noise : bool
         False gives a zero error.
+    compiled : bool
+        Run the recursion and the interpolation in a compiled loop
+        (:mod:`fusion.kernels.localization`) instead of scipy/numpy; the same values.
     """
 
     def __init__(self, config: LocalizationConfig, rng: np.random.Generator,
-                 noise: bool = True) -> None:
+                 noise: bool = True, compiled: bool = False) -> None:
         self.config = config
         self.rng = rng
         self.noise = noise
+        self.compiled = compiled
         self._t_last: float | None = None
         self._e_last = np.zeros(3)
 
@@ -65,19 +69,33 @@ class LocalizationError:
             start_t, start_e = g[0], e0
             dt = g[1] - g[0] if len(g) > 1 else 1.0
             rho = np.exp(-dt / c.correlation_s)
-            rest = lfilter([1.0], [1.0, -rho], xi * sig * np.sqrt(1 - rho**2), axis=0,
-                           zi=(rho * e0)[None, :])[0] if len(xi) else np.zeros((0, 3))
+            rest = (self._ar1(xi * sig * np.sqrt(1 - rho**2), rho * e0, -rho) if len(xi)
+                    else np.zeros((0, 3)))
             err = np.vstack([e0, rest])
         else:
             dt = g[1] - g[0] if len(g) > 1 else g[0] - self._t_last
             rho = np.exp(-dt / c.correlation_s)
             xi = self.rng.normal(0.0, 1.0, (len(g), 3))
-            err = lfilter([1.0], [1.0, -rho], xi * sig * np.sqrt(1 - rho**2), axis=0,
-                          zi=(rho * self._e_last)[None, :])[0]
+            err = self._ar1(xi * sig * np.sqrt(1 - rho**2), rho * self._e_last, -rho)
             start_t, start_e = self._t_last, self._e_last
         tt = np.concatenate([[start_t], g]) if self._t_last is not None else g
         ee = np.vstack([start_e, err]) if self._t_last is not None else err
-        qe = np.column_stack([np.interp(q, tt, ee[:, k]) for k in range(3)]) if len(q) else \
-            np.zeros((0, 3))
+        if not len(q):
+            qe = np.zeros((0, 3))
+        elif self.compiled:
+            from fusion.kernels.localization import interp_columns
+
+            qe = interp_columns(q, np.ascontiguousarray(tt), np.ascontiguousarray(ee))
+        else:
+            qe = np.column_stack([np.interp(q, tt, ee[:, k]) for k in range(3)])
         self._t_last, self._e_last = float(g[-1]), err[-1].copy()
         return err, qe
+
+    def _ar1(self, x: np.ndarray, z0: np.ndarray, a1: float) -> np.ndarray:
+        """AR(1) filter ``y[n] = x[n] - a1 y[n-1]`` with initial state ``z0`` (per column)."""
+        if self.compiled:
+            from fusion.kernels.localization import ar1
+
+            return ar1(np.ascontiguousarray(x, np.float64), np.ascontiguousarray(z0, np.float64),
+                       float(a1))
+        return lfilter([1.0], [1.0, a1], x, axis=0, zi=z0[None, :])[0]

@@ -141,10 +141,16 @@ class _SnapshotBatch:
     present: np.ndarray
 
     @staticmethod
-    def of(snaps: list[tuple]) -> _SnapshotBatch:
+    def of(snaps: list[tuple], compiled: bool = False) -> _SnapshotBatch:
+        """The batch of ``snaps`` (``compiled``: unwrap and fill in compiled loops)."""
         t = np.array([s[0] for s in snaps])
         pose = np.array([s[1] for s in snaps])
-        pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
+        if compiled:
+            from fusion.kernels.snapshots import fill, unwrap
+
+            pose[:, 2] = pose[0, 2] + unwrap(pose[:, 2] - pose[0, 2])
+        else:
+            pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
         all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
         # np.unique(all_ids, return_inverse=True), by a set and a dict (the same order: str
         # and numpy unicode arrays both compare by code point).
@@ -154,6 +160,11 @@ class _SnapshotBatch:
         uid = np.array(order, dtype=all_ids.dtype)
         inv = np.array([row[p] for p in ids], dtype=np.int64)
         npers, ns = len(uid), len(t)
+        if compiled:
+            xy, vxy, present = fill(npers, np.array([len(s[2]) for s in snaps], np.int64), inv,
+                                    np.concatenate([s[3] for s in snaps]),
+                                    np.concatenate([s[4] for s in snaps]))
+            return _SnapshotBatch(t, pose, uid, xy, vxy, present)
         col = np.repeat(np.arange(ns), [len(s[2]) for s in snaps])
         xy = np.zeros((npers, ns, 2))
         vxy = np.zeros((npers, ns, 2))
@@ -363,7 +374,7 @@ class FusionPerception:
             dm,
             assoc,
             tracker,
-            LocalizationError(config.localization, r_loc, config.noise),
+            LocalizationError(config.localization, r_loc, config.noise, compiled=compiled),
             StaticWorld.build(tuple(buildings), clutter),
             noise=config.noise,
             batch_s=config.batch_s,
@@ -456,7 +467,8 @@ class FusionPerception:
             if snaps[i][0] <= t0:
                 raise ValueError(f"FusionPerception: times must increase, got {snaps[i][0]} "
                                  f"after {t0}")
-            results.extend(self._batch(_SnapshotBatch.of([self._prev, *snaps[i:j + 1]])))
+            batch = _SnapshotBatch.of([self._prev, *snaps[i:j + 1]], self.lidar.compiled)
+            results.extend(self._batch(batch))
             self._prev = snaps[j]
             i = j + 1
         return results

@@ -66,3 +66,46 @@ def interpolate(t, pose, xy, vxy, present, times):
                 pv[k, c] = vxy[p, jf + 1, c] if b else vxy[p, jf, c]
             k += 1
     return out_pose, frame, person, pxy, pv
+
+
+@numba.njit(**JIT)
+def unwrap(p):
+    """``np.unwrap(p)`` (period 2 pi) of a 1-D array, in numpy's arithmetic."""
+    n = len(p)
+    up = p.copy()
+    period = 2.0 * np.pi
+    high = period / 2
+    low = -high
+    acc = 0.0
+    for i in range(n - 1):
+        dd = p[i + 1] - p[i]
+        ddmod = (dd - low) % period + low
+        if ddmod == low and dd > 0:
+            ddmod = high
+        ph = ddmod - dd
+        if abs(dd) < high:
+            ph = 0.0
+        acc = ph if i == 0 else acc + ph
+        up[i + 1] = p[i + 1] + acc
+    return up
+
+
+@numba.njit(**JIT)
+def fill(n_persons, counts, inv, xy, vxy):
+    """Per-person arrays over the snapshots from the snapshots' rows (``counts`` rows each,
+    person ``inv`` of each row): xy, vxy (n, s, 2) and present (n, s)."""
+    ns = len(counts)
+    out_xy = np.zeros((n_persons, ns, 2))
+    out_v = np.zeros((n_persons, ns, 2))
+    present = np.zeros((n_persons, ns), np.bool_)
+    k = 0
+    for j in range(ns):
+        for _ in range(counts[j]):
+            p = inv[k]
+            out_xy[p, j, 0] = xy[k, 0]
+            out_xy[p, j, 1] = xy[k, 1]
+            out_v[p, j, 0] = vxy[k, 0]
+            out_v[p, j, 1] = vxy[k, 1]
+            present[p, j] = True
+            k += 1
+    return out_xy, out_v, present
