@@ -9,7 +9,6 @@ used for the LIDAR map-frame transform, the static-map filter and the camera pro
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import lfilter
 
 from fusion.config import LocalizationConfig
 
@@ -98,4 +97,6 @@ class LocalizationError:
 
             return ar1(np.ascontiguousarray(x, np.float64), np.ascontiguousarray(z0, np.float64),
                        float(a1))
+        from scipy.signal import lfilter  # several hundred ms to import: only when used
+
         return lfilter([1.0], [1.0, a1], x, axis=0, zi=z0[None, :])[0]

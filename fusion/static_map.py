@@ -85,6 +85,54 @@ def rasterize(buildings: Sequence[Polygon], config: StaticMapConfig) -> Occupanc
         j1 = min(int(np.ceil((gy1 - y0) / res)), ny - 1)
         cx = x0 + (np.arange(i0, i1 + 1) + 0.5) * res
         cy = y0 + (np.arange(j0, j1 + 1) + 0.5) * res
-        gx, gy = np.meshgrid(cx, cy)
-        occ[j0:j1 + 1, i0:i1 + 1] |= shapely.contains_xy(g, gx, gy)
+        occ[j0:j1 + 1, i0:i1 + 1] |= contains_centres(g, cx, cy)
     return OccupancyGrid(np.array([x0, y0]), res, occ)
+
+
+#: Tile sizes (cells) of :func:`contains_centres`: tiles are classified whole, mixed tiles are
+#: split into the next size, the last level cell by cell.
+_TILES = (64, 8)
+
+
+def contains_centres(geom, cx: np.ndarray, cy: np.ndarray) -> np.ndarray:
+    """``shapely.contains_xy(geom, *np.meshgrid(cx, cy))``, classifying whole tiles first.
+
+    A tile of cell centres whose bounding box lies in the interior of ``geom``
+    (``contains_properly``) is all inside; one whose box is ``disjoint`` from ``geom`` is all
+    outside; only the tiles that straddle the boundary are tested point by point. GEOS decides
+    all three predicates exactly on the same coordinates, so the result is the same.
+
+    Parameters
+    ----------
+    geom : shapely geometry
+        Prepared (``shapely.prepare``) for speed.
+    cx, cy : (nx,), (ny,) float arrays
+        Increasing cell-centre coordinates (m).
+
+    Returns
+    -------
+    (ny, nx) bool array
+    """
+    ny, nx = len(cy), len(cx)
+    out = np.zeros((ny, nx), bool)
+    tiles = [(0, ny, 0, nx)]
+    for size in _TILES:
+        split = [(ja, min(ja + size, jb), ia, min(ia + size, ib))
+                 for j0, jb, i0, ib in tiles
+                 for ja in range(j0, jb, size) for ia in range(i0, ib, size)]
+        whole = [t for t in split if t[1] - t[0] >= 2 and t[3] - t[2] >= 2]
+        tiles = [t for t in split if not (t[1] - t[0] >= 2 and t[3] - t[2] >= 2)]
+        if whole:
+            w = np.array(whole)
+            boxes = shapely.box(cx[w[:, 2]], cy[w[:, 0]], cx[w[:, 3] - 1], cy[w[:, 1] - 1])
+            inside = shapely.contains_properly(geom, boxes)
+            outside = shapely.disjoint(geom, boxes)
+            for (ja, jb, ia, ib), yes in zip(whole, inside, strict=True):
+                if yes:
+                    out[ja:jb, ia:ib] = True
+            tiles += [t for t, yes, no in zip(whole, inside, outside, strict=True)
+                      if not (yes or no)]
+    for ja, jb, ia, ib in tiles:
+        gx, gy = np.meshgrid(cx[ia:ib], cy[ja:jb])
+        out[ja:jb, ia:ib] = shapely.contains_xy(geom, gx, gy)
+    return out
