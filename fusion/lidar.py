@@ -179,10 +179,11 @@ class Lidar:
                                  np.ascontiguousarray(prow, np.int64), LABEL_NONE,
                                  LABEL_BUILDING, LABEL_CLUTTER)
             if noisy:
-                nz = rng.normal(0.0, c.range_sigma_m, rng_m.shape)
+                # Generator.normal(0, s) is 0 + s * standard_normal(), draw for draw.
+                z = rng.standard_normal(rng_m.shape)
                 u = rng.random(rng_m.shape)
-                rng_m = add_noise(rng_m, code, nz, u, float(c.dropout_prob), float(reach),
-                                  LABEL_NONE)
+                rng_m = add_noise(rng_m, code, z, float(c.range_sigma_m), u,
+                                  float(c.dropout_prob), float(reach), LABEL_NONE)
             return rng_m, code
         code = np.full(lab.shape, LABEL_NONE, np.int64)
         hit = lab >= 0

@@ -33,14 +33,15 @@ def label_returns(lab, n_building_segments, n_segments, n_circles, person_row, l
 
 
 @numba.njit(**JIT)
-def add_noise(range_m, code, noise, uniform, dropout_prob, reach_m, label_none):
-    """``range_m + noise``; beams whose ``uniform < dropout_prob`` or beyond ``reach_m``
-    return nothing (``inf``, ``label_none``). ``code`` is updated in place."""
+def add_noise(range_m, code, z, sigma_m, uniform, dropout_prob, reach_m, label_none):
+    """``range_m + (0.0 + sigma_m z)`` (numpy's ``normal(0.0, sigma_m)`` from the standard
+    normal draws ``z``); beams whose ``uniform < dropout_prob`` or beyond ``reach_m`` return
+    nothing (``inf``, ``label_none``). ``code`` is updated in place."""
     nf, nb = range_m.shape
     out = np.empty((nf, nb))
     for f in range(nf):
         for b in range(nb):
-            r = range_m[f, b] + noise[f, b]
+            r = range_m[f, b] + (0.0 + sigma_m * z[f, b])
             if uniform[f, b] < dropout_prob or r > reach_m:
                 r = np.inf
                 code[f, b] = label_none
