@@ -208,8 +208,8 @@ class DynamicMeansConfig:
     the full ``lidar.max_range_m``."""
     use_blobs: bool = False
     """Cluster blobs of consecutive scan points as weighted points instead of single points:
-    ~12 % faster, but extended objects (benches, wall residue) split differently from the
-    published algorithm (see benchmarks/bench_fusion.py)."""
+    fewer items per frame, but extended objects (benches, wall residue) split differently from
+    the published algorithm (see :mod:`fusion.dynamic_means`)."""
     blob_gap_m: float = 0.15
     """Consecutive scan points closer than this are one blob (``use_blobs``) (m)."""
     alpha: float = 0.5

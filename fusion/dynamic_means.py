@@ -15,11 +15,13 @@ Three layers:
   mean ``y`` costs ``n ||y - theta||^2`` to an active cluster,
   ``gamma n / (gamma + n) ||y - phi||^2 + Q dt`` to revive an old one (the exact objective
   increase, which for n = 1 is the published cost) and ``lambda`` to start a new one.
-  Measured on the synthetic scene (``benchmarks/bench_fusion.py``): on single points it returns
-  the 10-restart reference's partition in 53 of 60 frames at ~1/700 of its time (95 us vs
-  63 ms per frame), so the pipeline runs it on points without restarts. On blobs it is ~12 %
-  faster but splits extended objects (benches, wall residue) differently, often at a lower
-  objective than the reference, so blobs are opt-in (``DynamicMeansConfig.use_blobs``).
+  Measured on the synthetic ROC scene (``benchmarks/bench_fusion.py --dm-quality``): on
+  single points it returns the 10-restart reference's partition in 45 of 60 frames at ~1/500
+  of its time (149 us vs 75 ms per frame in numpy), so the pipeline runs it on points without
+  restarts. On blobs it splits extended objects (benches, wall residue) differently, often at
+  a lower objective than the reference, so blobs are opt-in (``DynamicMeansConfig.use_blobs``).
+  :class:`CompiledDynamicMeans` runs the same variant over a batch of frames in one compiled
+  call (:mod:`fusion.kernels.dynamic_means`), with the same results bit for bit.
 - :class:`DynamicMeans` is the thin stateful shell with ``step(t_s, ...)``: cluster ids that
   persist, births, deaths (unobserved for more than ``T_Q`` frames), revivals, and an
   alpha-beta filter on each centre for velocity.

@@ -27,7 +27,7 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
 - :meth:`FusionPerception.process` takes many snapshots at once and is the same computation
   in larger vectorised batches (up to ``batch_s`` of sensor time each): perception does not
   feed back into SUMO, so the loop should collect snapshots and call it every simulated
-  second or so (``benchmarks/bench_fusion.py`` measures both). Without noise both give
+  second or so (each call has a fixed cost). Without noise both give
   identical output; with noise the random streams are consumed per batch, so the same seed
   and the same calling pattern give the same output, byte for byte.
 - Several shuttles: one perception per shuttle, each with its own ``rng`` child; track ids are
