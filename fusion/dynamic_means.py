@@ -2,7 +2,7 @@
 
 Three layers:
 
-- :func:`dynamic_means_reference` is the algorithm as published (``notes/algorithms.md``):
+- :func:`dynamic_means_reference` is the algorithm as published (Campbell et al. 2013):
   points one by one in random order, a revived old cluster moves at once, iterate
   assignment/update until the objective stops decreasing, keep the best of several random
   restarts. It is the yardstick; it is too slow for 50 Hz x hours.
@@ -15,11 +15,13 @@ Three layers:
   mean ``y`` costs ``n ||y - theta||^2`` to an active cluster,
   ``gamma n / (gamma + n) ||y - phi||^2 + Q dt`` to revive an old one (the exact objective
   increase, which for n = 1 is the published cost) and ``lambda`` to start a new one.
-  Measured on the synthetic scene (``benchmarks/bench_fusion.py``): on single points it returns
-  the 10-restart reference's partition in 53 of 60 frames at ~1/700 of its time (95 us vs
-  63 ms per frame), so the pipeline runs it on points without restarts. On blobs it is ~12 %
-  faster but splits extended objects (benches, wall residue) differently, often at a lower
-  objective than the reference, so blobs are opt-in (``DynamicMeansConfig.use_blobs``).
+  Measured on the synthetic ROC scene (``benchmarks/bench_fusion.py --dm-quality``): on
+  single points it returns the 10-restart reference's partition in 45 of 60 frames at ~1/500
+  of its time (149 us vs 75 ms per frame in numpy), so the pipeline runs it on points without
+  restarts. On blobs it splits extended objects (benches, wall residue) differently, often at
+  a lower objective than the reference, so blobs are opt-in (``DynamicMeansConfig.use_blobs``).
+  :class:`CompiledDynamicMeans` runs the same variant over a batch of frames in one compiled
+  call (:mod:`fusion.kernels.dynamic_means`), with the same results bit for bit.
 - :class:`DynamicMeans` is the thin stateful shell with ``step(t_s, ...)``: cluster ids that
   persist, births, deaths (unobserved for more than ``T_Q`` frames), revivals, and an
   alpha-beta filter on each centre for velocity.
@@ -32,6 +34,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from fusion.config import DynamicMeansConfig
+
+#: An iteration must lower the objective by more than this (m^2) to be kept: stops the
+#: assignment/update loop on changes that are rounding, not improvement.
+_OBJ_TOL = 1e-12
+#: Floor of the time between two observations of a cluster in the alpha-beta filter (s).
+_MIN_DT_S = 1e-6
 
 
 @dataclass
@@ -210,7 +218,7 @@ def dynamic_means_step(
         if obj is None:
             obj = _objective(lab, sums, counts, sse, theta, gamma, phi, age, q, lam, k_old)
         obj2 = _objective(cand, sums, counts, sse, th2, gamma, phi, age, q, lam, k_old)
-        if obj2 >= obj - 1e-12:
+        if obj2 >= obj - _OBJ_TOL:
             break
         lab, theta, n, k, obj = cand, th2, n2, kc, obj2
     return lab, theta, n
@@ -223,7 +231,10 @@ def end_of_step(
     new_ids: np.ndarray,
     config: DynamicMeansConfig,
 ) -> tuple[ClusterState, np.ndarray, np.ndarray]:
-    """Weights, ages and deaths after a step (rule 5 of the notes).
+    """Weights, ages and deaths after a step (the paper's end-of-step update).
+
+    Observed old clusters: ``w <- gamma + n``, age 1; new clusters: ``w <- n``, age 1;
+    unobserved ones: age + 1. A cluster dies when its age exceeds ``T_Q``.
 
     Parameters
     ----------
@@ -350,10 +361,10 @@ def dynamic_means_reference(
             kc = int(used.sum())
             th2, n2 = _centres(nl, y, ones, gamma, phi, k_old, kc)
             o2 = _objective(nl, y, ones, zeros, th2, gamma, phi, age, q, lam, k_old)
-            if o2 >= obj - 1e-12:
+            if o2 >= obj - _OBJ_TOL:
                 break
             lab, theta, n, k, obj = nl, th2, n2, kc, o2
-        if best is None or obj < best[3] - 1e-12:
+        if best is None or obj < best[3] - _OBJ_TOL:
             best = (lab, theta, n, obj)
     if best is None or p == 0:
         return np.zeros(0, np.int64), phi.copy(), np.zeros(k_old), 0.0
@@ -512,7 +523,7 @@ class DynamicMeans:
             o = obs.copy()
             o[k_old:] = False
             fo = f[o]
-            dt = np.maximum(t_s - fo[:, 4], 1e-6)[:, None]
+            dt = np.maximum(t_s - fo[:, 4], _MIN_DT_S)[:, None]
             pred = fo[:, 0:2] + dt * fo[:, 2:4]
             r = theta[o] - pred
             fo[:, 0:2] = pred + cfg.alpha * r
@@ -525,3 +536,84 @@ class DynamicMeans:
         fo = f[oi]
         return ids[lab], ids[oi], fo[:, 0:2], fo[:, 2:4], n[oi]
 
+
+    def cluster_frames(
+        self,
+        frame_t_s: np.ndarray,
+        bounds: np.ndarray,
+        sums: np.ndarray,
+        counts: np.ndarray,
+        sse: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`step` over consecutive frames, with the observed clusters of all of them.
+
+        Parameters
+        ----------
+        frame_t_s : (f,) float array
+            Frame times (s), increasing.
+        bounds : (f + 1,) int array
+            Frame ``i`` has the blobs ``bounds[i]:bounds[i + 1]``.
+        sums, counts, sse : arrays
+            Blobs of all frames, as in :meth:`step`.
+
+        Returns
+        -------
+        frame : (r,) int array
+            Frame index (into ``frame_t_s``) of each observed cluster, frames in order.
+        ids : (r,) int array
+            Cluster ids, ascending within a frame.
+        xy, vxy : (r, 2) float arrays
+            Filtered centres (m) and velocities (m/s).
+        n : (r,) float array
+            Points of each cluster in its frame.
+        """
+        c_frame, c_id, c_xy, c_v, c_n = [], [], [], [], []
+        for f in range(len(frame_t_s)):
+            a, b = bounds[f], bounds[f + 1]
+            _, ids, xy, vxy, n = self.step(float(frame_t_s[f]), sums[a:b], counts[a:b], sse[a:b])
+            c_frame.append(np.full(len(ids), f, np.int64))
+            c_id.append(ids)
+            c_xy.append(xy)
+            c_v.append(vxy)
+            c_n.append(n)
+        if not c_frame:
+            z = np.zeros(0, np.int64)
+            return z, z, np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
+        return (np.concatenate(c_frame), np.concatenate(c_id), np.concatenate(c_xy),
+                np.concatenate(c_v), np.concatenate(c_n))
+
+
+class CompiledDynamicMeans(DynamicMeans):
+    """:class:`DynamicMeans` whose :meth:`cluster_frames` runs in one compiled call.
+
+    Same state, same results bit for bit (:mod:`fusion.kernels.dynamic_means`); :meth:`step`
+    is inherited (the numpy reference), so both can be mixed on one object.
+    """
+
+    def cluster_frames(
+        self,
+        frame_t_s: np.ndarray,
+        bounds: np.ndarray,
+        sums: np.ndarray,
+        counts: np.ndarray,
+        sse: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        from fusion.kernels.dynamic_means import dm_frames
+
+        cfg = self.config
+        s = self.state
+        f64 = np.float64
+        out = dm_frames(
+            np.ascontiguousarray(frame_t_s, f64), np.ascontiguousarray(bounds, np.int64),
+            np.ascontiguousarray(sums, f64).reshape(-1, 2), np.ascontiguousarray(counts, f64),
+            np.ascontiguousarray(sse, f64), np.ascontiguousarray(s.ids, np.int64),
+            np.ascontiguousarray(s.phi, f64).reshape(-1, 2), np.ascontiguousarray(s.weight, f64),
+            np.ascontiguousarray(s.age, f64), np.ascontiguousarray(self._filt, f64),
+            self._next_id, float(cfg.lambda_m2), float(cfg.q), float(cfg.tau),
+            float(cfg.t_q_frames), int(cfg.max_iterations), float(cfg.alpha), float(cfg.beta),
+            _OBJ_TOL, _MIN_DT_S, 2.0)
+        ids, phi, weight, age, filt, next_id, *rows = out
+        self.state = ClusterState(ids, phi, weight, age)
+        self._filt = filt
+        self._next_id = int(next_id)
+        return tuple(rows)

@@ -11,6 +11,7 @@ import numpy as np
 
 from fusion.config import LidarConfig
 from fusion.raycast import NO_HIT, cast_scans
+from fusion.static_map import OccupancyGrid
 from fusion.world import StaticWorld
 
 #: Beam label codes besides person row indices (>= 0).
@@ -18,7 +19,14 @@ LABEL_NONE = NO_HIT
 LABEL_BUILDING = -2
 LABEL_CLUTTER = -3
 
-_STRIDE_M = 1.4
+# Leg model of ``body = "legs"`` (our choice, typical adult gait): the legs stand
+# LEG_SPACING_M / 2 either side of the walking line and swing along it in antiphase, each by
+# up to LEG_SWING_M / 2, one full cycle per LEG_STRIDE_M walked; below STANDING_SPEED_MPS a
+# person stands with both legs together.
+LEG_STRIDE_M = 1.4
+LEG_SWING_M = 0.3
+LEG_SPACING_M = 0.2
+STANDING_SPEED_MPS = 0.1
 
 
 def person_circles(
@@ -51,15 +59,16 @@ def person_circles(
     xy = np.asarray(xy, float).reshape(-1, 2)
     n = len(xy)
     if config.body == "circle":
-        return np.c_[xy, np.full(n, config.body_radius_m)], np.arange(n)
+        return np.column_stack([xy, np.full(n, config.body_radius_m)]), np.arange(n)
     v = np.asarray(vxy, float).reshape(-1, 2)
     sp = np.hypot(v[:, 0], v[:, 1])
+    # Walking direction (+x for a person at rest, whose legs do not swing anyway).
     u = np.where(sp[:, None] > 1e-6, v / np.maximum(sp, 1e-6)[:, None], np.array([1.0, 0.0]))
     nrm = np.c_[-u[:, 1], u[:, 0]]
-    swing = 0.3 * np.sin(2 * np.pi * sp * np.asarray(t_s) / _STRIDE_M + phase_rad)
-    swing = np.where(sp > 0.1, swing, 0.0)
-    left = xy + 0.1 * nrm + 0.5 * swing[:, None] * u
-    right = xy - 0.1 * nrm - 0.5 * swing[:, None] * u
+    swing = LEG_SWING_M * np.sin(2 * np.pi * sp * np.asarray(t_s) / LEG_STRIDE_M + phase_rad)
+    swing = np.where(sp > STANDING_SPEED_MPS, swing, 0.0)
+    left = xy + (LEG_SPACING_M / 2) * nrm + 0.5 * swing[:, None] * u
+    right = xy - (LEG_SPACING_M / 2) * nrm - 0.5 * swing[:, None] * u
     circles = np.r_[np.c_[left, np.full(n, config.leg_radius_m)],
                     np.c_[right, np.full(n, config.leg_radius_m)]]
     return circles, np.r_[np.arange(n), np.arange(n)]
@@ -72,10 +81,18 @@ class Lidar:
     ----------
     config : LidarConfig
         Sensor parameters.
+    rng : numpy.random.Generator, optional
+        Source of the range noise and dropouts, used when :meth:`measure` is not given one.
+    compiled : bool
+        Cast with the compiled kernel (:func:`fusion.kernels.raycast.cast_scans`) instead of
+        the numpy reference :func:`fusion.raycast.cast_scans`; the scans are the same.
     """
 
-    def __init__(self, config: LidarConfig) -> None:
+    def __init__(self, config: LidarConfig, rng: np.random.Generator | None = None,
+                 compiled: bool = False) -> None:
         self.config = config
+        self.rng = rng
+        self.compiled = compiled
 
     @property
     def beam_angles_rad(self) -> np.ndarray:
@@ -114,7 +131,7 @@ class Lidar:
         t_s : (f,) float array
             Frame times (s).
         rng : numpy.random.Generator, optional
-            Needed when ``noise``.
+            Needed when ``noise`` (default: the sensor's own).
         noise : bool
             Range noise and dropouts on (True) or an exact scan (False).
         person_phase_rad : (n,) float array, optional
@@ -138,14 +155,36 @@ class Lidar:
                  else np.asarray(person_phase_rad, float))
         pc, prow = person_circles(c, person_xy, person_vxy, t_s[pf] if len(pf) else pf, phase)
         circles = np.vstack([world.circles, pc])
-        circle_frame = np.r_[np.full(len(world.circles), -1, np.int64), pf[prow]]
+        circle_frame = np.concatenate([np.full(len(world.circles), -1, np.int64), pf[prow]])
         step = np.radians(c.resolution_deg)
         reach = c.max_range_m if max_range_m is None else min(max_range_m, c.max_range_m)
-        rng_m, lab = cast_scans(
+        if self.compiled:
+            from fusion.kernels.raycast import cast_scans as cast
+        else:
+            cast = cast_scans
+        rng_m, lab = cast(
             sensor_xy, sensor_yaw, -np.radians(c.fov_deg) / 2, step, c.n_beams,
             reach, world.segments, circles, circle_frame, world.one_sided,
         )
         ns, nc = len(world.segments), len(world.circles)
+        noisy = noise and c.range_sigma_m + c.dropout_prob > 0
+        if noisy:
+            rng = self.rng if rng is None else rng
+            if rng is None:
+                raise ValueError("Lidar.measure: rng is required when noise=True")
+        if self.compiled:
+            from fusion.kernels.lidar import add_noise, label_returns
+
+            code = label_returns(lab, world.n_building_segments, ns, nc,
+                                 np.ascontiguousarray(prow, np.int64), LABEL_NONE,
+                                 LABEL_BUILDING, LABEL_CLUTTER)
+            if noisy:
+                # Generator.normal(0, s) is 0 + s * standard_normal(), draw for draw.
+                z = rng.standard_normal(rng_m.shape)
+                u = rng.random(rng_m.shape)
+                rng_m = add_noise(rng_m, code, z, float(c.range_sigma_m), u,
+                                  float(c.dropout_prob), float(reach), LABEL_NONE)
+            return rng_m, code
         code = np.full(lab.shape, LABEL_NONE, np.int64)
         hit = lab >= 0
         is_bld = hit & (lab < world.n_building_segments)
@@ -153,9 +192,7 @@ class Lidar:
         code[hit & (lab >= world.n_building_segments) & (lab < ns + nc)] = LABEL_CLUTTER
         is_p = hit & (lab >= ns + nc)
         code[is_p] = prow[lab[is_p] - ns - nc]
-        if noise and c.range_sigma_m + c.dropout_prob > 0:
-            if rng is None:
-                raise ValueError("Lidar.measure: rng is required when noise=True")
+        if noisy:
             rng_m = rng_m + rng.normal(0.0, c.range_sigma_m, rng_m.shape)
             drop = rng.random(rng_m.shape) < c.dropout_prob
             drop |= rng_m > reach
@@ -197,3 +234,43 @@ def scan_points(
     a = np.asarray(sensor_yaw, float)[f] + np.asarray(beam_angles_rad, float)[b]
     xy = np.c_[sensor_xy[f, 0] + r * np.cos(a), sensor_xy[f, 1] + r * np.sin(a)]
     return xy, f, b
+
+
+def free_points(
+    range_m: np.ndarray,
+    beam_angles_rad: np.ndarray,
+    sensor_xy: np.ndarray,
+    sensor_yaw: np.ndarray,
+    static_map: OccupancyGrid,
+    compiled: bool = False,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`scan_points` without the points in occupied cells of the static map.
+
+    Parameters
+    ----------
+    range_m, beam_angles_rad, sensor_xy, sensor_yaw
+        As in :func:`scan_points` (the localized sensor pose).
+    static_map : OccupancyGrid
+        The static-map filter.
+    compiled : bool
+        One compiled loop (:func:`fusion.kernels.lidar.free_points`) instead of numpy; same
+        points.
+
+    Returns
+    -------
+    xy, frame, beam
+        As in :func:`scan_points`, free points only.
+    """
+    if compiled:
+        from fusion.kernels.lidar import free_points as kernel
+
+        g = static_map
+        return kernel(np.ascontiguousarray(range_m, np.float64),
+                      np.ascontiguousarray(beam_angles_rad, np.float64),
+                      np.ascontiguousarray(sensor_xy, np.float64).reshape(-1, 2),
+                      np.ascontiguousarray(sensor_yaw, np.float64),
+                      np.ascontiguousarray(g.origin_xy, np.float64), float(g.resolution_m),
+                      np.ascontiguousarray(g.occupied, np.bool_))
+    pts, fr, bm = scan_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw)
+    keep = ~static_map.is_occupied(pts)
+    return pts[keep], fr[keep], bm[keep]

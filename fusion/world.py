@@ -17,11 +17,23 @@ import shapely
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.polygon import orient
 
-from sumo_net.errors import InputError
+from fusion.errors import FusionConfigError
 
 #: Clutter kinds and their shape: circles (cx, cy, r) or segments (ax, ay, bx, by).
 CIRCLE_KINDS = ("tree", "pole")
 SEGMENT_KINDS = ("bench", "bicycle")
+
+# Clutter sizes in the LIDAR's beam plane (our choice, typical street furniture): tree trunks
+# of a radius uniform in TREE_RADIUS_M, poles of POLE_RADIUS_M, benches and parked bicycles as
+# segments of BENCH_LENGTH_M and BICYCLE_LENGTH_M; benches stand along the path, bicycles at up
+# to BICYCLE_SKEW_RAD from it.
+TREE_RADIUS_M = (0.12, 0.3)
+POLE_RADIUS_M = 0.06
+BENCH_LENGTH_M = 1.6
+BICYCLE_LENGTH_M = 1.75
+BICYCLE_SKEW_RAD = 0.3
+#: The path direction at an object is taken over this distance either side of it (m).
+_TANGENT_HALF_BASE_M = 0.5
 
 
 @dataclass(frozen=True)
@@ -128,10 +140,23 @@ class StaticWorld:
             look = np.ones(len(cir), bool)
         return StaticWorld(seg, one, cir, len(bseg), look)
 
-    def near(self, xy: np.ndarray, radius_m: float) -> StaticWorld:
-        """The primitives within ``radius_m`` of any of the points ``xy`` ((n, 2), m)."""
+    def near(self, xy: np.ndarray, radius_m: float, compiled: bool = False) -> StaticWorld:
+        """The primitives within ``radius_m`` of any of the points ``xy`` ((n, 2), m).
+
+        Kept: those within ``radius_m`` plus the points' largest distance from their mean, of
+        that mean. ``compiled``: the distances in one compiled loop
+        (:func:`fusion.kernels.world.near_masks`), same selection.
+        """
         xy = np.asarray(xy, float).reshape(-1, 2)
         c = xy.mean(axis=0)
+        if compiled and len(xy):
+            from fusion.kernels.world import near_masks
+
+            ks, kc = near_masks(np.ascontiguousarray(xy), np.ascontiguousarray(c),
+                                float(radius_m), self.segments, self.circles)
+            nb = int(ks[: self.n_building_segments].sum())
+            return StaticWorld(self.segments[ks], self.one_sided[ks], self.circles[kc], nb,
+                               self.lookalike[kc])
         rad = radius_m + float(np.max(np.hypot(*(xy - c).T))) if len(xy) else radius_m
         seg = self.segments
         if len(seg):
@@ -199,11 +224,12 @@ def place_clutter(
     Clutter
     """
     if density_per_100m < 0:
-        raise InputError(f"clutter: density_per_100m must be >= 0, got {density_per_100m}")
+        raise FusionConfigError(f"clutter: density_per_100m must be >= 0, got {density_per_100m}",
+                                field="density_per_100m")
     p = np.asarray(kinds_prob, float)
     if p.shape != (4,) or (p < 0).any() or p.sum() <= 0:
-        raise InputError("clutter: kinds_prob must be 4 non-negative numbers (tree, pole, "
-                         "bench, bicycle)")
+        raise FusionConfigError("clutter: kinds_prob must be 4 non-negative numbers (tree, pole, "
+                                "bench, bicycle)", field="kinds_prob")
     p = p / p.sum()
     if (isinstance(network_or_paths, tuple) and len(network_or_paths) == 4
             and all(np.isscalar(v) for v in network_or_paths)):
@@ -219,8 +245,9 @@ def place_clutter(
                 continue
             s = rng.uniform(0, line.length, n)
             a = shapely.line_interpolate_point(line, s)
-            b = shapely.line_interpolate_point(line, np.minimum(s + 0.5, line.length))
-            a0 = shapely.line_interpolate_point(line, np.maximum(s - 0.5, 0.0))
+            b = shapely.line_interpolate_point(line, np.minimum(s + _TANGENT_HALF_BASE_M,
+                                                                line.length))
+            a0 = shapely.line_interpolate_point(line, np.maximum(s - _TANGENT_HALF_BASE_M, 0.0))
             pa = shapely.get_coordinates(a)
             tb = shapely.get_coordinates(b) - shapely.get_coordinates(a0)
             tb /= np.maximum(np.hypot(*tb.T), 1e-9)[:, None]
@@ -233,9 +260,10 @@ def place_clutter(
         heading = np.concatenate(hds) if hds else np.zeros(0)
     n = len(xy)
     kind = rng.choice(4, size=n, p=p)
-    radius = np.where(kind == 0, rng.uniform(0.12, 0.3, n), 0.06)
-    length = np.where(kind == 2, 1.6, 1.75)
-    heading = heading + np.where(kind == 3, rng.uniform(-0.3, 0.3, n), 0.0)
+    radius = np.where(kind == 0, rng.uniform(*TREE_RADIUS_M, n), POLE_RADIUS_M)
+    length = np.where(kind == 2, BENCH_LENGTH_M, BICYCLE_LENGTH_M)
+    heading = heading + np.where(kind == 3, rng.uniform(-BICYCLE_SKEW_RAD, BICYCLE_SKEW_RAD, n),
+                                 0.0)
     if buildings and n:
         union = shapely.union_all([b.buffer(clearance_m) for b in buildings])
         bad = shapely.intersects_xy(union, xy[:, 0], xy[:, 1])
