@@ -7,6 +7,11 @@ alternate (baseline, run, baseline, run, ...) so machine noise hits both; median
 
     python benchmarks/bench_run.py --duration 3600 --repeats 3
     python benchmarks/bench_run.py --duration 3600 --repeats 3 --perception fusion
+    python benchmarks/bench_run.py --duration 3600 --repeats 3 --net A.net.xml --net B.net.xml
+
+With ``--net`` (repeatable) the scenario runs on each given network in turn (e.g. imported
+OpenStreetMap extracts of growing size), and a last table shows how the wall time per
+simulated hour of SUMO's stepping and of the run grows with the total path length.
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ import statistics
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.cosim import SUMO_OPTIONS, write_sumo_files
@@ -46,35 +53,71 @@ def full_run(cfg, net, workdir: Path) -> tuple[float, int, int]:
     return time.perf_counter() - t0, len(res.tracks), res.truth_polls
 
 
+def bench_net(cfg, net, repeats: int, tmp: Path, label: str) -> dict:
+    """Medians of ``repeats`` alternating stepping-only / bare-stepping / run measurements."""
+    base_t, bare_t, run_t = [], [], []
+    for k in range(repeats):
+        base_t.append(stepping_only(cfg, net, tmp / f"{label}b{k}", 12345))
+        bare_t.append(stepping_only(cfg, net, tmp / f"{label}n{k}", 12345, detectors=False))
+        t, rows, polls = full_run(cfg, net, tmp / f"{label}r{k}")
+        run_t.append(t)
+        print(f"  repeat {k}: stepping {base_t[-1]:.2f} s (no detectors {bare_t[-1]:.2f} s), "
+              f"campus-mod run {t:.2f} s ({rows} track rows, {polls} truth polls)", flush=True)
+    return {"stepping": statistics.median(base_t), "bare": statistics.median(bare_t),
+            "run": statistics.median(run_t)}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=1800.0, help="simulated seconds")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--perception", choices=["oracle", "fusion"], default="oracle")
+    ap.add_argument("--net", action="append", type=Path, metavar="FILE.net.xml",
+                    help="run the scenario on this network instead of its own (repeatable: "
+                    "one block per network, then the scaling with total path length)")
     a = ap.parse_args()
     cfg, base = load_scenario()
     cfg = replace(cfg, duration_s=a.duration,
                   perception=replace(cfg.perception, mode=a.perception))
-    net = load_network(cfg.map_path(base))
-    base_t, bare_t, run_t = [], [], []
+    nets = [(p.name, replace(cfg, map=str(p.resolve()))) for p in a.net] if a.net else \
+        [(cfg.map, cfg)]
+    rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for k in range(a.repeats):
-            base_t.append(stepping_only(cfg, net, Path(tmp) / f"b{k}", 12345))
-            bare_t.append(stepping_only(cfg, net, Path(tmp) / f"n{k}", 12345, detectors=False))
-            t, rows, polls = full_run(cfg, net, Path(tmp) / f"r{k}")
-            run_t.append(t)
-            print(f"repeat {k}: stepping {base_t[-1]:.2f} s (no detectors {bare_t[-1]:.2f} s), "
-                  f"campus-mod run {t:.2f} s ({rows} track rows, {polls} truth polls)")
-    mb, mn, mr = (statistics.median(x) for x in (base_t, bare_t, run_t))
-    print(f"\n{a.duration:.0f} measured s (+{cfg.warmup_s:.0f} s warm-up in both), "
-          f"{len(net.links)} links, step {cfg.step_s} s; medians of {a.repeats}:")
-    print(f"  SUMO stepping alone (net + demand + E1 counters): {mb:7.2f} s")
-    print(f"  SUMO stepping alone (net + demand, no detectors): {mn:7.2f} s")
-    print(f"  campus-mod run, {a.perception} perception:{' ' * (15 - len(a.perception))}"
-          f"{mr:7.2f} s")
-    print(f"  ratio run / stepping: {mr / mb:.2f}   (vs no detectors: {mr / mn:.2f})")
-    print(f"  real-time factor of the run: {(a.duration + cfg.warmup_s) / mr:.0f}x "
-          f"(perception runs only after the warm-up: {a.duration / mr:.0f}x per measured s)")
+        for i, (name, c) in enumerate(nets):
+            net = load_network(c.map_path(base))
+            print(f"{name}: {len(net.links)} links, total path length "
+                  f"{net.total_path_length_m:.0f} m, {len(net.drive_links)} drive links",
+                  flush=True)
+            m = bench_net(c, net, a.repeats, Path(tmp), f"n{i}")
+            rows.append((name, net, m))
+            hours = (a.duration + c.warmup_s) / 3600.0
+            print(f"{a.duration:.0f} measured s (+{c.warmup_s:.0f} s warm-up in both), "
+                  f"{len(net.links)} links, step {c.step_s} s; medians of {a.repeats}:")
+            print(f"  SUMO stepping alone (net + demand + E1 counters): {m['stepping']:7.2f} s")
+            print(f"  SUMO stepping alone (net + demand, no detectors): {m['bare']:7.2f} s")
+            print(f"  campus-mod run, {a.perception} perception:{' ' * (15 - len(a.perception))}"
+                  f"{m['run']:7.2f} s")
+            print(f"  ratio run / stepping: {m['run'] / m['stepping']:.2f}   (vs no detectors: "
+                  f"{m['run'] / m['bare']:.2f})")
+            print(f"  per simulated hour: run {m['run'] / hours:.1f} s, stepping "
+                  f"{m['stepping'] / hours:.1f} s")
+            print(f"  real-time factor of the run: {(a.duration + c.warmup_s) / m['run']:.0f}x "
+                  f"(perception runs only after the warm-up: {a.duration / m['run']:.0f}x per "
+                  "measured s)\n", flush=True)
+    if len(rows) > 1:
+        hours = (a.duration + cfg.warmup_s) / 3600.0
+        print("scaling with total path length (wall s per simulated hour):")
+        print(f"  {'network':32s} {'path m':>8s} {'links':>6s} {'stepping':>9s} {'run':>8s} "
+              f"{'run/step':>8s} {'run s/km':>9s}")
+        for name, net, m in rows:
+            km = net.total_path_length_m / 1000.0
+            print(f"  {name:32s} {net.total_path_length_m:8.0f} {len(net.links):6d} "
+                  f"{m['stepping'] / hours:9.1f} {m['run'] / hours:8.1f} "
+                  f"{m['run'] / m['stepping']:8.2f} {m['run'] / hours / km:9.1f}")
+        x = np.log([n.total_path_length_m for _, n, _ in rows])
+        for key in ("stepping", "run"):
+            y = np.log([m[key] for _, _, m in rows])
+            print(f"  {key}: wall time ~ (path length)^{np.polyfit(x, y, 1)[0]:.2f}")
 
 
 if __name__ == "__main__":

@@ -237,7 +237,7 @@ class ShuttleConfig:
     lookahead_links : int
         ``width_gain``: how many links ahead it plans (>= 1).
     start_links : tuple of str
-        Link each shuttle starts on (default: spread over the drivable links).
+        Drive link each shuttle starts on (default: drawn from the drive links).
     length_m : float
         Vehicle length (m).
     """

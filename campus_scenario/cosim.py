@@ -1,8 +1,9 @@
 """The co-simulation loop: SUMO walks and drives, Python steers the shuttles and perceives.
 
 Per SUMO step the loop (1) records ground-truth link entries (event-driven, see
-:mod:`campus_scenario.groundtruth`), (2) steers each shuttle at the end of each link with the
-policy (``setRoute([current, next])``, so it never arrives), (3) logs each shuttle's pose and
+:mod:`campus_scenario.groundtruth`), (2) steers each shuttle by drive links with the policy
+(its route always reaches beyond the drive link it is on, so it never arrives; if SUMO still
+removes it, the run fails), (3) logs each shuttle's pose and
 (4) asks perception for the tracks it sees, from a SUMO context subscription of the persons
 near the shuttle. Stationary counters are SUMO's own E1 loops, read after the run. What the
 loop writes for SUMO (routes, detectors, a ``.sumocfg``) lands in ``workdir`` so that the same
@@ -39,7 +40,7 @@ from campus_scenario.policy import ShuttlePolicy, make_policy
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork, lane_edge
+from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge, natural_key
 from sumo_net.session import NearbyPersons, SumoSession
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without
@@ -183,22 +184,35 @@ def check_scenario(cfg: ScenarioConfig, net: PedestrianNetwork
             cfg.demand, cfg.duration_s)))
     routes = resolve_routes(net, cfg.demand)
     check_demand_size(net, routes, cfg.demand, cfg.walkers)
-    if cfg.shuttle.start_links or not net.drivable_links:  # draws nothing: checks, or raises
+    if cfg.shuttle.start_links or not net.drive_links:  # draws nothing: checks, or raises
         start_links(cfg, net, np.random.default_rng(0))
     return cfg, routes
 
 
 def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
                 rng: np.random.Generator) -> list[str]:
-    """The link each shuttle starts on (configured, or drawn without replacement)."""
-    drivable = [lk.id for lk in net.drivable_links]
+    """The drive link each shuttle starts on (configured, or drawn without replacement).
+
+    Drawn from :attr:`PedestrianNetwork.drive_links` (the largest strongly connected part of
+    the shuttle's network, so it can drive on from anywhere it starts), in link-id order.
+
+    Raises
+    ------
+    InputError
+        No drive link, or a configured start that is not one.
+    """
+    drivable = sorted(net.drive_links, key=natural_key)
     if not drivable:
         src = net.source or "network"
-        raise InputError(f"{src}: the shuttle can drive nowhere (no link has a lane for it)")
+        raise InputError(f"{src}: the shuttle can drive nowhere (no lane allows its vehicle "
+                         f"class {SHUTTLE_VCLASS!r} on a loop it can drive round)")
     if cfg.shuttle.start_links:
         for lid in cfg.shuttle.start_links:
-            if lid not in net.links or not net.link(lid).drivable:
-                raise InputError(f"shuttle.start_links: {lid!r} is not a drivable link")
+            if lid not in net.drive_links:
+                raise InputError(f"shuttle.start_links: {lid!r} is not a drive link of the "
+                                 f"shuttle's strongly connected network (drive links look "
+                                 f"like {drivable[0]!r}; `campus-mod net info` lists why "
+                                 "some are left out)")
         return list(cfg.shuttle.start_links)
     k = cfg.shuttle.count
     idx = rng.choice(len(drivable), size=k, replace=k > len(drivable))
@@ -217,17 +231,48 @@ class Session(Protocol):
     def departed_person_ids(self) -> tuple[str, ...]: ...
     def arrived_person_ids(self) -> tuple[str, ...]: ...
     def person_road(self, pid: str) -> str: ...
+    def person_lane(self, pid: str) -> str: ...
     def person_lane_position(self, pid: str) -> float: ...
     def person_speed_factor(self, pid: str) -> float: ...
     def set_person_speed(self, pid: str, speed_mps: float) -> None: ...
     def vehicle_id_list(self) -> tuple[str, ...]: ...
+    def arrived_vehicle_ids(self) -> tuple[str, ...]: ...
     def vehicle_pose(self, vid: str) -> tuple[float, float, float]: ...
     def vehicle_road(self, vid: str) -> str: ...
+    def vehicle_route_index(self, vid: str) -> int: ...
     def add_vehicle(self, vid: str, edges: Sequence[str], type_id: str = ...,
                     depart_pos: float = ..., speed_mps: float | None = ...) -> None: ...
     def set_route(self, vid: str, edges: Sequence[str]) -> None: ...
     def subscribe_persons_near(self, vid: str, radius_m: float) -> None: ...
     def persons_near(self, vid: str) -> NearbyPersons: ...
+
+
+#: The shuttle's route always reaches this many steps of driving beyond the end of the drive
+#: link it is on: the loop steers only between steps, and a shuttle whose route ends within
+#: one step's reach arrives (SUMO removes it). Two steps leave one step of margin.
+ROUTE_AHEAD_STEPS = 2.0
+
+
+@dataclass
+class _Plan:
+    """Where one shuttle is routed: the drive links of its SUMO route, in order.
+
+    ``first[k]`` is the SUMO route index (passed edges included: SUMO keeps them) of the first
+    edge of ``links[k]``; ``cur`` indexes the link it is on. Every planned link after the
+    first was chosen by the policy after its predecessor.
+    """
+
+    links: list[str]
+    first: list[int]
+    cur: int = 0
+
+    def end(self, net: PedestrianNetwork) -> int:
+        """SUMO route length (edges) of the plan."""
+        return self.first[-1] + len(net.drive_link(self.links[-1]).edges)
+
+    def ahead_m(self, net: PedestrianNetwork) -> float:
+        """Length of the planned links after the current one (m)."""
+        return float(sum(net.drive_link(x).length_m for x in self.links[self.cur + 1:]))
 
 
 class CoSimulation:
@@ -237,8 +282,13 @@ class CoSimulation:
     the measurement begins (:meth:`begin_measurement`: ground truth's snapshot of who has
     passed each counter, then the shuttles start); then, for every running shuttle, its pose
     is logged (:meth:`log_pose`), its first step subscribes to the persons near it, and every
-    later step steers it at the end of a link (:meth:`steer`) and hands its surroundings to
-    perception (:meth:`perceive`).
+    later step steers it (:meth:`steer`) and hands its surroundings to perception
+    (:meth:`perceive`).
+
+    Steering is by drive links (:attr:`PedestrianNetwork.drive_links`, chains of SUMO edges):
+    a shuttle's SUMO route is the whole drive link it is on plus at least the next one, and
+    always reaches :data:`ROUTE_AHEAD_STEPS` steps of driving beyond the end of the current
+    link, so that it cannot arrive even where it passes several short edges in one step.
 
     Parameters
     ----------
@@ -247,7 +297,7 @@ class CoSimulation:
     perception : Perception
     truth : TruthRecorder
     starts : list of str
-        The link each shuttle starts on; shuttle ``k`` is ``gem{k}``.
+        The drive link each shuttle starts on; shuttle ``k`` is ``gem{k}``.
     speed_mps : float
         Shuttle speed held by SUMO.
     policy_rng : numpy.random.Generator
@@ -269,21 +319,45 @@ class CoSimulation:
         self.policy_rng = policy_rng
         self.warmup_steps = int(warmup_steps)
         self.radius_m = float(perception.candidate_radius_m)
-        self.edge_link = {lk.drive_edge: lk.id for lk in net.drivable_links}
+        self.ahead_m = ROUTE_AHEAD_STEPS * self.speed_mps * truth.step_s
         self.poses: list[tuple[float, str, float, float, float]] = []
         self.at_start: dict[tuple[str, int], bool] = {}
-        self._last_road = dict.fromkeys(self.vehicles, "")
+        self.plans: dict[str, _Plan] = {}
+        self._index: dict[str, int] = {}
         self._subscribed: set[str] = set()
         self._k = 0
 
+    def _choose_after(self, vid: str, did: str) -> str:
+        options = self.net.drive_successors.get(did, ())
+        if not options:
+            raise InputError(f"{self.net.source or 'network'}: the shuttle has no drive link "
+                             f"after {did!r} (a dead end outside its strongly connected "
+                             "network)")
+        return self.policy.choose(vid, did, options, self.policy_rng)
+
+    def _extend(self, vid: str, plan: _Plan) -> bool:
+        """Plan the current link's successor, and more until the route reaches far enough
+        beyond the current link; True when links were added."""
+        added = False
+        while len(plan.links) == plan.cur + 1 or plan.ahead_m(self.net) < self.ahead_m:
+            nxt = self._choose_after(vid, plan.links[-1])
+            plan.first.append(plan.end(self.net))
+            plan.links.append(nxt)
+            added = True
+        return added
+
+    def _route(self, plan: _Plan, from_index: int) -> list[str]:
+        edges = [e for x in plan.links for e in self.net.drive_link(x).edges]
+        return edges[from_index - plan.first[0]:]
+
     def start_shuttles(self, s: Session) -> None:
         """Insert every shuttle on its start link, routed to the policy's first choice."""
-        net = self.net
-        for vid, lid in zip(self.vehicles, self.starts, strict=True):
-            self.policy.visited(vid, lid)
-            nxt = self.policy.choose(vid, lid, net.drive_successors[lid], self.policy_rng)
-            s.add_vehicle(vid, [net.link(lid).drive_edge, net.link(nxt).drive_edge],
-                          type_id="gem", speed_mps=self.speed_mps)
+        for vid, did in zip(self.vehicles, self.starts, strict=True):
+            self.policy.visited(vid, did)
+            plan = _Plan([did], [0])
+            self._extend(vid, plan)
+            self.plans[vid] = plan
+            s.add_vehicle(vid, self._route(plan, 0), type_id="gem", speed_mps=self.speed_mps)
 
     def begin_measurement(self, s: Session) -> None:
         """The warm-up is over: note who has passed each counter, start the shuttles."""
@@ -291,7 +365,13 @@ class CoSimulation:
         self.start_shuttles(s)
 
     def step(self, s: Session) -> float:
-        """Advance SUMO one step and do the loop's work; returns the new time (s)."""
+        """Advance SUMO one step and do the loop's work; returns the new time (s).
+
+        Raises
+        ------
+        InputError
+            A shuttle left the simulation (SUMO let it arrive or removed it).
+        """
         if self._k == 0 and self.warmup_steps == 0:
             self.start_shuttles(s)
         t = s.step()
@@ -299,6 +379,9 @@ class CoSimulation:
         self.truth.step(s)
         if self._k == self.warmup_steps:
             self.begin_measurement(s)
+        for vid in s.arrived_vehicle_ids():
+            if vid in self.plans:
+                self._left(vid, t)
         for vid in s.vehicle_id_list():
             pose = s.vehicle_pose(vid)
             self.log_pose(t, vid, pose)
@@ -310,25 +393,42 @@ class CoSimulation:
             self.perceive(s, t, vid, pose)
         return t
 
+    def _left(self, vid: str, t_s: float) -> None:
+        plan = self.plans[vid]
+        raise InputError(
+            f"{self.net.source or 'network'}: shuttle {vid} left the simulation at "
+            f"t={t_s:.1f} s on drive link {plan.links[plan.cur]!r} (SUMO ended its route or "
+            "removed it); nothing would be observed from then on")
+
     def log_pose(self, t_s: float, vid: str, pose: tuple[float, float, float]) -> None:
         """Keep a shuttle's pose of this step (poses.csv)."""
         self.poses.append((t_s, vid, *pose))
 
     def steer(self, s: Session, vid: str) -> None:
-        """On entering a drivable link, tell the policy and route to its next choice.
+        """When a shuttle has entered a new edge of its route, tell the policy about every drive
+        link it has entered since, and extend its route when it no longer reaches far enough.
 
-        The route is always ``[current edge, next edge]``, so the shuttle never arrives.
+        The first time a shuttle is steered it is planned afresh from the link it is on, as
+        though it had just entered it (the policy is told again and chooses again): SUMO
+        inserts a vehicle one step after it is added, and the loop sees it one step later.
         """
-        road = s.vehicle_road(vid)
-        if road == self._last_road[vid]:
+        idx = s.vehicle_route_index(vid)
+        plan = self.plans[vid]
+        first = vid not in self._index
+        if not first and idx == self._index[vid]:
             return
-        self._last_road[vid] = road
-        lid = self.edge_link.get(road)
-        if lid is None:  # inside a junction
-            return
-        self.policy.visited(vid, lid)
-        nxt = self.policy.choose(vid, lid, self.net.drive_successors[lid], self.policy_rng)
-        s.set_route(vid, [road, self.net.link(nxt).drive_edge])
+        self._index[vid] = idx
+        while plan.cur + 1 < len(plan.links) and plan.first[plan.cur + 1] <= idx:
+            plan.cur += 1
+            self.policy.visited(vid, plan.links[plan.cur])
+        if first:
+            self.policy.visited(vid, plan.links[plan.cur])
+            del plan.links[plan.cur + 1:], plan.first[plan.cur + 1:]
+        if plan.cur > 0:  # forget the links behind
+            del plan.links[:plan.cur], plan.first[:plan.cur]
+            plan.cur = 0
+        if self._extend(vid, plan) or first:
+            s.set_route(vid, self._route(plan, idx))
 
     def perceive(self, s: Session, t_s: float, vid: str, pose: tuple[float, float, float]
                  ) -> None:

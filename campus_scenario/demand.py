@@ -19,7 +19,7 @@ import numpy as np
 from campus_scenario.config import DemandConfig, RouteDemand, WalkerConfig
 from campus_scenario.crowd import Crowd, person_speed
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork, lane_edge
+from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge
 
 #: Walker body length (m): SUMO's pedestrian default, written into the walkers' vType.
 PERSON_LENGTH_M = 0.215
@@ -141,26 +141,23 @@ def mean_factor(demand: DemandConfig, duration_s: float) -> float:
 
 
 def walk_edges(net: PedestrianNetwork, route: Route) -> tuple[list[str], bool, bool]:
-    """SUMO edges a route walks, and whether its first/last edge is walked backward.
+    """SUMO edges a route walks, and whether its first/last edge is walked backward
+    (:meth:`sumo_net.network.PedestrianNetwork.walk_edges`).
 
-    Each link is walked on a pedestrian lane whose edge runs FROM->TO when there is one (on a
-    road pair: the sidewalk on the right of the shuttle's lane), else backward along a
-    footpath that runs TO->FROM.
+    Each link is walked along its chain of pieces, on each piece a pedestrian lane whose edge
+    runs FROM->TO when there is one (on a road pair: the sidewalk on the right of the
+    shuttle's lane), else backward along a footpath that runs TO->FROM; between two links
+    that meet at different junctions of a node cluster, across the cluster's short glue edges.
     """
-    edges: list[str] = []
-    backward: list[bool] = []
-    for lid in route.links:
-        lk = net.link(lid)
-        k = lk.lane_forward.index(True) if True in lk.lane_forward else 0
-        edges.append(lane_edge(lk.ped_lanes[k]))
-        backward.append(not lk.lane_forward[k])
-    return edges, backward[0], backward[-1]
+    return net.walk_edges(route.links)
 
 
 def _person_lines(net: PedestrianNetwork, routes: list[Route], walkers: WalkerConfig,
                   lane_lengths: dict[str, float], crowd: Crowd) -> list[str]:
     """``<person>`` plans of a drawn crowd (departure order)."""
     plans = [walk_edges(net, r) for r in routes]
+    # where each link of a route begins in its walk's edge list
+    starts = [_link_starts(net, r) for r in routes]
     index = {lid: i for i, lid in enumerate(net.link_ids)}
     first_pace = [crowd.link_pace_mps[index[r.links[0]]] for r in routes]
     lines = []
@@ -179,9 +176,10 @@ def _person_lines(net: PedestrianNetwork, routes: list[Route], walkers: WalkerCo
             lines.append(f'        <walk edges="{" ".join(edges)}" {lat_attr} '
                          f'arrivalPos="{arrive:.4f}"/>')
         else:
-            k = routes[ri].links.index(net.link_ids[stop_link])
-            lane = _walk_lane(net, net.link_ids[stop_link])
-            x = stop_frac * lane_lengths[edges[k]]
+            li = routes[ri].links.index(net.link_ids[stop_link])
+            lane, j = _walk_lane(net, net.link_ids[stop_link], lane_lengths)
+            k = starts[ri][li] + j
+            x = _clear_of_loop(stop_frac * lane_lengths[edges[k]], lane_lengths[edges[k]])
             lines.append(f'        <walk edges="{" ".join(edges[:k + 1])}" {lat_attr} '
                          f'arrivalPos="{x:.4f}"/>')
             lines.append(f'        <stop lane="{lane}" startPos="{max(0.0, x - 0.5):.4f}" '
@@ -192,10 +190,54 @@ def _person_lines(net: PedestrianNetwork, routes: list[Route], walkers: WalkerCo
     return lines
 
 
-def _walk_lane(net: PedestrianNetwork, lid: str) -> str:
-    """The pedestrian lane a link is walked on (see :func:`walk_edges`)."""
+#: A stop keeps a walker this far (m) from the middle of its lane, where a stationary counter
+#: may stand: its body length plus 0.5 m, one 0.2 s step at the fastest walking speed
+#: (2.5 m/s), so that it never passes the loop in the step in which its walk stage ends.
+#: Measured on the Helsinki extract (2.1-2.9 m lanes, where 5 % of the lane is 0.1-0.15 m):
+#: SUMO's E1 loop did not count walkers whose back passed it in the step their walk ended in.
+STOP_CLEAR_M = PERSON_LENGTH_M + 0.5
+
+
+def _clear_of_loop(x: float, length: float) -> float:
+    """A stop position (m) on a lane of ``length`` moved, if needed, to :data:`STOP_CLEAR_M`
+    from the lane's middle on its own side (and kept on the lane)."""
+    mid = length / 2.0
+    if abs(x - mid) < STOP_CLEAR_M:
+        x = mid - STOP_CLEAR_M if x < mid else mid + STOP_CLEAR_M
+    return min(max(x, 0.0), length)
+
+
+def _link_starts(net: PedestrianNetwork, route: Route) -> list[int]:
+    """Index, in the route's walk (:func:`walk_edges`), of each link's first edge."""
+    out = []
+    for i, lid in enumerate(route.links):
+        before = len(net.walk_edges(route.links[:i + 1])[0])
+        out.append(before - len(_walk_path(net, lid)))
+    return out
+
+
+def _walk_path(net: PedestrianNetwork, lid: str) -> tuple[tuple[str, bool], ...]:
     lk = net.link(lid)
-    return lk.ped_lanes[lk.lane_forward.index(True) if True in lk.lane_forward else 0]
+    if lk.walk_path:
+        return lk.walk_path
+    k = lk.lane_forward.index(True) if True in lk.lane_forward else 0
+    return ((lane_edge(lk.ped_lanes[k]), lk.lane_forward[k]),)
+
+
+def _walk_lane(net: PedestrianNetwork, lid: str, lane_lengths: dict[str, float]
+               ) -> tuple[str, int]:
+    """Where a walker of link ``lid`` may stop: the pedestrian lane it walks on the link's
+    longest piece (on a one-piece link, the lane :func:`walk_edges` walks), and that piece's
+    position in the link's walk path.
+
+    ``lane_lengths`` maps SUMO edge ids to the length of their pedestrian lane (m).
+    """
+    lk = net.link(lid)
+    path = _walk_path(net, lid)
+    j = max(range(len(path)), key=lambda i: (lane_lengths[path[i][0]], -i))
+    edge = path[j][0]
+    lane = next(x for x in lk.ped_lanes if lane_edge(x) == edge)
+    return lane, j
 
 
 def write_routes_file(
@@ -222,7 +264,7 @@ def write_routes_file(
         f'desiredMaxSpeed="{m:.6g}" '
         f'speedFactor="normc(1,{w.speed_sd_mps / m:.6g},{w.speed_min_mps / m:.6g},'
         f'{w.speed_max_mps / m:.6g})" maxSpeed="{w.speed_max_mps * 1.01:.6g}"/>',
-        f'    <vType id="gem" vClass="passenger" length="{shuttle_length_m:.6g}" '
+        f'    <vType id="gem" vClass="{SHUTTLE_VCLASS}" length="{shuttle_length_m:.6g}" '
         f'maxSpeed="{max(shuttle_speed_mps, 1.0):.6g}" accel="{SHUTTLE_ACCEL_MPS2:g}" '
         f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
         'guiShape="passenger/hatchback" color="0,120,255"/>',

@@ -7,6 +7,12 @@ known: it is polled then, and every step only while on a walkingarea or crossing
 metres). When a poll finds it on a new lane, the entry time is interpolated inside the step
 from the distance already walked on the lane: ``t_entry = t - d / v``. Departures are entries
 into the route's first link; arrivals end the last.
+
+A link may be a chain of pieces (:attr:`sumo_net.network.Link.pieces`: SUMO edges joined across
+the walkingareas and crossings of the junctions merged into it). An entry is recorded only when
+a walker's *link* changes: walking on from one piece to the next, across a walkingarea of a
+junction in :attr:`~sumo_net.network.Link.via_junctions`, keeps the link; the walker exits it
+after its last piece.
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import WalkerConfig
+from campus_scenario.counters import counter_piece
 from campus_scenario.crowd import Crowd, person_speed
 from sumo_net.network import PedestrianNetwork, lane_edge
 
@@ -34,9 +41,16 @@ MIN_POLL_SPEED_MPS = 0.05
 @dataclass
 class _Walker:
     road: str
-    link: int  # index of the link it is on (-1 on a junction)
+    link: int  # index of the link it is on (-1 on none: a node's walkingarea or glue lane)
     speed: float
     entry_t: float
+    piece: int = -1  # index into the link's pieces of the path piece walked last
+    forward: bool = True  # it walks its lane in the lane's direction
+
+
+def _junction_of(road: str) -> str:
+    """SUMO junction id of an internal road (``":J_w0"`` -> ``"J"``)."""
+    return road[1:].rsplit("_", 1)[0]
 
 
 @dataclass
@@ -68,7 +82,7 @@ class TruthRecorder:
     desired_speed_mps: float
     person_length_m: float = 0.215
     entries: list[tuple[str, int, float, float]] = field(default_factory=list)
-    exits: list[tuple[str, int, float]] = field(default_factory=list)
+    exits: list[tuple[str, int, float, bool]] = field(default_factory=list)
     polls: int = 0
     crowd: Crowd | None = None
     walkers: WalkerConfig | None = None
@@ -76,11 +90,33 @@ class TruthRecorder:
     def __post_init__(self) -> None:
         self._factor = self.crowd.pace_factor() if self.crowd is not None else {}
         paced = self.crowd is not None and len(np.unique(self.crowd.link_pace_mps)) > 1
-        # (edge, walked forward) -> link index
+        # (edge, walked forward) -> link index, and the index of its piece in that link
         self._edge_link: dict[tuple[str, bool], int] = {}
+        self._edge_piece: dict[tuple[str, bool], int] = {}
+        #: per link: SUMO junctions inside it, and the piece of its counter (None: no counter)
+        self._via: list[frozenset[str]] = []
+        self._counter_piece: list[int | None] = []
+        lane_len = self.net.lane_lengths_m
+        # edges whose pedestrian lanes belong to different links (sidewalks on both sides of
+        # a one-way road that end at different sides of a junction): there the walker's lane,
+        # not its edge, tells its link
+        owners: dict[tuple[str, bool], set[int]] = {}
         for i, lk in enumerate(self.net.links.values()):
             for lane, fwd in zip(lk.ped_lanes, lk.lane_forward, strict=True):
-                self._edge_link[(lane_edge(lane), fwd)] = i
+                owners.setdefault((lane_edge(lane), fwd), set()).add(i)
+        self._split = {e for (e, _f), links in owners.items() if len(links) > 1}
+        #: road key (the edge id, or the lane id on a split edge) -> pedestrian lane length (m)
+        self._len = dict(self.lane_lengths)
+        for i, lk in enumerate(self.net.links.values()):
+            pieces = lk.lane_piece or (0,) * len(lk.ped_lanes)
+            for lane, fwd, k in zip(lk.ped_lanes, lk.lane_forward, pieces, strict=True):
+                key = lane if lane_edge(lane) in self._split else lane_edge(lane)
+                self._edge_link[(key, fwd)] = i
+                self._edge_piece[(key, fwd)] = k
+                if key == lane:
+                    self._len[lane] = lane_len[lane]
+            self._via.append(frozenset(j.split("/")[0] for j in lk.via_junctions))
+            self._counter_piece.append(counter_piece(lk, lane_len) if lane_len else None)
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
         self._paced = paced
@@ -91,7 +127,7 @@ class TruthRecorder:
         for pid in s.arrived_person_ids():
             w = self._walkers.pop(pid, None)
             if w is not None and w.link >= 0:
-                self.exits.append((pid, w.link, t))
+                self._exit(pid, w, t, arrived=True)
         for pid in s.departed_person_ids():
             self._poll(s, pid, t)
         q = self._queue
@@ -100,84 +136,117 @@ class TruthRecorder:
             if pid in self._walkers:
                 self._poll(s, pid, t)
 
+    def _road(self, s: Session, pid: str) -> str:
+        """Where a walker is: its road, or its lane on an edge of several links' lanes."""
+        road = s.person_road(pid)
+        return s.person_lane(pid) if road in self._split else road
+
     def _poll(self, s: Session, pid: str, t: float) -> None:
         self.polls += 1
-        road = s.person_road(pid)
+        road = self._road(s, pid)
         w = self._walkers.get(pid)
         if w is not None and road == w.road:
-            if w.link < 0 and road not in self.lane_lengths:
+            if road not in self._len:
                 heapq.heappush(self._queue, (t + self.step_s, pid))
             else:
-                self._schedule_on_lane(s, pid, road, t, w.speed)
+                self._schedule_on_lane(s, pid, road, t, w)
             return
-        if w is not None and w.link >= 0:
-            self.exits.append((pid, w.link, t))
         speed = w.speed if w is not None else self.desired_speed_mps * s.person_speed_factor(pid)
         if road.startswith(":") or not road:
             # on a walkingarea/crossing: poll every step until it is on its next lane
-            self._walkers[pid] = _Walker(road, -1, speed, t)
+            if w is not None and w.link >= 0 and _junction_of(road) in self._via[w.link]:
+                w.road = road  # inside its link, between two pieces
+            else:
+                if w is not None and w.link >= 0:
+                    self._exit(pid, w, t)
+                self._walkers[pid] = _Walker(road, -1, speed, t)
             heapq.heappush(self._queue, (t + self.step_s, pid))
             return
         pos = s.person_lane_position(pid)
-        length = self.lane_lengths[road]
+        length = self._len[road]
+        if w is not None and w.link >= 0:
+            cont = [f for f in (True, False) if self._edge_link.get((road, f)) == w.link]
+            if cont:
+                # the next piece of the link it is on, walked in the link's direction (a lane
+                # of a few tenths of a metre is crossed in one or two steps: its direction
+                # cannot be told from where on it the walker is found)
+                w.road, w.piece, w.forward = road, self._edge_piece[(road, cont[0])], cont[0]
+                self._schedule_on_lane(s, pid, road, t, w, pos=pos)
+                return
+            self._exit(pid, w, t)
         # a poll finds a walker within one step of the end it entered by
         forward = pos < length / 2.0
+        link = self._edge_link.get((road, forward), -1)
         done = pos if forward else length - pos
         entry_t = t - done / speed if speed > 0 else t
-        link = self._edge_link.get((road, forward), -1)
         if self._paced and w is not None and link >= 0 and pid in self._factor:
             # a new link of its route: the walker takes up that link's pace
             assert self.crowd is not None and self.walkers is not None
             speed = person_speed(self._factor[pid], float(self.crowd.link_pace_mps[link]),
                                  self.walkers)
             s.set_person_speed(pid, speed)
-        self._walkers[pid] = _Walker(road, link, speed, entry_t)
+        w = _Walker(road, link, speed, entry_t,
+                    self._edge_piece[(road, forward)] if link >= 0 else -1, forward)
+        self._walkers[pid] = w
         if link >= 0:
             self.entries.append((pid, link, entry_t, speed))
-        self._schedule_on_lane(s, pid, road, t, speed, pos=pos, forward=forward)
+        self._schedule_on_lane(s, pid, road, t, w, pos=pos)
 
-    def _schedule_on_lane(self, s: Session, pid: str, road: str, t: float, speed: float,
-                          pos: float | None = None, forward: bool | None = None) -> None:
+    def _exit(self, pid: str, w: _Walker, t: float, arrived: bool = False) -> None:
+        """Walker ``pid`` has left its link ``w.link`` (at its end, or arrived there)."""
+        k = self._counter_piece[w.link]
+        # it passed the counter if it walked the counter piece (an arrival walked the link)
+        passed = k is not None and (arrived or w.piece >= k)
+        self.exits.append((pid, w.link, t, passed))
+
+    def _schedule_on_lane(self, s: Session, pid: str, road: str, t: float, w: _Walker,
+                          pos: float | None = None) -> None:
         if pos is None:
             pos = s.person_lane_position(pid)
-        length = self.lane_lengths[road]
-        if forward is None:
-            lk = self._walkers[pid].link
-            forward = lk < 0 or self._is_forward(road, lk)
-        left = (length - pos) if forward else pos
-        v = max(speed, MIN_POLL_SPEED_MPS)
+        length = self._len[road]
+        left = (length - pos) if w.forward else pos
+        v = max(w.speed, MIN_POLL_SPEED_MPS)
         # first step at which it can be off the lane; at least one step ahead
         due = t + max(self.step_s, np.floor(left / v / self.step_s) * self.step_s)
         heapq.heappush(self._queue, (due, pid))
 
-    def _is_forward(self, road: str, link: int) -> bool:
-        return self._edge_link.get((road, True)) == link
-
     def passed_middle(self, s: Session) -> dict[tuple[str, int], bool]:
-        """Now: for each walker believed on a link, has its back passed the middle of its lane?
+        """Now: for each walker believed on a link, has its back passed the middle of its
+        link's counter lane (the lane of the link's counter piece it walks)?
 
-        The walker's road is read afresh: one that has already left its link (not yet polled)
-        has passed the middle, and so has one SUMO no longer knows (it arrived at the end of
-        its last link in a step whose arrivals were not recorded, e.g. an interrupted one).
+        Before the counter piece: no; after it: yes; on it: its lane position against the
+        middle. The walker's road is read afresh: one that has left the lane it was last seen
+        on (not yet polled) has walked that whole piece, and one SUMO no longer knows has
+        walked its whole link (it arrived at the end of its last link in a step whose arrivals
+        were not recorded, e.g. an interrupted one). On a link without a counter: no.
         """
         out: dict[tuple[str, int], bool] = {}
         known = set(s.person_ids())
         for pid, w in self._walkers.items():
             if w.link < 0:
                 continue
-            if pid not in known or s.person_road(pid) != w.road:
+            k = self._counter_piece[w.link]
+            if k is None:
+                out[(pid, w.link)] = False
+                continue
+            if pid not in known:
                 out[(pid, w.link)] = True
                 continue
+            if w.road not in self._len or self._road(s, pid) != w.road:
+                out[(pid, w.link)] = w.piece >= k  # it has walked piece w.piece to its end
+                continue
+            if w.piece != k:
+                out[(pid, w.link)] = w.piece > k
+                continue
             pos = s.person_lane_position(pid)
-            mid, b = self.lane_lengths[w.road] / 2.0, self.person_length_m
-            out[(pid, w.link)] = (pos - b >= mid if self._is_forward(w.road, w.link)
-                                  else pos + b <= mid)
+            mid, b = self._len[w.road] / 2.0, self.person_length_m
+            out[(pid, w.link)] = pos - b >= mid if w.forward else pos + b <= mid
         return out
 
     def passed_by(self, snapshot: dict[tuple[str, int], bool], t_s: float) -> set[tuple[str, int]]:
         """(walker, link) pairs that had passed their link's middle at ``t_s``, given the
         :meth:`passed_middle` snapshot taken then."""
-        done = {(p, li) for p, li, t in self.exits if t <= t_s + 1e-9}
+        done = {(p, li) for p, li, t, passed in self.exits if passed and t <= t_s + 1e-9}
         done.update(k for k, v in snapshot.items() if v)
         return done
 

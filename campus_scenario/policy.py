@@ -17,24 +17,32 @@ from sumo_net.network import PedestrianNetwork
 
 
 class ShuttlePolicy(Protocol):
-    """Chooses each shuttle's next link."""
+    """Chooses each shuttle's next drive link.
+
+    Links are drive-link ids (:attr:`sumo_net.network.PedestrianNetwork.drive_links`; on a map
+    whose roads carry their sidewalks, such as the shipped campus, the walking links' ids).
+    Where a link is too short to be entered unplanned (tenths of a metre at an OpenStreetMap
+    junction), ``choose`` for it comes before ``visited``.
+    """
 
     #: Entries per link so far, fleet-wide (summary.json's ``link_visits``).
     visits: dict[str, int]
 
     def visited(self, vehicle: str, link: str) -> None:
-        """Shuttle ``vehicle`` has entered ``link``."""
+        """Shuttle ``vehicle`` has entered drive link ``link``."""
 
     def choose(self, vehicle: str, link: str, options: tuple[str, ...],
                rng: np.random.Generator) -> str:
-        """The next link among ``options`` (drivable links leaving ``link``'s end)."""
+        """The next drive link among ``options`` (those the shuttle may take at the end of
+        drive link ``link``)."""
 
 
 class LeastVisited:
     """The paper's policy: take the connecting link visited least so far (fleet-wide counts).
 
-    Ties are broken uniformly by the run's generator. A U-turn onto the reverse link is taken
-    only when it is the only option (SUMO builds turnarounds at most junctions).
+    Ties are broken uniformly by the run's generator. A U-turn onto the way back
+    (:meth:`~sumo_net.network.PedestrianNetwork.drive_reverse_id`) is taken only when it is the
+    only option (SUMO builds turnarounds at most junctions, dead ends of two-way roads too).
 
     Parameters
     ----------
@@ -52,7 +60,7 @@ class LeastVisited:
                rng: np.random.Generator) -> str:
         if not options:
             raise ValueError(f"the shuttle has no drivable link after {link}")
-        rev = self.net.link(link).reverse_id
+        rev = self.net.drive_reverse_id(link)
         cand = [o for o in options if o != rev] or list(options)
         counts = np.array([self.visits.get(o, 0) for o in cand])
         best = [o for o, c in zip(cand, counts, strict=True) if c == counts.min()]

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import shapely
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario
@@ -36,7 +37,7 @@ from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_j
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
-from sumo_net.network import load_network
+from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, load_network
 
 
 @dataclass
@@ -133,11 +134,12 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
                        run.timing_s["estimation"])
     if figures if figures is not None else cfg.output.figures:
-        from campus_scenario.figures import plot_link_rates, plot_rate_map
+        from campus_scenario.figures import write_run_figures
 
-        plot_link_rates(est, out / "rates.png",
-                        title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}")
-        plot_rate_map(net, est, out / "map.png", poses=sim.poses)
+        # a figure that fails is a warning: every other output is still written
+        summary["figure_problems"] = write_run_figures(
+            net, est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
+            poses=sim.poses, warn=lambda m: print(f"campus-mod: warning: {m}", file=sys.stderr))
     write_json(summary, out / "summary.json")
     return RunOutput(sim, obs, est, summary)
 
@@ -218,9 +220,63 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "candidate_windows": obs.candidates,
         "pooled_speed_mps": obs.pooled_speed_mps,
         "link_visits": sim.visits,
+        "node_rule": sim.net.node_rule,
+        "shuttle_network": shuttle_coverage(sim.net, est, sim.visits, cfg.observer.range_m),
         "observer_notes": obs.notes,
         "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3),
                      "sumo_stepping": round(sim.sumo_step_wall_s, 3)},
+    }
+
+
+def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str, int],
+                     range_m: float) -> dict[str, Any]:
+    """What the shuttles could drive and what the moving observer saw (summary.json).
+
+    Parameters
+    ----------
+    net : PedestrianNetwork
+    est : DataFrame
+        estimates.csv rows; a link is *observed* when its moving-observer exposure is > 0.
+    visits : dict
+        Drive link id -> entries (the policy's counts).
+    range_m : float
+        Sensing range (m): a link is *in reach* of the drive network when its centre line comes
+        this close to where the shuttle can drive (:attr:`PedestrianNetwork.drive_lines`: its
+        lanes and the junction interiors between them). Where the walking links are separate
+        footways beside the roads, none is driven along, but those beside the roads are seen.
+
+    Returns
+    -------
+    dict
+        ``vclass``; ``drive_links`` (the shuttle's strongly connected network), how many were
+        driven and their length (m); ``drivable_links`` (walking links driven along) and how
+        many of them were observed; ``links_in_reach`` and how many of them were observed;
+        ``observed_links`` of all ``links``.
+    """
+    mo = est[est["method"] == "moving_observer"]
+    seen = dict(zip(mo["link"], mo["exposure_s"].to_numpy(float) > 0, strict=True))
+    drivable = [lk.id for lk in net.drivable_links]
+    lines = list(net.drive_lines) or [
+        d.geometry if d.geometry is not None else net.link(d.link).geometry
+        for d in net.drive_links.values() if d.geometry is not None or d.link in net.links]
+    reach: list[str] = []
+    if lines:
+        area = shapely.union_all(lines).buffer(range_m)
+        geoms = [lk.geometry for lk in net.links.values()]
+        near = shapely.intersects(np.array(geoms, dtype=object), area)
+        reach = [lid for lid, n in zip(net.link_ids, near, strict=True) if n]
+    return {
+        "vclass": SHUTTLE_VCLASS,
+        "drive_links": len(net.drive_links),
+        "drive_links_driven": sum(1 for d in net.drive_links if visits.get(d, 0) > 0),
+        "drive_length_m": round(sum(d.length_m for d in net.drive_links.values()), 3),
+        "drivable_links": len(drivable),
+        "observed_drivable_links": sum(1 for x in drivable if seen.get(x, False)),
+        "links_in_reach": len(reach),
+        "reach_m": range_m,
+        "observed_links_in_reach": sum(1 for x in reach if seen.get(x, False)),
+        "links": len(net.links),
+        "observed_links": int(sum(seen.values())),
     }
 
 
@@ -247,6 +303,14 @@ def format_table(summary: dict[str, Any]) -> str:
     lines.append(f"ground truth: nominal {gt['nominal_rate_per_min']:.3f} ped/min per link "
                  f"(the configured rate, estimates.csv), realised "
                  f"{gt['realised_rate_per_min']:.3f} (entries counted / measured time)")
+    sn = summary.get("shuttle_network")
+    if sn:
+        lines.append(f"shuttle ({sn['vclass']}): drove {sn['drive_links_driven']} of "
+                     f"{sn['drive_links']} drive links; observed {sn['observed_drivable_links']} "
+                     f"of {sn['drivable_links']} links it drives along, "
+                     f"{sn['observed_links_in_reach']} of {sn['links_in_reach']} within "
+                     f"{sn['reach_m']:g} m of its roads, {sn['observed_links']} of "
+                     f"{sn['links']} links")
     state = "complete" if summary["completed"] else "INCOMPLETE (stopped early)"
     lines.append(f"simulated {summary['simulated_s']:.0f} s ({state}); "
                  f"{summary['walkers_entered']} link entries; "

@@ -73,8 +73,14 @@ from shapely.geometry import LineString, Polygon
 
 from sumo_net.errors import InputError
 
-#: SUMO vehicle class the shuttle drives as (a GEM is a small passenger vehicle).
-SHUTTLE_VCLASS = "passenger"
+#: SUMO vehicle class the shuttle drives as. A GEM is a small low-speed vehicle; campus roads
+#: are often OpenStreetMap ``highway=service``, which SUMO's OSM typemap opens to ``delivery``
+#: (and bicycles, pedestrians) but not to ``passenger``. On every other road type of SUMO's OSM
+#: typemaps ``delivery`` may drive where ``passenger`` may, and on authored maps a road lane
+#: that only disallows pedestrians allows both, so ``delivery`` drives everything a passenger
+#: car could plus the service roads (measured on the Helsinki extract of ``tests/data/osm``:
+#: 30 drive links, 1,252 m, against 12 drive links, 613 m, as ``passenger``).
+SHUTTLE_VCLASS = "delivery"
 
 #: Node rules of :func:`load_network` (see the module notes).
 NODE_RULES: tuple[str, ...] = ("junctions", "decisions")
@@ -210,6 +216,12 @@ class DriveLink:
         Sum of the edges' lane lengths (m; junction interiors not counted).
     link : str or None
         Id of the walking link it drives along, if any.
+    reverse : str or None
+        Id of the drive link that runs the same way back (the reverse edges in reverse
+        order), if there is one.
+    geometry : shapely.LineString or None
+        The centre line of the shuttle's lanes along :attr:`edges`, joined across the
+        junctions (m); None for synthetic networks.
     """
 
     id: str
@@ -218,6 +230,8 @@ class DriveLink:
     edges: tuple[str, ...]
     length_m: float
     link: str | None = None
+    reverse: str | None = None
+    geometry: LineString | None = field(default=None, repr=False, compare=False)
 
 
 def lane_edge(lane_id: str) -> str:
@@ -302,6 +316,10 @@ class PedestrianNetwork:
         #: :func:`load_network`; used by :meth:`walk_edges`).
         self._glue: dict[str, nx.Graph] = {}
         self._link_end_junction: dict[tuple[str, str], str] = {}
+        #: Where the shuttle can drive, as centre lines (m): the lanes of its drive links'
+        #: edges and the junction interiors between them (filled by :func:`load_network`;
+        #: empty for synthetic networks, whose drive links run along their links).
+        self.drive_lines: tuple[LineString, ...] = ()
         self._out: dict[str, list[Link]] = defaultdict(list)
         for lk in self.links.values():
             self._out[lk.from_node].append(lk)
@@ -405,6 +423,14 @@ class PedestrianNetwork:
             return self.drive_links[did]
         except KeyError:
             raise KeyError(f"unknown drive link {did!r}") from None
+
+    def drive_reverse_id(self, did: str) -> str | None:
+        """Id of the way back of drive link ``did``: the reverse of its walking link when it
+        drives along one, else :attr:`DriveLink.reverse` (None when there is no way back)."""
+        d = self.drive_link(did)
+        if d.link is not None and d.link in self.links:
+            return self.links[d.link].reverse_id
+        return d.reverse
 
     def node_xy(self, node: str) -> np.ndarray:
         """Position of a node, shape (2,), m."""
@@ -1049,8 +1075,8 @@ def _collapse(warnings: list[str], limit: int = 10) -> list[str]:
 
 
 def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link],
-                   warnings: list[str]) -> tuple[list[DriveLink], dict[str, tuple[str, ...]],
-                                                 set[str]]:
+                   warnings: list[str], vclass: str = SHUTTLE_VCLASS
+                   ) -> tuple[list[DriveLink], dict[str, tuple[str, ...]], set[str]]:
     """Drive links (chains of drive edges), their successors (restricted to the largest
     strongly connected component) and the edge ids of the kept drive links."""
     ids = {e.getID() for e in drive_edges}
@@ -1062,7 +1088,12 @@ def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link
     out_e: dict[str, list[str]] = {}
     in_e: dict[str, list[str]] = defaultdict(list)
     for e in drive_edges:
-        nxt = [f.getID() for f in e.getOutgoing() if f.getID() in ids]
+        # a connection the shuttle may take: its lanes and the connection itself allow its
+        # class (sumolib also lists the sidewalks' connections, and a connection may allow
+        # only some classes, e.g. a turnaround for bicycles)
+        nxt = [f.getID() for f, cons in e.getOutgoing().items() if f.getID() in ids and any(
+            c.allows(vclass) and vclass in c.getFromLane().getPermissions()
+            and vclass in c.getToLane().getPermissions() for c in cons)]
         out_e[e.getID()] = nxt
         for f in nxt:
             in_e[f].append(e.getID())
@@ -1103,7 +1134,26 @@ def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link
                 lid = f"{link_id(a, b)}~{k}"
         taken.add(lid)
         length = float(sum(by_id[x].getLength() for x in es))
-        dls.append(DriveLink(lid, a, b, es, length, walk))
+        pts = [p[:2] for x in es for p in next(
+            (ln for ln in by_id[x].getLanes() if vclass in ln.getPermissions()),
+            by_id[x].getLanes()[0]).getShape()]
+        dls.append(DriveLink(lid, a, b, es, length, walk,
+                             geometry=LineString(pts) if len(pts) > 1 else None))
+    by_chain = {d.edges: d.id for d in dls}
+    for i, d in enumerate(dls):
+        back = []
+        for x in reversed(d.edges):
+            e = by_id[x]
+            r = next((f for f in e.getToNode().getOutgoing()
+                      if f.getID() in ids and f.getToNode() is e.getFromNode()
+                      and _same_way(e, f)), None)
+            if r is None:
+                break
+            back.append(r.getID())
+        rid = by_chain.get(tuple(back)) if len(back) == len(d.edges) else None
+        if rid is not None:
+            dls[i] = DriveLink(d.id, d.from_node, d.to_node, d.edges, d.length_m, d.link, rid,
+                               d.geometry)
     first = {d.edges[0]: d.id for d in dls}
     succ: dict[str, tuple[str, ...]] = {}
     for d in dls:
@@ -1340,7 +1390,8 @@ def load_network(
             node_junctions[node_of_cluster[c]] = tuple(js)
 
     # the shuttle's network
-    dls, successors, kept_edges = _drive_network(net, drive_edges, rule, links, warnings)
+    dls, successors, kept_edges = _drive_network(net, drive_edges, rule, links, warnings,
+                                                 vclass)
     links = [lk if all(e in kept_edges for e in lk.drive_edges) else
              _replace(lk, drive_edge=None, drive_edges=()) for lk in links]
 
@@ -1357,6 +1408,7 @@ def load_network(
                            source=net_path, warnings=warnings, lane_lengths_m=lane_len,
                            drive_links=dls, node_rule=rule, node_junctions=node_junctions)
     pn._link_end_junction = end_junction
+    pn.drive_lines = _drive_lines(net, kept_edges, vclass)
     pn._glue = {node_of_cluster[c]: _glue_walk_graph(glue_graphs[c], pieces)
                 for c in node_set if c in glue_graphs}
     for n in pn.isolated_nodes():
@@ -1366,6 +1418,31 @@ def load_network(
             pn.warnings.append(f"path {lk.path_id} is only {lk.length_m:.1f} m long (< 5 m)")
     pn.warnings = _collapse(pn.warnings)
     return pn
+
+
+def _drive_lines(net: Any, edges: set[str], vclass: str) -> tuple[LineString, ...]:
+    """Centre lines of the shuttle's lanes on ``edges`` and of the junction lanes joining
+    them (connections open to ``vclass``)."""
+    out: list[LineString] = []
+
+    def add(lane: Any) -> None:
+        pts = [p[:2] for p in lane.getShape()]
+        if len(pts) > 1:
+            out.append(LineString(pts))
+
+    for eid in sorted(edges, key=_natural_key):
+        e = net.getEdge(eid)
+        for ln in e.getLanes():
+            if vclass in ln.getPermissions():
+                add(ln)
+        for f, cons in e.getOutgoing().items():
+            if f.getID() not in edges:
+                continue
+            for c in cons:
+                via = c.getViaLaneID()
+                if via and c.allows(vclass) and vclass in c.getFromLane().getPermissions():
+                    add(net.getLane(via))
+    return tuple(out)
 
 
 def _glue_walk_graph(g: nx.Graph, pieces: list[_Piece]) -> nx.Graph:
@@ -1384,6 +1461,9 @@ def _replace(lk: Link, **kw: Any) -> Link:
     return replace(lk, **kw)
 
 
-def _natural_key(s: str) -> tuple:
-    """Sort key that orders '2' before '10' and 'n2->n10' sensibly."""
+def natural_key(s: str) -> tuple:
+    """Sort key that orders '2' before '10' and 'n2->n10' sensibly (the order of link ids)."""
     return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", s))
+
+
+_natural_key = natural_key

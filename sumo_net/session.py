@@ -286,6 +286,10 @@ class SumoSession:
         """Road id of one person (``":..."`` on walkingareas and crossings)."""
         return self._sumo.person.getRoadID(pid)
 
+    def person_lane(self, pid: str) -> str:
+        """Lane id of one person (an edge may have several pedestrian lanes)."""
+        return self._sumo.person.getLaneID(pid)
+
     def person_lane_position(self, pid: str) -> float:
         """Position of one person along its current lane (m)."""
         return float(self._sumo.person.getLanePosition(pid))
@@ -341,6 +345,15 @@ class SumoSession:
     def vehicle_road(self, vid: str) -> str:
         """Road id of a vehicle (``":..."`` inside junctions)."""
         return self._sumo.vehicle.getRoadID(vid)
+
+    def vehicle_route_index(self, vid: str) -> int:
+        """Index of the vehicle's current edge in its route (SUMO keeps the passed edges at the
+        front of the route, also after :meth:`set_route`; inside a junction: the edge before)."""
+        return int(self._sumo.vehicle.getRouteIndex(vid))
+
+    def arrived_vehicle_ids(self) -> tuple[str, ...]:
+        """Vehicles that arrived (or were removed) in the last step (SUMO's tuple)."""
+        return self._sumo.simulation.getArrivedIDList()
 
     def vehicle_speed(self, vid: str) -> float:
         """Current speed of a vehicle (m/s)."""

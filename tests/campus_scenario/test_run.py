@@ -234,3 +234,41 @@ def test_map_where_the_shuttle_drives_nowhere(capsys, tmp_path):
     net = build_network([tmp_path], tmp_path / "net" / "f.net.xml")
     _fails(capsys, ["run", "--net", str(net), "--duration", "60", "--out",
                     str(tmp_path / "o")], "f.net.xml", "the shuttle can drive nowhere")
+
+
+def test_summary_reports_the_shuttle_network_and_node_rule(run600):
+    import json
+
+    s = json.loads((run600 / "summary.json").read_text())
+    assert s["node_rule"] == "junctions"
+    sn = s["shuttle_network"]
+    # on the campus every path is a road with sidewalks: every link is driven along
+    assert (sn["drive_links"], sn["drivable_links"], sn["links_in_reach"], sn["links"]) == (
+        74, 74, 74, 74)
+    est = pd.read_csv(run600 / "estimates.csv")
+    mo = est[est["method"] == "moving_observer"]
+    assert sn["observed_links"] == sn["observed_drivable_links"] == int(
+        (mo["exposure_s"] > 0).sum())
+    assert sn["drive_links_driven"] == sum(v > 0 for v in s["link_visits"].values())
+    assert s["figure_problems"] == []
+
+
+def test_a_failing_figure_costs_no_other_output(tmp_path, monkeypatch, capsys):
+    import json
+
+    import campus_scenario.figures as figures
+
+    def broken(*_a, **_k):
+        raise ValueError("no map today")
+
+    monkeypatch.setattr(figures, "plot_rate_map", broken)
+    out = tmp_path / "o"
+    assert main(["run", "--duration", "60", "--out", str(out), "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert "campus-mod: warning: map.png not written: ValueError: no map today" in err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["figure_problems"] == ["map.png not written: ValueError: no map today"]
+    assert (out / "rates.png").is_file() and not (out / "map.png").exists()
+    for name in OUTPUTS:
+        if name != "map.png":
+            assert (out / name).is_file(), name

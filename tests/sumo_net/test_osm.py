@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shapely.geometry import LineString
 
 from campus_scenario.cli import main
 from sumo_net.errors import InputError
@@ -22,6 +21,7 @@ from sumo_net.osm import BBox, import_osm, osm_env, write_osm_xml
 DATA = Path(__file__).resolve().parents[1] / "data" / "osm"
 OSM_GZ = DATA / "helsinki_centre.osm.gz"
 OSM_PBF = DATA / "helsinki_centre.osm.pbf"
+OSM_LANES = DATA / "helsinki_lanes.osm.gz"
 
 
 @pytest.fixture(scope="module")
@@ -266,20 +266,110 @@ def test_walkers_on_the_import_are_counted_exactly(imported, tmp_path):
     assert {k: v for k, v in got.items() if v} == {k: v for k, v in want.items() if v}
 
 
-# -- deliverable 3 (after the loop restructure) -----------------------------------------------
+# -- a run on the import: the shuttle stays, observes, and the counters keep the truth rule -----
 @pytest.mark.sumo
-@pytest.mark.xfail(reason="shuttle steering on real maps waits for the co-simulation loop "
-                   "restructure: the loop re-routes only when a step ends on a new edge and "
-                   "lets the shuttle arrive on sub-step edges", strict=False)
 def test_shuttle_drives_the_whole_run_on_the_import(imported, tmp_path):
+    """``campus-mod run`` on the real extract: a drive network of chains with edges shorter
+    than one step (0.1-0.2 m), service roads shared with walkers, dead ends cut at the map
+    edge. The shuttle must drive the whole run (the run fails if it leaves), see links, and
+    every link's E1 count must equal the truth rule (walkers whose back passed the middle of
+    the link's counter lane in the window), also on links that are chains of pieces."""
+    import json
+
+    import pandas as pd
+
     from campus_scenario.cli import main as cli
 
-    res, _net = imported
+    res, net = imported
+    out = tmp_path / "run"
+    duration = 300.0
+    assert cli(["run", "--net", str(res.net), "--duration", f"{duration:g}", "--seed", "1",
+                "--quiet", "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["completed"] and summary["node_rule"] == "decisions"
+    poses = pd.read_csv(out / "poses.csv")
+    warm, step = summary["scenario"]["warmup_s"], summary["scenario"]["step_s"]
+    # a pose every step from the step after insertion to the end: it never left
+    assert len(poses) == round(duration / step)
+    assert poses["time_s"].iloc[0] == pytest.approx(warm + step)
+    assert poses["time_s"].iloc[-1] == pytest.approx(warm + duration)
+    sub = np.hypot(*np.diff(poses[["x_m", "y_m"]].to_numpy(), axis=0).T)
+    assert sub.sum() > 0.5 * 3.5 * duration  # it drives (slower behind walkers it shares with)
+    sn = summary["shuttle_network"]
+    assert sn["drive_links"] == len(net.drive_links) and sn["drive_links_driven"] > 5
+    assert sn["observed_links"] > 20 and sn["observed_links"] == sn["observed_links_in_reach"]
+    est = pd.read_csv(out / "estimates.csv")
+    counted = est[est["method"] == "stationary_counter"].set_index("link")["count"]
+    truth = pd.read_csv(out / "truth.csv")
+    rule = truth[truth["passed_counter"]].groupby("link").size()
+    rule = rule.reindex(counted.index, fill_value=0)
+    assert counted.sum() > 1000
+    assert counted.to_dict() == rule.to_dict()
+    chains = [lk.id for lk in net.links.values() if len(lk.pieces) > 1]
+    assert counted[chains].sum() > 50  # chain links are counted too
+    # one entry per walker and link: never two entries of one walker into one link in a row
+    for _pid, g in truth.groupby("person"):
+        links = g.sort_values("t_s")["link"].tolist()
+        assert all(a != b for a, b in itertools.pairwise(links))
+
+
+@pytest.mark.sumo
+def test_realistic_walkers_stop_on_chain_links_of_the_import(imported, tmp_path):
+    """Groups, paces and stops on the real extract: a stop on a link that is a chain of pieces
+    is placed on the lane of its longest piece (SUMO refuses a stop off the walk's edge), and
+    the counters still equal the truth rule."""
+    import pandas as pd
+
+    from campus_scenario.cli import main as cli
+
+    res, net = imported
+    out = tmp_path / "real"
+    scen = Path(__file__).resolve().parents[2] / "campus_scenario" / "scenarios" / "realistic.toml"
+    assert cli(["run", str(scen), "--net", str(res.net), "--duration", "300", "--seed", "2",
+                "--quiet", "--out", str(out)]) == 0
+    walkers = pd.read_csv(out / "walkers.csv")
+    chains = {i for i, lk in enumerate(net.links.values()) if len(lk.pieces) > 1}
+    assert walkers["stop_link"].isin(chains).sum() > 0
+    rou = (out / "sumo" / "demand.rou.xml").read_text()
+    for lid in (net.link_ids[i] for i in set(walkers["stop_link"]) & chains):
+        lk = net.link(lid)
+        longest = max(lk.walk_path, key=lambda p: net.lane_lengths_m[
+            next(x for x in lk.ped_lanes if x.rsplit("_", 1)[0] == p[0])])[0]
+        assert f'<stop lane="{longest}_' in rou, lid
+    est = pd.read_csv(out / "estimates.csv")
+    counted = est[est["method"] == "stationary_counter"].set_index("link")["count"]
+    truth = pd.read_csv(out / "truth.csv")
+    rule = truth[truth["passed_counter"]].groupby("link").size().reindex(counted.index,
+                                                                         fill_value=0)
+    assert counted.to_dict() == rule.to_dict()
+
+
+@pytest.mark.sumo
+def test_counters_equal_the_truth_rule_where_an_edge_carries_several_links(tmp_path):
+    """Three-lane shared roads whose lanes end at different junction sides: one SUMO edge
+    carries lanes of different links, so ground truth must read each walker's lane (not only
+    its edge) for its link; then every link's E1 count equals the truth rule."""
+    import pandas as pd
+
+    from campus_scenario.cli import main as cli
+    from sumo_net.network import lane_edge
+
+    res = import_osm(OSM_LANES, tmp_path / "net")
+    net = load_network(res.net)
+    owners: dict[tuple[str, bool], set[str]] = {}
+    for lk in net.links.values():
+        for lane, fwd in zip(lk.ped_lanes, lk.lane_forward, strict=True):
+            owners.setdefault((lane_edge(lane), fwd), set()).add(lk.id)
+    split = {k for k, v in owners.items() if len(v) > 1}
+    assert len(split) >= 6  # the case is there
     out = tmp_path / "run"
     assert cli(["run", "--net", str(res.net), "--duration", "300", "--seed", "1", "--quiet",
                 "--out", str(out)]) == 0
-    import pandas as pd
-
-    poses = pd.read_csv(out / "poses.csv")
-    assert poses["time_s"].max() - poses["time_s"].min() >= 299.0
-    assert LineString(poses[["x_m", "y_m"]].to_numpy()).length > 0.8 * 3.5 * 300
+    est = pd.read_csv(out / "estimates.csv")
+    counted = est[est["method"] == "stationary_counter"].set_index("link")["count"]
+    truth = pd.read_csv(out / "truth.csv")
+    rule = truth[truth["passed_counter"]].groupby("link").size().reindex(counted.index,
+                                                                         fill_value=0)
+    on_split = sorted({x for k in split for x in owners[k]})
+    assert counted[on_split].sum() > 50
+    assert counted.to_dict() == rule.to_dict()

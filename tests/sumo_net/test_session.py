@@ -78,6 +78,33 @@ def test_context_subscription_returns_nearby_persons(mini_net_path, routes):
         assert np.allclose(np.hypot(*near_p.vxy.T), near_p.speed)
 
 
+def test_route_index_keeps_passed_edges_and_arrivals_are_reported(mini_net_path, routes):
+    """What the loop's steering relies on: SUMO keeps the passed edges at the front of a route
+    also after setRoute (the route index goes on counting them), and a vehicle whose route
+    runs out arrives and is reported once."""
+    with SumoSession(mini_net_path, routes=[routes], step_s=0.1, seed=3) as s:
+        s.add_vehicle("gem", ["1to2", "2to3"], type_id="shuttle", speed_mps=3.5)
+        seen, arrived_at = [], None
+        for _ in range(2000):
+            s.step()
+            if "gem" in s.arrived_vehicle_ids():
+                arrived_at = s.time_s
+                break
+            if "gem" not in s.vehicle_id_list():
+                continue
+            k = s.vehicle_route_index("gem")
+            road = s.vehicle_road("gem")
+            if not road.startswith(":"):
+                seen.append((k, road))
+            if road == "2to3" and len(s._sumo.vehicle.getRoute("gem")) == 2:
+                s.set_route("gem", ["2to3", "3to4"])  # begins with the current edge
+                assert s.vehicle_route_index("gem") == 1  # 1to2 is still in front
+        assert arrived_at is not None and "gem" not in s.vehicle_id_list()
+        s.step()
+        assert "gem" not in s.arrived_vehicle_ids()  # reported in one step only
+    assert dict(seen) == {0: "1to2", 1: "2to3", 2: "3to4"}
+
+
 def test_second_session_refused(mini_net_path, routes):
     with SumoSession(mini_net_path, routes=[routes]):
         with pytest.raises(RuntimeError, match="already running"):
