@@ -18,6 +18,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Literal
 
+from fusion.config import FusionPerceptionConfig
+from fusion.errors import FusionConfigError
 from observer.config import ObserverConfig
 from observer.errors import ObserverInputError
 from sumo_net.errors import InputError
@@ -279,30 +281,23 @@ class PerceptionConfig:
         Fusion: unmapped objects (trees, poles, benches, bicycles) per 100 m of path.
     clutter_offset_m : (float, float)
         Fusion: their lateral distance from the path centre line (m): beyond the sidewalks.
-    fusion : dict
-        Fusion: the ``fusion`` package's config table (lidar, camera, localization,
-        static_map, dynamic_means, fusion, noise, batch_s); checked by that package.
+    fusion : fusion.config.FusionPerceptionConfig
+        Fusion: the LIDAR + camera pipeline's sections (``[perception.fusion.lidar]``,
+        ``.camera``, ``.localization``, ``.static_map``, ``.dynamic_means``,
+        ``.association``) and ``noise``, ``batch_s``.
     """
 
     mode: Literal["oracle", "fusion"] = "oracle"
     candidate_margin_m: float = 5.0
     clutter_per_100m: float = 4.0
     clutter_offset_m: tuple[float, float] = (5.8, 9.0)
-    fusion: dict = field(default_factory=dict)
+    fusion: FusionPerceptionConfig = field(default_factory=FusionPerceptionConfig)
 
     def __post_init__(self) -> None:
         if self.mode not in ("oracle", "fusion"):
             _fail("perception", f"mode must be 'oracle' or 'fusion', got {self.mode!r}")
         if self.clutter_per_100m < 0:
             _fail("perception", f"clutter_per_100m must be >= 0, got {self.clutter_per_100m}")
-        if self.mode == "fusion":
-            from fusion.config import fusion_config_from_mapping
-            from fusion.errors import FusionConfigError
-
-            try:
-                fusion_config_from_mapping(dict(self.fusion))
-            except FusionConfigError as exc:
-                _fail("perception.fusion", str(exc))
 
 
 @dataclass(frozen=True)
@@ -466,7 +461,7 @@ def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]
         flat[k] = v
     try:
         cfg = from_mapping(ScenarioConfig, flat)
-    except (InputError, ObserverInputError) as exc:
+    except (InputError, ObserverInputError, FusionConfigError) as exc:
         raise InputError(f"{p}: {exc}") from None
     table = cfg.demand.count_table
     if table.endswith(".csv") and not Path(table).is_absolute():

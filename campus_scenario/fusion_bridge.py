@@ -19,7 +19,7 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
 from campus_scenario.sensing import Pose
-from fusion import FusionPerception, fusion_config_from_mapping, place_clutter
+from fusion import FusionPerception, place_clutter
 from sumo_net.network import PedestrianNetwork
 from sumo_net.session import NearbyPersons
 
@@ -45,7 +45,7 @@ class FusionBridge:
     """
 
     def __init__(self, cfg: ScenarioConfig, net: PedestrianNetwork, rng: np.random.Generator):
-        self.config = fusion_config_from_mapping(dict(cfg.perception.fusion))
+        self.config = cfg.perception.fusion
         clutter_rng, self._rng = rng.spawn(2)
         lo, hi = cfg.perception.clutter_offset_m
         self.clutter = place_clutter(net, net.buildings, clutter_rng,

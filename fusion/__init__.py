@@ -3,14 +3,23 @@ Dynamic Means clustering, MLF/DF fusion, the hit tracker, and their ROC evaluati
 
 Never imports SUMO or the other packages of the project: the co-simulation loop passes poses
 and persons as arrays (see :mod:`fusion.perception` for the contract). Bad configuration
-raises :class:`fusion.errors.FusionConfigError` (a ``ValueError``).
+raises :class:`fusion.errors.FusionConfigError` (a ``ValueError``). The configuration is a
+tree of frozen dataclasses (:mod:`fusion.config`); the scenario loader of ``campus_scenario``
+builds it from TOML like every other section.
 """
 
-from fusion.config import FusionPerceptionConfig, fusion_config_from_mapping
+from typing import Any
+
+from fusion.config import FusionPerceptionConfig
 from fusion.errors import FusionConfigError
-from fusion.perception import FusionPerception
-from fusion.tracker import TRACK_COLUMNS, HitTracker, Tracks, confirmed_rows
-from fusion.world import Clutter, place_clutter
+
+#: public name -> its module (imported on first use: the pipeline loads numba and shapely)
+_HOME = {
+    "TRACK_COLUMNS": "fusion.tracker", "HitTracker": "fusion.tracker",
+    "Tracks": "fusion.tracker", "confirmed_rows": "fusion.tracker",
+    "FusionPerception": "fusion.perception",
+    "Clutter": "fusion.world", "place_clutter": "fusion.world",
+}
 
 __all__ = [
     "TRACK_COLUMNS",
@@ -21,6 +30,13 @@ __all__ = [
     "HitTracker",
     "Tracks",
     "confirmed_rows",
-    "fusion_config_from_mapping",
     "place_clutter",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _HOME:
+        import importlib
+
+        return getattr(importlib.import_module(_HOME[name]), name)
+    raise AttributeError(f"module 'fusion' has no attribute {name!r}")

@@ -1,9 +1,10 @@
-"""Frozen dataclass configs of the perception pipeline, loadable from a TOML table.
+"""Frozen dataclass configs of the perception pipeline.
 
 Every field carries its unit in its name and a one-line doc; ``__post_init__`` validates and
 raises :class:`fusion.errors.FusionConfigError` with one line naming the field and what was
-expected. :func:`fusion_config_from_mapping` builds the whole tree from a nested mapping
-(a ``[perception]`` TOML table) and rejects unknown keys, naming the allowed ones.
+expected. The scenario loader (``campus_scenario.config``) builds the tree from the
+``[perception.fusion]`` TOML table like every other section: unknown keys and wrong types
+are refused there, naming the key and the allowed ones.
 
 Defaults follow the paper (section III-A: SICK LMS151 at 50 Hz, 270 deg, 0.5 deg, 50 m;
 three 640x360 cameras at 30 fps covering about 160 deg); values the paper does not give
@@ -14,9 +15,7 @@ marked as such.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
-from dataclasses import MISSING, dataclass, field, fields
-from typing import Any
+from dataclasses import dataclass, field
 
 from fusion.errors import FusionConfigError
 
@@ -263,7 +262,7 @@ class AssociationConfig:
 
     def __post_init__(self) -> None:
         if self.method not in ("df", "mlf"):
-            raise _bad("fusion.method", f"must be 'df' or 'mlf', got {self.method!r}")
+            raise _bad("association.method", f"must be 'df' or 'mlf', got {self.method!r}")
         for n in ("df_sigma_rad2", "df_gate_rad", "mlf_gate_rad"):
             _pos(f"fusion.{n}", getattr(self, n))
         _pos("fusion.hit_threshold", self.hit_threshold, allow_zero=True)
@@ -283,7 +282,7 @@ class FusionPerceptionConfig:
     """Static-map filter."""
     dynamic_means: DynamicMeansConfig = field(default_factory=DynamicMeansConfig)
     """LIDAR clustering."""
-    fusion: AssociationConfig = field(default_factory=AssociationConfig)
+    association: AssociationConfig = field(default_factory=AssociationConfig)
     """Association and confirmation."""
     noise: bool = True
     """False turns off every random error (range noise, dropouts, pixel noise, misses, false
@@ -293,82 +292,3 @@ class FusionPerceptionConfig:
 
     def __post_init__(self) -> None:
         _pos("batch_s", self.batch_s)
-
-
-_SECTIONS: dict[str, type] = {
-    "lidar": LidarConfig,
-    "camera": CameraConfig,
-    "localization": LocalizationConfig,
-    "static_map": StaticMapConfig,
-    "dynamic_means": DynamicMeansConfig,
-    "fusion": AssociationConfig,
-}
-
-
-def _is_number(v: Any) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool)
-
-
-def _checked(cls: type, name: str, value: Any, where: str) -> Any:
-    """``value`` for field ``name`` of ``cls`` if its type fits the field's default's type
-    (tables from TOML give lists for tuples, ints for floats); else a :class:`FusionConfigError`."""
-    f = next(f for f in fields(cls) if f.name == name)
-    default = f.default if f.default is not MISSING else f.default_factory()
-    path = f"{where}{name}"
-    if isinstance(default, bool):
-        ok, want = isinstance(value, bool), "true or false"
-    elif isinstance(default, int):
-        ok, want = isinstance(value, int) and not isinstance(value, bool), "an integer"
-    elif isinstance(default, float):
-        ok, want = _is_number(value), "a number"
-    elif isinstance(default, str):
-        ok, want = isinstance(value, str), "a string"
-    elif isinstance(default, tuple):
-        ok = isinstance(value, list | tuple) and all(_is_number(x) for x in value)
-        want = "a list of numbers"
-        value = tuple(value) if ok else value
-    else:  # a nested section, checked by its own loader
-        ok, want = True, ""
-    if not ok:
-        raise _bad(path, f"must be {want}, got {value!r}")
-    return value
-
-
-def _build(cls: type, data: Mapping[str, Any], where: str) -> Any:
-    allowed = [f.name for f in fields(cls)]
-    for k in data:
-        if k not in allowed:
-            raise FusionConfigError(f"unknown key {where}{k!r}; allowed: {', '.join(allowed)}",
-                                    field=f"{where}{k}")
-    return cls(**{k: _checked(cls, k, v, where) for k, v in data.items()})
-
-
-def fusion_config_from_mapping(data: Mapping[str, Any] | None) -> FusionPerceptionConfig:
-    """Build a :class:`FusionPerceptionConfig` from a nested mapping (a parsed TOML table).
-
-    Parameters
-    ----------
-    data : mapping or None
-        Keys ``lidar``, ``camera``, ``localization``, ``static_map``, ``dynamic_means``,
-        ``fusion`` (tables) and ``noise``, ``batch_s``. Missing keys take the defaults.
-
-    Raises
-    ------
-    FusionConfigError
-        Unknown key, value of the wrong type or invalid value: one line naming its dotted
-        path (``lidar.rate_hz``) and what was expected.
-    """
-    data = dict(data or {})
-    kw: dict[str, Any] = {}
-    top = [f.name for f in fields(FusionPerceptionConfig) if f.name not in _SECTIONS]
-    for k, v in data.items():
-        if k in _SECTIONS:
-            if not isinstance(v, Mapping):
-                raise _bad(k, f"must be a table, got {v!r}")
-            kw[k] = _build(_SECTIONS[k], v, f"{k}.")
-        elif k in top:
-            kw[k] = _checked(FusionPerceptionConfig, k, v, "")
-        else:
-            allowed = [*_SECTIONS, *top]
-            raise FusionConfigError(f"unknown key {k!r}; allowed: {', '.join(allowed)}", field=k)
-    return FusionPerceptionConfig(**kw)

@@ -94,8 +94,8 @@ _CULL_MARGIN_M = 1.0
 
 
 def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]:
-    """DF and MLF built from ``config.fusion``, in that order."""
-    f = config.fusion
+    """DF and MLF built from ``config.association``, in that order."""
+    f = config.association
     return {"df": DistributedFusion(f.df_sigma_rad2, f.df_gate_rad),
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
 
@@ -347,7 +347,7 @@ class FusionPerception:
             Root generator of this perception; children are spawned for the LIDAR, the
             cameras, the localization error and the calibration error, in that order.
         associators : mapping of str to Associator, optional
-            Default :func:`default_associators`; ``config.fusion.method`` names the one that
+            Default :func:`default_associators`; ``config.association.method`` names the one that
             confirms online tracks.
         compiled : bool
             Compiled kernels (:mod:`fusion.kernels`) for the hot paths, or the numpy
@@ -356,14 +356,14 @@ class FusionPerception:
         Raises
         ------
         FusionConfigError
-            ``config.fusion.method`` is not one of the associators.
+            ``config.association.method`` is not one of the associators.
         """
         if rng is None:
             raise ValueError("FusionPerception.from_config: rng (a numpy Generator) is required")
         assoc = dict(associators or default_associators(config))
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
-        tracker = HitTracker(list(assoc), config.fusion.method, config.fusion.hit_threshold,
-                             compiled=compiled)
+        a = config.association
+        tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled)
         r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
         calibration = (Calibration.draw(config.camera, r_cal) if config.noise
                        else Calibration.exact(len(config.camera.yaws_deg)))

@@ -28,24 +28,27 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.experiments.base import Experiment, md_table, pyplot, save_figure
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.runner import Task
+from fusion.config import FusionPerceptionConfig
 
 SETTINGS = ("calibrated", "yaw2deg", "yaw2deg_wide_mlf")
 ROC_RATE_PER_MIN = 2.0  # about 240 sensed pedestrians in 22 min, as in the paper
 ROC_DURATION_S = 22 * 60.0
 
 
-def _fusion_table(setting: str) -> dict:
-    table: dict = {"camera": {"calib_yaw_offset_deg": [0.0, 0.0, 0.0],
-                              "calib_yaw_sigma_deg": 0.0}}
+def _fusion_config(setting: str) -> FusionPerceptionConfig:
+    """The pipeline of one calibration setting (see the module docstring)."""
+    base = FusionPerceptionConfig()
+    offsets, sigma = (0.0, 0.0, 0.0), 0.0
     if setting.startswith("yaw2deg"):
         from fusion.synthetic_roc import ROC_PERCEPTION
 
         cam = ROC_PERCEPTION.camera
-        table = {"camera": {"calib_yaw_offset_deg": list(cam.calib_yaw_offset_deg),
-                            "calib_yaw_sigma_deg": cam.calib_yaw_sigma_deg}}
+        offsets, sigma = tuple(cam.calib_yaw_offset_deg), cam.calib_yaw_sigma_deg
+    cfg = replace(base, camera=replace(base.camera, calib_yaw_offset_deg=offsets,
+                                       calib_yaw_sigma_deg=sigma))
     if setting == "yaw2deg_wide_mlf":
-        table["fusion"] = {"mlf_gate_rad": 0.12}
-    return table
+        cfg = replace(cfg, association=replace(cfg.association, mlf_gate_rad=0.12))
+    return cfg
 
 
 def roc_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None) -> list[Task]:
@@ -56,7 +59,7 @@ def roc_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None) ->
     out = []
     for setting in settings:
         for i in range(runs):
-            perc = replace(cfg0.perception, mode="fusion", fusion=_fusion_table(setting))
+            perc = replace(cfg0.perception, mode="fusion", fusion=_fusion_config(setting))
             cfg = replace(cfg0, name="roc", seed=5000 + i,
                           duration_s=300.0 if quick else ROC_DURATION_S, perception=perc,
                           demand=replace(cfg0.demand, rate_per_min=ROC_RATE_PER_MIN))

@@ -139,3 +139,34 @@ def test_least_visited_policy(campus_net):
     # the U-turn only when it is the only option
     rev = campus_net.link(link).reverse_id
     assert pol.choose("v", link, (rev,), rng) == rev
+
+
+def test_the_fusion_section_is_a_typed_part_of_the_scenario(tmp_path):
+    """One loader: [perception.fusion.*] tables become the fusion package's dataclasses, with
+    unknown keys and wrong types refused like in every other section."""
+    from fusion.config import FusionPerceptionConfig
+
+    ok = tmp_path / "ok.toml"
+    ok.write_text('[perception]\nmode = "fusion"\n[perception.fusion.camera]\n'
+                  'yaws_deg = [40, -40]\n[perception.fusion.association]\nmethod = "mlf"\n')
+    cfg, _ = load_scenario(ok)
+    f = cfg.perception.fusion
+    assert isinstance(f, FusionPerceptionConfig)
+    assert f.camera.yaws_deg == (40.0, -40.0) and f.association.method == "mlf"
+    cases = [
+        ("[perception.fusion.lidarr]\nx = 1\n",
+         "unknown key 'lidarr'; allowed: lidar, camera, localization, static_map, "
+         "dynamic_means, association, noise, batch_s"),
+        ("[perception.fusion.lidar]\nrate_hz = 'fast'\n",
+         "perception.fusion.lidar.rate_hz: expected a number, got 'fast'"),
+        ("[perception.fusion.lidar]\nrate_hz = -1\n",
+         "lidar.rate_hz must be a finite number > 0, got -1"),
+        ("[perception.fusion.association]\nmethod = 'best'\n",
+         "association.method must be 'df' or 'mlf'"),
+    ]
+    for body, message in cases:
+        bad = tmp_path / "bad.toml"
+        bad.write_text(body)
+        with pytest.raises(InputError) as exc:
+            load_scenario(bad)
+        assert message in str(exc.value) and str(bad) in str(exc.value), str(exc.value)

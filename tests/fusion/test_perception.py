@@ -9,11 +9,11 @@ from shapely.geometry import box
 
 from fusion.camera import Calibration, CameraRig
 from fusion.config import (
+    AssociationConfig,
     CameraConfig,
     FusionPerceptionConfig,
     LidarConfig,
     LocalizationConfig,
-    fusion_config_from_mapping,
 )
 from fusion.dynamic_means import DynamicMeans
 from fusion.errors import FusionConfigError
@@ -115,28 +115,14 @@ def test_df_beats_mlf_under_calibration_error():
 
 
 def test_config_errors_are_one_line_and_name_the_field():
-    def message(data):
-        with pytest.raises(FusionConfigError) as exc:
-            fusion_config_from_mapping(data)
-        assert "\n" not in str(exc.value)
-        return str(exc.value), exc.value.field
-
-    assert message({"lidarr": {}}) == (
-        "unknown key 'lidarr'; allowed: lidar, camera, localization, static_map, "
-        "dynamic_means, fusion, noise, batch_s", "lidarr")
-    assert message({"lidar": {"rate_hz": -1}}) == (
-        "lidar.rate_hz must be a finite number > 0, got -1", "lidar.rate_hz")
-    assert message({"lidar": {"rate_hz": "fast"}}) == (
-        "lidar.rate_hz must be a number, got 'fast'", "lidar.rate_hz")
-    assert message({"camera": {"fps": 30}})[1] == "camera.fps"
-    assert message({"camera": {"yaws_deg": [40, "x"]}})[1] == "camera.yaws_deg"
-    assert message({"dynamic_means": {"max_iterations": 2.5}})[1] == "dynamic_means.max_iterations"
-    assert message({"noise": "yes"}) == ("noise must be true or false, got 'yes'", "noise")
-    assert message({"fusion": {"method": "best"}})[1] == "fusion.method"
-    assert message({"camera": 3})[1] == "camera"
-    cfg = fusion_config_from_mapping({"camera": {"yaws_deg": [40, -40]},
-                                      "fusion": {"method": "mlf"}})
-    assert cfg.camera.yaws_deg == (40.0, -40.0) and cfg.fusion.method == "mlf"
+    # values a section checks itself (its own error type, naming the field)
+    with pytest.raises(FusionConfigError) as exc:
+        LidarConfig(rate_hz=-1)
+    assert str(exc.value) == "lidar.rate_hz must be a finite number > 0, got -1"
+    assert exc.value.field == "lidar.rate_hz" and "\n" not in str(exc.value)
+    with pytest.raises(FusionConfigError) as exc:
+        AssociationConfig(method="best")
+    assert exc.value.field.endswith("method")
     assert issubclass(FusionConfigError, ValueError)
     with pytest.raises(ValueError, match="rng"):
         FusionPerception.from_config(FusionPerceptionConfig(), [], None, None)
@@ -159,7 +145,7 @@ def test_pipeline_is_composed_of_the_parts_it_is_given():
     by_hand = FusionPerception(
         Lidar(cfg.lidar), CameraRig(cfg.camera, Calibration.exact(3)),
         rasterize(bld, cfg.static_map), DynamicMeans(cfg.dynamic_means),
-        default_associators(cfg), HitTracker(["df", "mlf"], "df", cfg.fusion.hit_threshold),
+        default_associators(cfg), HitTracker(["df", "mlf"], "df", cfg.association.hit_threshold),
         LocalizationError(cfg.localization, np.random.default_rng(1), noise=False),
         StaticWorld.build(bld, clu), noise=False, batch_s=cfg.batch_s)
     for p in (built, by_hand):
