@@ -47,6 +47,16 @@ def _seed(text: str) -> int:
     return v
 
 
+def _port(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a port number, got {text!r}") from None
+    if not 0 <= v <= 65535:
+        raise argparse.ArgumentTypeError(f"expected a port in 0..65535, got {text!r}")
+    return v
+
+
 def _lookahead(text: str) -> int:
     try:
         v = int(text)
@@ -145,6 +155,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="width_gain: links to plan ahead (1..8, default 3)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     r.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    r.add_argument("--live", action="store_true",
+                   help="serve a live map of the estimates on localhost while simulating")
+    r.add_argument("--port", type=_port, default=8765, metavar="N",
+                   help="--live: the localhost port (default 8765; 0: any free port)")
     r.add_argument("--check", action="store_true",
                    help="validate the scenario, map and output folder; simulate nothing")
     r.set_defaults(handler=_cmd_run)

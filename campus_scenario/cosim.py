@@ -230,6 +230,15 @@ class Session(Protocol):
     def persons_near(self, vid: str) -> NearbyPersons: ...
 
 
+class Tick(Protocol):
+    """Something the loop calls every ``every_s`` simulated seconds (it must not change the
+    simulation: a live view reads the loop's state)."""
+
+    every_s: float
+
+    def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None: ...
+
+
 class CoSimulation:
     """The per-step logic of one co-simulation, over any :class:`Session`.
 
@@ -275,6 +284,7 @@ class CoSimulation:
         self._last_road = dict.fromkeys(self.vehicles, "")
         self._subscribed: set[str] = set()
         self._k = 0
+        self.counters: CounterLayout | None = None
 
     def start_shuttles(self, s: Session) -> None:
         """Insert every shuttle on its start link, routed to the policy's first choice."""
@@ -337,10 +347,13 @@ class CoSimulation:
 
     def run(self, s: Session, n_steps: int,
             progress: Callable[[float, float], None] | None = None,
-            t_end_s: float = 0.0, stop: StopRequest | None = None) -> bool:
+            t_end_s: float = 0.0, stop: StopRequest | None = None,
+            tick: Tick | None = None) -> bool:
         """Step ``n_steps`` times; False when stopped (``stop`` requested before a step, or
-        Ctrl-C without a handler), True when done."""
+        Ctrl-C without a handler), True when done. ``tick(loop, session, t_s)`` is called
+        every ``tick.every_s`` simulated seconds (e.g. a live view's publisher)."""
         report_every = max(1, round(PROGRESS_EVERY_S / self.truth.step_s))
+        tick_every = max(1, round(tick.every_s / self.truth.step_s)) if tick else 0
         try:
             for k in range(n_steps):
                 if stop is not None and stop.signum:
@@ -348,6 +361,8 @@ class CoSimulation:
                 t = self.step(s)
                 if progress is not None and (k + 1) % report_every == 0:
                     progress(t, t_end_s)
+                if tick is not None and (k + 1) % tick_every == 0:
+                    tick(self, s, t)
         except KeyboardInterrupt:
             return False
         return True
@@ -361,6 +376,7 @@ def simulate(
     perception: Perception | None = None,
     progress: Callable[[float, float], None] | None = None,
     stop: StopRequest | None = None,
+    tick: Tick | None = None,
 ) -> SimulationResult:
     """Run one co-simulation.
 
@@ -379,6 +395,9 @@ def simulate(
         Called as ``progress(sim_time_s, duration_s)`` about once per simulated 10 s.
     stop : StopRequest, optional
         Checked before every step (see :mod:`campus_scenario.signals`).
+    tick : Tick, optional
+        Called every ``tick.every_s`` simulated seconds with the loop (``loop.counters``: the
+        counter layout) and the session.
 
     Notes
     -----
@@ -412,7 +431,8 @@ def simulate(
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
                      seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
-        completed = loop.run(s, n_steps, progress, t_end, stop)
+        loop.counters = layout
+        completed = loop.run(s, n_steps, progress, t_end, stop, tick)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
         sumo_wall = s.sumo_step_wall_s

@@ -39,6 +39,7 @@ class OraclePerception:
         self.candidate_margin_m = float(candidate_margin_m)
         self._ids: dict[str, int] = {}
         self._steps: list[tuple[float, Pose, NearbyPersons]] = []
+        self._rows: list[tuple[np.ndarray, ...]] = []  # flushed (t, id, xy, vxy) chunks
 
     @property
     def candidate_radius_m(self) -> float:
@@ -51,11 +52,32 @@ class OraclePerception:
         if len(persons):
             self._steps.append((t_s, pose, persons))
 
-    def finish(self) -> pd.DataFrame:
-        """Tracks of the whole run: time_s, track_id, x_m, y_m, vx_mps, vy_mps."""
-        if not self._steps:
+    def flush(self) -> pd.DataFrame:
+        """Tracks of the steps kept since the last flush (for a live view); :meth:`finish`
+        still returns the whole run, the same as without flushing."""
+        chunk = self._process()
+        if chunk is None:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
+        self._rows.append(chunk)
+        return tracks_table(*chunk)
+
+    def finish(self) -> pd.DataFrame:
+        """Tracks of the whole run: time_s, track_id, x_m, y_m, vx_mps, vy_mps."""
+        chunk = self._process()
+        if chunk is not None:
+            self._rows.append(chunk)
+        if not self._rows:
+            return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
+                                np.empty((0, 2)))
+        rows, self._rows = self._rows, []
+        return tracks_table(*(np.concatenate(c) for c in zip(*rows, strict=True)))
+
+    def _process(self) -> tuple[np.ndarray, ...] | None:
+        """The kept steps as (t, track id, xy, vxy) of the persons in the sector, in step
+        order; ids are given in first-seen order."""
+        if not self._steps:
+            return None
         n = np.array([len(p) for _, _, p in self._steps])
         t = np.repeat([t for t, _, _ in self._steps], n)
         pose = np.repeat(np.array([q for _, q, _ in self._steps], dtype=float), n, axis=0)
@@ -69,8 +91,8 @@ class OraclePerception:
         for p in seen:  # first-seen order
             self._ids.setdefault(p, len(self._ids))
         heading, sp = yaw[m], speed[m]
-        return tracks_table(t[m], np.array([self._ids[p] for p in seen], dtype=np.int64),
-                            xy[m], np.column_stack([sp * np.cos(heading), sp * np.sin(heading)]))
+        return (t[m], np.array([self._ids[p] for p in seen], dtype=np.int64), xy[m],
+                np.column_stack([sp * np.cos(heading), sp * np.sin(heading)]))
 
     @property
     def person_of_track(self) -> dict[int, str]:

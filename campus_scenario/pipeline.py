@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
-from campus_scenario.cosim import SimulationResult, simulate
+from campus_scenario.cosim import SimulationResult, Tick, simulate
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.outputs import method_rows, write_csv
 from campus_scenario.sensing import Perception
@@ -122,6 +122,7 @@ def run_pipeline(
     logs_shown_as: Path | None = None,
     observer_configs: Mapping[str, ObserverConfig] | None = None,
     stop: StopRequest | None = None,
+    tick: Tick | None = None,
 ) -> PipelineRun:
     """Simulate ``cfg`` and estimate every link by every method.
 
@@ -148,6 +149,8 @@ def run_pipeline(
         only, e.g. to evaluate perception).
     stop : StopRequest, optional
         Ends the simulation early when requested (see :mod:`campus_scenario.signals`).
+    tick : Tick, optional
+        Called every few simulated seconds (see :func:`campus_scenario.cosim.simulate`).
 
     Raises
     ------
@@ -159,7 +162,7 @@ def run_pipeline(
     perception = make_perception(cfg, net, perception_rng)
     t0 = time.perf_counter()
     sim = simulate(cfg, net, workdir, sim_rng, perception=perception, progress=progress,
-                   stop=stop)
+                   stop=stop, tick=tick)
     t_sim = time.perf_counter() - t0
 
     tracks, poses = sim.tracks, sim.poses

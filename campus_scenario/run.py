@@ -82,7 +82,7 @@ def _versions() -> dict[str, str]:
 
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None, stop: StopRequest | None = None,
-                 shown_as: Path | None = None) -> RunOutput:
+                 shown_as: Path | None = None, live_port: int | None = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -102,16 +102,51 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     shown_as : Path, optional
         The folder named in messages and notes (default ``out``), when ``out`` is a temporary
         folder that will replace it.
+    live_port : int, optional
+        Serve the live page on this localhost port while the run simulates (0: any free
+        port); see :mod:`campus_scenario.live_run`.
     """
     net = load_network(cfg.map_path(base))
     out.mkdir(parents=True, exist_ok=True)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
-    try:
-        # the observer estimates from tracks.csv and poses.csv, exactly as `estimate` reads them
-        run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
-                           logs_shown_as=shown_as, stop=stop)
-    finally:
-        bar.close()
+    with contextlib.ExitStack() as stack:
+        publisher = None
+        if live_port is not None:
+            publisher = _start_live(cfg, net, live_port, stack)
+        try:
+            # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
+            # reads them
+            run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
+                               logs_shown_as=shown_as, stop=stop, tick=publisher)
+        finally:
+            bar.close()
+        if publisher is not None:
+            publisher.finish(run.sim.sim_time_s, run.estimates())
+            run.timing_s["live_snapshots"] = publisher.published
+    return _write_outputs(cfg, net, out, run, figures)
+
+
+def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
+    """Start the live page's server (closed by ``stack``) and its publisher."""
+    from campus_scenario.live import LiveServer
+    from campus_scenario.live_run import LivePublisher
+    from campus_scenario.view import live_page
+
+    server = LiveServer(live_page(net, title=f"{cfg.name} (live)",
+                                  confidence=cfg.observer.confidence),
+                        port=port, n_links=len(net.link_ids)).start()
+    stack.callback(server.close)
+    print(f"campus-mod: live view at {server.url}", file=sys.stderr, flush=True)
+    from campus_scenario.demand import link_rates, resolve_routes
+
+    truth = link_rates(net, resolve_routes(net, cfg.demand)) * 60.0
+    t_end = cfg.warmup_s + cfg.duration_s
+    return LivePublisher(net, cfg.observer, server, truth, t_end)
+
+
+def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | None
+                   ) -> RunOutput:
+    """Every output file of a finished (or stopped) run."""
     sim, obs = run.sim, run.observers[""]
     est = run.estimates()
     write_csv(est, out / "estimates.csv")
@@ -282,7 +317,8 @@ def run_command(args: argparse.Namespace) -> int:
         if getattr(args, "check", False):
             return check_command(cfg, base, out)
         with output_folder(out) as tmp:
-            res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out)
+            res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out,
+                               live_port=args.port if getattr(args, "live", False) else None)
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")

@@ -406,6 +406,10 @@ class SumoSession:
         return NearbyPersons(ids, a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3]))
 
     # -- detectors ----------------------------------------------------------------------------
+    def loop_last_interval_count(self, det_id: str) -> int:
+        """Persons/vehicles an E1 detector counted in its last completed interval."""
+        return int(self._sumo.inductionloop.getLastIntervalVehicleNumber(det_id))
+
     def loop_interval_count(self, det_id: str) -> int:
         """Persons/vehicles an E1 detector counted in its current interval."""
         return int(self._sumo.inductionloop.getIntervalVehicleNumber(det_id))

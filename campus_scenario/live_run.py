@@ -1,0 +1,141 @@
+"""``campus-mod run --live``: the run's estimates on the operator's map while it simulates.
+
+:class:`LivePublisher` is the loop's tick (every :data:`LIVE_EVERY_S` simulated seconds): it
+takes the tracks perception has produced since the last tick (the oracle's
+:meth:`~campus_scenario.oracle.OraclePerception.flush`), the poses logged since then, feeds
+them to the online moving observer (:class:`observer.MovingObserver`, whose estimates equal
+the batch ones on the same rows), reads the stationary counters' counts so far from SUMO's E1
+loops, and publishes one snapshot to :class:`campus_scenario.live.LiveServer`. It only reads
+the loop's state, so the run's outputs are the same with and without ``--live``.
+
+With fusion perception, tracks are confirmed retroactively at the end of the run, so the live
+page shows the shuttles, the counters and the truth, and the moving observer only at the end.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pandas as pd
+
+from campus_scenario.live import LiveServer, build_snapshot
+from observer.config import ObserverConfig
+from observer.poisson import poisson_rate_interval
+from sumo_net.network import PedestrianNetwork
+
+if TYPE_CHECKING:
+    from campus_scenario.cosim import CoSimulation, Session
+
+#: Simulated seconds between two live snapshots.
+LIVE_EVERY_S = 5.0
+POSE_COLUMNS = ["time_s", "vehicle_id", "x_m", "y_m", "yaw_rad"]
+
+
+class LivePublisher:
+    """The loop's tick that publishes live snapshots (see the module docstring).
+
+    Parameters
+    ----------
+    net : PedestrianNetwork
+    observer : ObserverConfig
+    server : LiveServer
+        Started; this publisher never closes it.
+    truth_rate_per_min : ndarray, shape (L,)
+        The configured rates (ground truth rows).
+    t_end_s : float
+        The run's last simulated time (progress).
+    every_s : float
+        Simulated seconds between snapshots.
+    """
+
+    def __init__(self, net: PedestrianNetwork, observer: ObserverConfig, server: LiveServer,
+                 truth_rate_per_min: np.ndarray, t_end_s: float,
+                 every_s: float = LIVE_EVERY_S) -> None:
+        from observer import MovingObserver
+
+        self.net = net
+        self.every_s = float(every_s)
+        self.server = server
+        self.truth = np.asarray(truth_rate_per_min, float)
+        self.t_end_s = float(t_end_s)
+        self.confidence = observer.confidence
+        self.observer = MovingObserver(net, observer)
+        self._pose_i = 0
+        self._counted = np.zeros(len(net.link_ids))
+        self._period_end = None
+        self._wall0 = time.perf_counter()
+        self.published = 0
+        self._shuttles: list[tuple[str, float, float, float]] = []
+        #: (simulated time, wall time) of every snapshot: the live latency is measured on it
+        self.log: list[tuple[float, float]] = []
+
+    def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        poses = pd.DataFrame(loop.poses[self._pose_i:], columns=POSE_COLUMNS)
+        self._pose_i = len(loop.poses)
+        flush = getattr(loop.perception, "flush", None)
+        tracks = flush() if callable(flush) else pd.DataFrame(
+            columns=["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps"])
+        methods = {"ground_truth": {"rate_per_min": self.truth}}
+        measure_t = t_s - loop.warmup_steps * loop.truth.step_s
+        if len(poses) or len(tracks) or self.observer_started:
+            est = self.observer.update(tracks, poses, horizon_s=t_s)
+            methods["moving_observer"] = {
+                k: est[k].to_numpy(float) for k in ("rate_per_min", "lower_per_min",
+                                                    "upper_per_min", "count", "exposure_s")}
+        if loop.counters is not None and measure_t > 0:
+            n = self._counter_counts(loop, s, t_s)
+            r, lo, hi = poisson_rate_interval(n, np.full(len(n), measure_t), self.confidence)
+            methods["stationary_counter"] = {
+                "rate_per_min": r * 60, "lower_per_min": lo * 60, "upper_per_min": hi * 60,
+                "count": n, "exposure_s": np.full(len(n), measure_t)}
+        shuttles = [(v, x, y, yaw) for _t, v, x, y, yaw in self._last_poses(loop)]
+        self._shuttles = shuttles
+        wall = time.perf_counter() - self._wall0
+        self.server.publish(build_snapshot(t_s, min(1.0, t_s / self.t_end_s), methods,
+                                           shuttles=shuttles, n_links=len(self.net.link_ids),
+                                           wall_s=wall))
+        self.published += 1
+        self.log.append((t_s, wall))
+
+    @property
+    def observer_started(self) -> bool:
+        return self._pose_i > 0
+
+    def _last_poses(self, loop: CoSimulation) -> list[tuple]:
+        last: dict[str, tuple] = {}
+        for row in reversed(loop.poses[-8 * max(1, len(loop.vehicles)):]):
+            last.setdefault(row[1], row)
+        return list(last.values())
+
+    def _counter_counts(self, loop: CoSimulation, s: Session, t_s: float) -> np.ndarray:
+        """Persons each link's counter has counted since the measurement began: completed
+        intervals (read when each ends) plus the running one."""
+        layout = loop.counters
+        assert layout is not None
+        period = layout.period_s
+        k_now = int(np.floor(t_s / period + 1e-9))
+        if self._period_end is None:
+            self._period_end = k_now
+        elif k_now > self._period_end:  # an interval ended since the last tick: bank it
+            self._period_end = k_now
+            self._counted += self._read(layout, s, last=True)
+        return self._counted + self._read(layout, s, last=False)
+
+    def _read(self, layout, s: Session, last: bool) -> np.ndarray:
+        get = s.loop_last_interval_count if last else s.loop_interval_count
+        return np.array([sum(get(d) for d in layout.detectors.get(lid, ()))
+                         for lid in self.net.link_ids], dtype=float)
+
+    def finish(self, t_s: float, estimates: pd.DataFrame) -> None:
+        """The last snapshot (``done``): the run's final three-method table."""
+        methods = {}
+        for method, g in estimates.groupby("method", sort=False):
+            g = g.set_index("link").reindex(self.net.link_ids)
+            methods[str(method)] = {k: g[k].to_numpy(float) for k in (
+                "rate_per_min", "lower_per_min", "upper_per_min", "count", "exposure_s")}
+        self.server.publish(build_snapshot(t_s, 1.0, methods, shuttles=self._shuttles,
+                                           n_links=len(self.net.link_ids),
+                                           wall_s=time.perf_counter() - self._wall0,
+                                           done=True))

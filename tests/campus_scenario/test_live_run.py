@@ -1,0 +1,71 @@
+"""``campus-mod run --live``: the page updates while a real simulation runs, the run's outputs
+are the same as without ``--live``, and the browser going away never stops the run."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.campus_scenario.test_view import _Page, browser  # noqa: F401 (fixture)
+
+ROOT = Path(__file__).resolve().parents[2]
+OUTPUTS = ("estimates.csv", "tracks.csv", "poses.csv", "observations.csv", "truth.csv",
+           "counters.csv", "profile.csv")
+
+pytestmark = [pytest.mark.sumo, pytest.mark.slow]
+
+
+def _run(out: Path, *extra: str) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "campus_scenario.cli", "run", "--duration",
+                             "1200", "--seed", "4", "--quiet", "--out", str(out), *extra],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _url(p: subprocess.Popen) -> str:
+    line = p.stderr.readline()
+    m = re.search(r"live view at (http://127\.0\.0\.1:\d+/)", line)
+    assert m, line
+    return m.group(1)
+
+
+def test_live_page_follows_the_run_and_the_outputs_do_not_change(tmp_path, browser):  # noqa: F811
+    live = _run(tmp_path / "live", "--live", "--port", "0")
+    url = _url(live)
+    p = _Page(browser).open(url)
+    p.page.wait_for_function("campusView.snapshots >= 2", timeout=60_000)
+    t1 = p.js("campusView.simTime")
+    p.page.wait_for_function("t => campusView.simTime > t + 100", arg=t1, timeout=60_000)
+    got = p.js("({t: campusView.simTime, snap: campusView.lastSnapshot()})")
+    assert got["t"] > t1 and set(got["snap"]["methods"]) >= {"ground_truth"}
+    assert len(got["snap"]["shuttles"]) == 1
+    assert p.js("campusView.linkCount") == 74
+    assert p.errors == []
+    p.page.screenshot(path=str(tmp_path / "live.png"))
+    p.page.close()  # the browser goes away: the run goes on
+    _, err = live.communicate(timeout=300)
+    assert live.returncode == 0, err
+    plain = _run(tmp_path / "plain")
+    assert plain.wait(timeout=300) == 0
+    for name in OUTPUTS:
+        assert (tmp_path / "live" / name).read_bytes() == \
+            (tmp_path / "plain" / name).read_bytes(), name
+    s = json.loads((tmp_path / "live" / "summary.json").read_text())
+    assert s["completed"] is True
+
+
+def test_a_port_in_use_is_one_line(tmp_path):
+    first = _run(tmp_path / "a", "--live", "--port", "0")
+    port = _url(first).rsplit(":", 1)[1].strip("/")
+    r = subprocess.run([sys.executable, "-m", "campus_scenario.cli", "run", "--duration", "60",
+                        "--quiet", "--live", "--port", port, "--out", str(tmp_path / "b")],
+                       cwd=ROOT, capture_output=True, text=True, check=False, timeout=120)
+    first.kill()
+    first.wait()
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert f"--port {port}" in r.stderr and "already in use" in r.stderr
+    assert not (tmp_path / "b").exists()
