@@ -5,7 +5,7 @@
     python benchmarks/bench_view.py --repeat 5
 
 The large case is a real SUMO network (netgenerate: a 28 x 28 grid of 60 m streets with
-sidewalks, 784 junctions, 3,024 directed links) with synthetic run outputs over 1 h: rates
+sidewalks, walkingareas and crossings, 784 junctions, 3,024 directed links) with synthetic run outputs over 1 h: rates
 drawn per link, Poisson counts for the counter (60 s periods) and the moving observer (random
 exposures, 30% of links never observed), a 61-point sliding-window profile and two shuttles
 driving random routes at 3.5 m/s with poses at 10 Hz. The campus case is
@@ -48,7 +48,8 @@ def grid_net(path: Path, n: int = 28, length_m: float = 60.0) -> Path:
     """A SUMO grid network with sidewalks (netgenerate), ``2 n (n - 1)`` paths."""
     subprocess.run([str(sumo_binary("netgenerate")), "--grid", "--grid.x-number", str(n),
                     "--grid.y-number", str(n), "--grid.length", str(length_m),
-                    "--sidewalks.guess", "--default.sidewalk-width", "2", "--seed", "1",
+                    "--sidewalks.guess", "--default.sidewalk-width", "2", "--walkingareas",
+                    "--crossings.guess", "--seed", "1",
                     "-o", str(path)], check=True, capture_output=True)
     return path
 
