@@ -5,11 +5,12 @@
     python benchmarks/bench_view.py --repeat 5
 
 The large case is a real SUMO network (netgenerate: a 28 x 28 grid of 60 m streets with
-sidewalks, walkingareas and crossings, 784 junctions, 3,024 directed links) with synthetic run outputs over 1 h: rates
-drawn per link, Poisson counts for the counter (60 s periods) and the moving observer (random
-exposures, 30% of links never observed), a 61-point sliding-window profile and two shuttles
-driving random routes at 3.5 m/s with poses at 10 Hz. The campus case is
-`campus-mod run --seed 1 --quiet` (the paper's hour) unless a folder is given.
+sidewalks, walkingareas and crossings, 784 junctions, 3,024 directed links) with synthetic
+run outputs over 1 h: rates drawn per link, Poisson counts for the counter (60 s periods)
+and the moving observer (random exposures, 30% of links never observed), a 61-point sliding-
+window profile and two shuttles driving random routes at 3.5 m/s with poses at 10 Hz. The
+campus case is `campus-mod run --seed 1 --quiet` (the paper's hour) unless a folder is
+given.
 
 Printed per case: the HTML file's size, the time `write_view` takes (read the outputs, build
 the page), and the headless-browser load time (navigation to `campusView.ready`, and the
