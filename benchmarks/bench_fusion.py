@@ -247,7 +247,7 @@ def bench_dm_quality(scene, cfg) -> None:
         dynamic_means_step,
         end_of_step,
     )
-    from fusion.geometry import mount_pose
+    from fusion.frames import mount_pose
     from fusion.lidar import scan_points
     from fusion.static_map import rasterize
     from fusion.world import StaticWorld

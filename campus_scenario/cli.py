@@ -19,9 +19,10 @@ from sumo_net.errors import InputError
 
 def _user_errors() -> tuple[type[Exception], ...]:
     """The packages' bad-input errors (each a ValueError subclass with a one-line message)."""
+    from fusion.errors import FusionConfigError
     from observer.errors import ObserverInputError
 
-    return (InputError, ObserverInputError)
+    return (InputError, ObserverInputError, FusionConfigError)
 
 
 USER_ERRORS = _user_errors()

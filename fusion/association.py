@@ -19,7 +19,7 @@ from typing import Protocol
 
 import numpy as np
 
-from fusion.geometry import wrap_angle
+from fusion.frames import wrap_angle
 
 
 class Associator(Protocol):

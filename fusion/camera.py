@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fusion.config import CameraConfig
-from fusion.geometry import mount_xy, wrap_angle
+from fusion.frames import mount_xy, wrap_angle
 from fusion.raycast import _circle_t, _segment_t
 
 #: Box truth codes besides person row indices (>= 0).

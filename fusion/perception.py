@@ -73,7 +73,7 @@ from fusion.association import (
 from fusion.camera import Calibration, CameraRig
 from fusion.config import FusionPerceptionConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
-from fusion.geometry import mount_pose
+from fusion.frames import mount_pose
 from fusion.lidar import Lidar, free_points
 from fusion.localization import LocalizationError
 from fusion.static_map import OccupancyGrid, rasterize
@@ -102,7 +102,7 @@ def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]
 
 def _mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float,
                 compiled: bool) -> np.ndarray:
-    """:func:`fusion.geometry.mount_pose`, in a compiled loop if ``compiled`` (same values)."""
+    """:func:`fusion.frames.mount_pose`, in a compiled loop if ``compiled`` (same values)."""
     if compiled:
         from fusion.kernels.world import mount_pose as kernel
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fusion.geometry import wrap_angle
+from fusion.frames import wrap_angle
 
 #: Label of a beam that hit nothing within range.
 NO_HIT = -1

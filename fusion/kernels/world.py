@@ -1,5 +1,5 @@
 """The static world near a batch of sensor positions, and mount poses, in compiled loops
-(same values as :meth:`fusion.world.StaticWorld.near` and :func:`fusion.geometry.mount_pose`)."""
+(same values as :meth:`fusion.world.StaticWorld.near` and :func:`fusion.frames.mount_pose`)."""
 
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def near_masks(xy, centre, radius_m, segments, circles):
 
 @numba.njit(**JIT)
 def mount_pose(pose, mount_x_m, mount_y_m):
-    """:func:`fusion.geometry.mount_pose` of (n, 3) poses."""
+    """:func:`fusion.frames.mount_pose` of (n, 3) poses."""
     out = np.empty((len(pose), 3))
     for i in range(len(pose)):
         c = math.cos(pose[i, 2])

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from fusion.geometry import mount_pose, mount_xy, wrap_angle
+from fusion.frames import mount_pose, mount_xy, wrap_angle
 
 
 def test_wrap_angle_into_minus_pi_pi():

@@ -24,7 +24,7 @@ from fusion.config import (
     StaticMapConfig,
 )
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
-from fusion.geometry import mount_pose
+from fusion.frames import mount_pose
 from fusion.kernels.association import pair_distance, pair_vectors
 from fusion.kernels.common import c_pow, pairwise_sum
 from fusion.kernels.raycast import cast_scans as cast_scans_compiled
