@@ -277,6 +277,13 @@ class PerceptionConfig:
     mode : {"oracle", "fusion"}
     candidate_margin_m : float
         The oracle's context subscription reaches this far beyond the sensing range (m).
+    oracle_identity : {"person", "tracker"}
+        The oracle's track ids: ``person`` (one per walker for the whole run, shared by the
+        fleet: what SUMO knows) or ``tracker`` (per shuttle, and new after the walker was out
+        of view for more than ``oracle_track_gap_s``: what a tracker could know).
+    oracle_track_gap_s : float
+        ``tracker``: the longest gap (s) a walker keeps its id across; an assumption of a
+        tracker that re-identifies a walker across short occlusions only.
     clutter_per_100m : float
         Fusion: unmapped objects (trees, poles, benches, bicycles) per 100 m of path.
     clutter_offset_m : (float, float)
@@ -289,6 +296,8 @@ class PerceptionConfig:
 
     mode: Literal["oracle", "fusion"] = "oracle"
     candidate_margin_m: float = 5.0
+    oracle_identity: Literal["person", "tracker"] = "person"
+    oracle_track_gap_s: float = 1.0
     clutter_per_100m: float = 4.0
     clutter_offset_m: tuple[float, float] = (5.8, 9.0)
     fusion: FusionPerceptionConfig = field(default_factory=FusionPerceptionConfig)
@@ -296,6 +305,9 @@ class PerceptionConfig:
     def __post_init__(self) -> None:
         if self.mode not in ("oracle", "fusion"):
             _fail("perception", f"mode must be 'oracle' or 'fusion', got {self.mode!r}")
+        if not self.oracle_track_gap_s > 0:
+            _fail("perception", f"oracle_track_gap_s must be > 0 s, got "
+                  f"{self.oracle_track_gap_s}")
         if self.clutter_per_100m < 0:
             _fail("perception", f"clutter_per_100m must be >= 0, got {self.clutter_per_100m}")
 

@@ -32,13 +32,28 @@ class OraclePerception:
         How far beyond the sensing range (and the mount offset) the loop's context
         subscription reaches (m); any margin >= 0 gives the same tracks, a larger one costs
         more per step.
+    identity : {"person", "tracker"}
+        ``person``: a walker keeps one id for the whole run, shared by the fleet (what SUMO
+        knows). ``tracker``: what a tracker could know: each shuttle has its own ids (the
+        table gains ``vehicle_id``, so the observer counts a track only in its shuttle's
+        windows), and a walker out of that shuttle's view for more than ``track_gap_s``
+        comes back under a new id.
+    track_gap_s : float
+        ``tracker``: the longest time out of view (s) across which a walker keeps its id.
     """
 
-    def __init__(self, cfg: ObserverConfig, candidate_margin_m: float = 5.0) -> None:
+    def __init__(self, cfg: ObserverConfig, candidate_margin_m: float = 5.0,
+                 identity: str = "person", track_gap_s: float = 1.0) -> None:
+        if identity not in ("person", "tracker"):
+            raise ValueError(f"identity must be 'person' or 'tracker', got {identity!r}")
         self.cfg = cfg
         self.candidate_margin_m = float(candidate_margin_m)
+        self.identity = identity
+        self.track_gap_s = float(track_gap_s)
+        self._last: dict[tuple[str, str], tuple[int, float]] = {}  # (vehicle, person)
+        self._owner: dict[int, str] = {}  # track id -> person (tracker identity)
         self._ids: dict[str, int] = {}
-        self._steps: list[tuple[float, Pose, NearbyPersons]] = []
+        self._steps: list[tuple[float, Pose, NearbyPersons, str]] = []
         self._rows: list[tuple[np.ndarray, ...]] = []  # flushed (t, id, xy, vxy) chunks
 
     @property
@@ -50,7 +65,7 @@ class OraclePerception:
     def observe(self, t_s: float, vehicle: str, pose: Pose, persons: NearbyPersons) -> None:
         """Keep one shuttle's step (nothing is computed until :meth:`finish`)."""
         if len(persons):
-            self._steps.append((t_s, pose, persons))
+            self._steps.append((t_s, pose, persons, vehicle))
 
     def flush(self) -> pd.DataFrame:
         """Tracks of the steps kept since the last flush (for a live view); :meth:`finish`
@@ -60,7 +75,14 @@ class OraclePerception:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
         self._rows.append(chunk)
-        return tracks_table(*chunk)
+        return self._table(*chunk)
+
+    def _table(self, t, tid, xy, vxy, veh) -> pd.DataFrame:
+        df = tracks_table(t, tid, xy, vxy)
+        if self.identity == "tracker":  # ids are per vehicle: say whose
+            owner = dict(zip(tid.tolist(), veh.tolist(), strict=True))
+            df["vehicle_id"] = df["track_id"].map(owner)
+        return df
 
     def finish(self) -> pd.DataFrame:
         """Tracks of the whole run: time_s, track_id, x_m, y_m, vx_mps, vy_mps."""
@@ -71,30 +93,44 @@ class OraclePerception:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
         rows, self._rows = self._rows, []
-        return tracks_table(*(np.concatenate(c) for c in zip(*rows, strict=True)))
+        return self._table(*(np.concatenate(c) for c in zip(*rows, strict=True)))
 
     def _process(self) -> tuple[np.ndarray, ...] | None:
         """The kept steps as (t, track id, xy, vxy) of the persons in the sector, in step
         order; ids are given in first-seen order."""
         if not self._steps:
             return None
-        n = np.array([len(p) for _, _, p in self._steps])
-        t = np.repeat([t for t, _, _ in self._steps], n)
-        pose = np.repeat(np.array([q for _, q, _ in self._steps], dtype=float), n, axis=0)
-        pid = np.array([i for _, _, p in self._steps for i in p.ids], dtype=object)
-        xy = np.concatenate([p.xy for _, _, p in self._steps])
-        speed = np.concatenate([p.speed for _, _, p in self._steps])
-        yaw = np.concatenate([p.yaw for _, _, p in self._steps])
+        n = np.array([len(s[2]) for s in self._steps])
+        t = np.repeat([s[0] for s in self._steps], n)
+        pose = np.repeat(np.array([s[1] for s in self._steps], dtype=float), n, axis=0)
+        pid = np.array([i for s in self._steps for i in s[2].ids], dtype=object)
+        veh = np.repeat(np.array([s[3] for s in self._steps], dtype=object), n)
+        xy = np.concatenate([s[2].xy for s in self._steps])
+        speed = np.concatenate([s[2].speed for s in self._steps])
+        yaw = np.concatenate([s[2].yaw for s in self._steps])
         self._steps = []
         m = points_in_sector(pose, xy, self.cfg)
-        seen = pid[m]
-        for p in seen:  # first-seen order
-            self._ids.setdefault(p, len(self._ids))
+        seen, tm, vm = pid[m], t[m], veh[m]
+        if self.identity == "person":
+            for p in seen:  # first-seen order
+                self._ids.setdefault(p, len(self._ids))
+            tid = np.array([self._ids[p] for p in seen], dtype=np.int64)
+        else:
+            tid = np.empty(len(seen), dtype=np.int64)
+            for k, (p, v, tk) in enumerate(zip(seen, vm, tm, strict=True)):
+                last = self._last.get((v, p))
+                if last is None or tk - last[1] > self.track_gap_s + 1e-9:
+                    last = (len(self._owner), tk)  # a new track of this shuttle
+                    self._owner[last[0]] = p
+                self._last[(v, p)] = (last[0], tk)
+                tid[k] = last[0]
         heading, sp = yaw[m], speed[m]
-        return (t[m], np.array([self._ids[p] for p in seen], dtype=np.int64), xy[m],
-                np.column_stack([sp * np.cos(heading), sp * np.sin(heading)]))
+        return (tm, tid, xy[m], np.column_stack([sp * np.cos(heading), sp * np.sin(heading)]),
+                vm)
 
     @property
     def person_of_track(self) -> dict[int, str]:
         """Track id -> SUMO person id."""
+        if self.identity == "tracker":
+            return dict(self._owner)
         return {v: k for k, v in self._ids.items()}

@@ -52,7 +52,9 @@ def make_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
                     rng: np.random.Generator) -> Perception:
     """The configured perception: the oracle, or the LIDAR + camera pipeline."""
     if cfg.perception.mode == "oracle":
-        return OraclePerception(cfg.observer, cfg.perception.candidate_margin_m)
+        p = cfg.perception
+        return OraclePerception(cfg.observer, p.candidate_margin_m, p.oracle_identity,
+                                p.oracle_track_gap_s)
     from campus_scenario.fusion_bridge import FusionBridge
 
     return FusionBridge(cfg, net, rng)

@@ -232,3 +232,28 @@ def test_ground_truth_entries_are_interpolated_inside_the_step(mini_net) -> None
     assert e["speed_mps"].tolist() == pytest.approx([v, v])
     # event-driven: far fewer polls than steps on the lanes
     assert loop.truth.polls < 20
+
+
+def _seen(pid: str, x: float) -> NearbyPersons:
+    return NearbyPersons((pid,), np.array([[x, 0.0]]), np.array([1.0]), np.array([0.0]))
+
+
+def test_tracker_identity_is_per_shuttle_and_breaks_after_a_gap() -> None:
+    o = OraclePerception(ObserverConfig(), identity="tracker", track_gap_s=1.0)
+    pose = (0.0, 0.0, 0.0)
+    for k in range(5):  # seen by gem0 for 2 s
+        o.observe(k * 0.5, "gem0", pose, _seen("p", 5.0))
+    o.observe(4.0, "gem0", pose, _seen("p", 5.0))  # 2 s later: out of view too long
+    o.observe(4.5, "gem0", pose, _seen("p", 5.0))
+    o.observe(4.5, "gem1", pose, _seen("p", 5.0))  # another shuttle: its own id
+    df = o.finish()
+    ids = df.groupby(["vehicle_id", "track_id"]).size()
+    assert list(ids.index) == [("gem0", 0), ("gem0", 1), ("gem1", 2)]
+    assert list(ids) == [5, 2, 1]
+    assert o.person_of_track == {0: "p", 1: "p", 2: "p"}
+    # the plain oracle: one id per person, fleet-wide, no vehicle column
+    plain = OraclePerception(ObserverConfig())
+    for v, t in (("gem0", 0.0), ("gem0", 4.0), ("gem1", 4.5)):
+        plain.observe(t, v, pose, _seen("p", 5.0))
+    df = plain.finish()
+    assert set(df["track_id"]) == {0} and "vehicle_id" not in df
