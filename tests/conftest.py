@@ -34,3 +34,25 @@ def campus_net():
     from sumo_net.network import load_network
 
     return load_network(CAMPUS_NET)
+
+
+def run_cli(argv: list[str]) -> tuple[int, str]:
+    """``campus-mod ARGV`` in this process: (exit code, what it wrote to stderr)."""
+    import contextlib
+    import io
+
+    from campus_scenario.cli import main
+
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        try:
+            rc = main(argv)
+        except SystemExit as exc:  # argparse's own exit path
+            rc = int(exc.code or 0)
+    return rc, err.getvalue()
+
+
+@pytest.fixture(scope="session")
+def cli():
+    """:func:`run_cli` as a fixture."""
+    return run_cli

@@ -137,15 +137,20 @@ def _start_study(out: Path) -> tuple[subprocess.Popen, list[int]]:
     cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "network", "--quick",
            "--runs", "2", "--workers", "2", "--out", str(out)]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return p, _workers(p)
+
+
+def _workers(p: subprocess.Popen, n: int = 2) -> list[int]:
+    """The ``n`` pool worker processes of ``p`` once started (the resource tracker is a
+    child too, so children are picked by their command line)."""
     deadline = time.time() + 60
     workers: list[int] = []
-    while time.time() < deadline and len(workers) < 2:
+    while time.time() < deadline and len(workers) < n:
         time.sleep(0.2)
-        # the pool's worker processes (the resource tracker is a child too)
         workers = [c for c in _children(p.pid)
                    if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
-    assert len(workers) == 2, "the study's workers did not start"
-    return p, workers
+    assert len(workers) == n, "the study's workers did not start"
+    return workers
 
 
 def _gone(pids: list[int], within_s: float = 30.0) -> bool:
@@ -184,13 +189,7 @@ run_tasks(experiment_task, tasks, Path(sys.argv[1]), workers=2, progress=False)
 def test_killing_the_parent_of_a_study_ends_its_workers(tmp_path):
     p = subprocess.Popen([sys.executable, "-c", LONG_STUDY, str(tmp_path / "runs")],
                          cwd=Path(__file__).resolve().parents[2])
-    deadline = time.time() + 60
-    workers: list[int] = []
-    while time.time() < deadline and len(workers) < 2:
-        time.sleep(0.2)
-        workers = [c for c in _children(p.pid)
-                   if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
-    assert len(workers) == 2
+    workers = _workers(p)
     time.sleep(2.0)  # they are simulating now
     p.kill()
     p.wait()

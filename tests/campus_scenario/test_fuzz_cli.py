@@ -4,15 +4,12 @@ TOML, and files that are not TOML or not text at all)."""
 
 from __future__ import annotations
 
-import contextlib
-import io
 import math
 from pathlib import Path
 
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from campus_scenario.cli import main
 from campus_scenario.config import (
     DemandConfig,
     OutputConfig,
@@ -83,17 +80,11 @@ files = st.one_of(scenario_text().map(str.encode), st.binary(max_size=200),
 @settings(max_examples=200, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(content=files)
-def test_run_check_ends_in_0_or_one_line_and_2(tmp_path_factory, content: bytes) -> None:
+def test_run_check_ends_in_0_or_one_line_and_2(tmp_path_factory, cli, content: bytes) -> None:
     tmp = tmp_path_factory.mktemp("fuzz")
     f = tmp / "s.toml"
     f.write_bytes(content)
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
-        try:
-            rc = main(["run", str(f), "--check", "--out", str(tmp / "out")])
-        except SystemExit as exc:  # argparse's own exit path
-            rc = int(exc.code or 0)
-    text = err.getvalue()
+    rc, text = cli(["run", str(f), "--check", "--out", str(tmp / "out")])
     event(f"exit {rc}")
     assert rc in (0, 2), (rc, text)
     assert "Traceback" not in text

@@ -5,15 +5,11 @@ duplicate rows, empty files, bytes that are not CSV)."""
 
 from __future__ import annotations
 
-import contextlib
-import io
 import math
 from pathlib import Path
 
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
-
-from campus_scenario.cli import main
 
 MINI = Path(__file__).resolve().parents[1] / "data" / "mini" / "mini.net.xml"
 TRACK_COLS = ["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps"]
@@ -88,20 +84,14 @@ poses = st.one_of(_valid("poses").map(str.encode), _table(POSE_COLS).map(str.enc
 @settings(max_examples=200, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(tracks=logs, pose_log=poses)
-def test_estimate_ends_in_0_or_one_line_and_2(tmp_path_factory, tracks: bytes,
+def test_estimate_ends_in_0_or_one_line_and_2(tmp_path_factory, cli, tracks: bytes,
                                               pose_log: bytes) -> None:
     tmp = tmp_path_factory.mktemp("logs")
     (tmp / "t.csv").write_bytes(tracks)
     (tmp / "p.csv").write_bytes(pose_log)
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
-        try:
-            rc = main(["estimate", "--net", str(MINI), "--tracks", str(tmp / "t.csv"),
-                       "--poses", str(tmp / "p.csv"), "--no-figures", "--quiet",
-                       "--out", str(tmp / "out")])
-        except SystemExit as exc:
-            rc = int(exc.code or 0)
-    text = err.getvalue()
+    rc, text = cli(["estimate", "--net", str(MINI), "--tracks", str(tmp / "t.csv"),
+                    "--poses", str(tmp / "p.csv"), "--no-figures", "--quiet",
+                    "--out", str(tmp / "out")])
     event(f"exit {rc}")
     assert rc in (0, 2), (rc, text)
     assert "Traceback" not in text
