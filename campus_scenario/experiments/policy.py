@@ -42,9 +42,12 @@ TARGET_WIDTH_PER_MIN = 3.0
 
 def policy_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
                  ) -> list[Task]:
-    """Every (fleet size, policy, seed); both policies see the same seeds (paired)."""
+    """Every (fleet size, policy, seed); both policies see the same seeds (paired). With a
+    ``scenario``, only its fleet size (``shuttle.count``) is studied."""
     dur = 900.0 if quick else 3600.0
     fleets = (1, 2) if quick else FLEETS
+    if scenario is not None:
+        fleets = (scenario.shuttle.count,)
     tasks = []
     for k in fleets:
         for pol in POLICIES:
