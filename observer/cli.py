@@ -9,14 +9,6 @@ from pathlib import Path
 
 from observer.config import INTERVAL_METHODS, SPEED_AVERAGES, ObserverConfig
 from observer.errors import ObserverInputError
-from observer.estimate import estimate_from_logs
-from observer.io import (
-    write_estimates_csv,
-    write_figures,
-    write_observations_csv,
-    write_profile_csv,
-)
-from observer.logs import read_table
 
 
 def add_estimator_arguments(parser: argparse.ArgumentParser) -> None:
@@ -68,6 +60,15 @@ def run_estimate(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    # the estimator's modules load scipy and pandas: only once there is work to do
+    from observer.estimate import estimate_from_logs
+    from observer.io import (
+        write_estimates_csv,
+        write_figures,
+        write_observations_csv,
+        write_profile_csv,
+    )
+    from observer.logs import read_table
     from sumo_net.network import load_network
 
     cfg = config_from_args(args)
