@@ -39,7 +39,9 @@ def test_live_page_follows_the_run_and_the_outputs_do_not_change(tmp_path, brows
     p = _Page(browser).open(url)
     p.page.wait_for_function("campusView.snapshots >= 2", timeout=60_000)
     t1 = p.js("campusView.simTime")
-    p.page.wait_for_function("t => campusView.simTime > t + 100", arg=t1, timeout=60_000)
+    # past the 300 s warm-up, when the shuttle drives
+    p.page.wait_for_function("t => campusView.simTime > Math.max(t, 300) + 60", arg=t1,
+                             timeout=120_000)
     got = p.js("({t: campusView.simTime, snap: campusView.lastSnapshot()})")
     assert got["t"] > t1 and set(got["snap"]["methods"]) >= {"ground_truth"}
     assert len(got["snap"]["shuttles"]) == 1
