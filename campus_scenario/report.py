@@ -14,7 +14,7 @@ import re
 import shutil
 from pathlib import Path
 
-ORDER = ("network", "visits", "rates", "roc", "profile")
+ORDER = ("network", "network-realistic", "visits", "rates", "roc", "profile", "policy")
 
 INTRO = """# Results
 
@@ -27,15 +27,31 @@ Coverage is the fraction of link-runs whose 90% interval holds the true rate.
 """
 
 
+def _sections(text: str) -> dict[str, str]:
+    """An existing results document's sections by experiment folder name."""
+    out: dict[str, str] = {}
+    for part in re.split(r"\n(?=## )", text):
+        m = re.match(r"## (\S+)", part)
+        if m:
+            out[m.group(1)] = part.strip() + "\n"
+    return out
+
+
 def build(experiments: Path, out: Path) -> Path:
-    """Write ``out`` from ``experiments/<name>/summary.md`` files; returns ``out``."""
+    """Write ``out`` from ``experiments/<name>/summary.md`` files; returns ``out``.
+
+    A study with no summary here keeps its section from the existing ``out`` (run on an
+    earlier commit: its own header says when and how it ran), so the document can be
+    refreshed one study at a time.
+    """
     parts = [INTRO]
     figdir = out.parent / "figures"
+    earlier = _sections(out.read_text()) if out.is_file() else {}
     for name in ORDER:
         src = experiments / name / "summary.md"
         if not src.is_file():
-            parts.append(f"## {name}\n\nNot run yet: `campus-mod experiment {name} "
-                         f"--out {experiments / name}`.\n")
+            parts.append(earlier.get(name) or f"## {name}\n\nNot run yet: `campus-mod "
+                         f"experiment {name.split('-')[0]} --out {experiments / name}`.\n")
             continue
         text = src.read_text()
         text = re.sub(r"^# .*\n", "", text, count=1)  # the experiment heading

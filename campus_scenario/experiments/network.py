@@ -74,8 +74,9 @@ def report_network(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
     walls = df.drop_duplicates("run")
     per_hour = float((walls["wall_s"] / (walls["simulated_s"] / 3600)).median())
     cfg = tasks[0]["config"]
+    heading = "network (Fig. 7)" if cfg.name == "paper-network" else f"network-{cfg.name}"
     parts = [
-        f"## network (Fig. 7)\n\n{walls.shape[0]} runs of {walls['simulated_s'].max():.0f} s "
+        f"## {heading}\n\n{walls.shape[0]} runs of {walls['simulated_s'].max():.0f} s "
         f"of scenario `{cfg.name}` on map `{cfg.map}`: {world_text(cfg)}",
         md_table(m)]
     if "link_pace_mps" in df:
