@@ -513,3 +513,28 @@ def test_ground_truth_enters_a_chain_link_once_and_leaves_it_after_its_last_piec
     assert passed[80.0] == {("p0", bc): False}
     assert passed[90.0] == {("p0", bc): True}
     assert truth.passed_by({}, 70.0) == {("p0", ab)}
+
+
+def _seen(pid: str, x: float) -> NearbyPersons:
+    return NearbyPersons((pid,), np.array([[x, 0.0]]), np.array([1.0]), np.array([0.0]))
+
+
+def test_tracker_identity_is_per_shuttle_and_breaks_after_a_gap() -> None:
+    o = OraclePerception(ObserverConfig(), identity="tracker", track_gap_s=1.0)
+    pose = (0.0, 0.0, 0.0)
+    for k in range(5):  # seen by gem0 for 2 s
+        o.observe(k * 0.5, "gem0", pose, _seen("p", 5.0))
+    o.observe(4.0, "gem0", pose, _seen("p", 5.0))  # 2 s later: out of view too long
+    o.observe(4.5, "gem0", pose, _seen("p", 5.0))
+    o.observe(4.5, "gem1", pose, _seen("p", 5.0))  # another shuttle: its own id
+    df = o.finish()
+    ids = df.groupby(["vehicle_id", "track_id"]).size()
+    assert list(ids.index) == [("gem0", 0), ("gem0", 1), ("gem1", 2)]
+    assert list(ids) == [5, 2, 1]
+    assert o.person_of_track == {0: "p", 1: "p", 2: "p"}
+    # the plain oracle: one id per person, fleet-wide, no vehicle column
+    plain = OraclePerception(ObserverConfig())
+    for v, t in (("gem0", 0.0), ("gem0", 4.0), ("gem1", 4.5)):
+        plain.observe(t, v, pose, _seen("p", 5.0))
+    df = plain.finish()
+    assert set(df["track_id"]) == {0} and "vehicle_id" not in df
