@@ -28,8 +28,11 @@ from sumo_net.network import PedestrianNetwork
 if TYPE_CHECKING:
     from campus_scenario.cosim import CoSimulation, Session
 
-#: Simulated seconds between two live snapshots.
+#: Simulated seconds between two live snapshots ...
 LIVE_EVERY_S = 5.0
+#: ... but never more often than this in wall time (s): a page needs no more than a few
+#: updates a second, and each costs the online estimator's update (see ``busy_s``).
+MIN_WALL_INTERVAL_S = 0.25
 POSE_COLUMNS = ["time_s", "vehicle_id", "x_m", "y_m", "yaw_rad"]
 
 
@@ -67,11 +70,25 @@ class LivePublisher:
         self._period_end = None
         self._wall0 = time.perf_counter()
         self.published = 0
+        #: wall time spent publishing (s): the live view's cost to the run
+        self.busy_s = 0.0
+        self._last_wall = -np.inf
         self._shuttles: list[tuple[str, float, float, float]] = []
         #: (simulated time, wall time) of every snapshot: the live latency is measured on it
         self.log: list[tuple[float, float]] = []
 
     def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        t0 = time.perf_counter()
+        self._bank_counters(loop, s, t_s)  # every tick: an interval may end between snapshots
+        if t0 - self._last_wall < MIN_WALL_INTERVAL_S:
+            return  # too soon: the next snapshot takes everything since the last one
+        try:
+            self._publish(loop, s, t_s)
+        finally:
+            self._last_wall = time.perf_counter()
+            self.busy_s += self._last_wall - t0
+
+    def _publish(self, loop: CoSimulation, s: Session, t_s: float) -> None:
         poses = pd.DataFrame(loop.poses[self._pose_i:], columns=POSE_COLUMNS)
         self._pose_i = len(loop.poses)
         flush = getattr(loop.perception, "flush", None)
@@ -109,19 +126,24 @@ class LivePublisher:
             last.setdefault(row[1], row)
         return list(last.values())
 
-    def _counter_counts(self, loop: CoSimulation, s: Session, t_s: float) -> np.ndarray:
-        """Persons each link's counter has counted since the measurement began: completed
-        intervals (read when each ends) plus the running one."""
+    def _bank_counters(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        """At the first tick after a counting interval ended (ticks are 5 s apart, intervals
+        60 s), add its counts to those of the measurement so far."""
         layout = loop.counters
-        assert layout is not None
-        period = layout.period_s
-        k_now = int(np.floor(t_s / period + 1e-9))
+        if layout is None or t_s <= loop.warmup_steps * loop.truth.step_s:
+            return
+        k_now = int(np.floor(t_s / layout.period_s + 1e-9))
         if self._period_end is None:
             self._period_end = k_now
-        elif k_now > self._period_end:  # an interval ended since the last tick: bank it
+        elif k_now > self._period_end:
             self._period_end = k_now
             self._counted += self._read(layout, s, last=True)
-        return self._counted + self._read(layout, s, last=False)
+
+    def _counter_counts(self, loop: CoSimulation, s: Session, t_s: float) -> np.ndarray:
+        """Persons each link's counter has counted since the measurement began: completed
+        intervals plus the running one."""
+        assert loop.counters is not None
+        return self._counted + self._read(loop.counters, s, last=False)
 
     def _read(self, layout, s: Session, last: bool) -> np.ndarray:
         get = s.loop_last_interval_count if last else s.loop_interval_count

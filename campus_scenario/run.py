@@ -124,6 +124,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         if publisher is not None:
             publisher.finish(run.sim.sim_time_s, run.estimates())
             run.timing_s["live_snapshots"] = publisher.published
+            run.timing_s["live_publishing"] = publisher.busy_s
     return _write_outputs(cfg, net, out, run, figures)
 
 
@@ -166,8 +167,9 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | Non
         write_csv(pd.DataFrame({"link": net.link_ids, "pace_mps": sim.crowd.link_pace_mps}),
                   out / "paces.csv")
 
+    extra = {k: round(v, 3) for k, v in run.timing_s.items() if k.startswith("live_")}
     summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
-                       run.timing_s["estimation"])
+                       run.timing_s["estimation"], extra)
     if figures if figures is not None else cfg.output.figures:
         from campus_scenario.figures import write_run_figures
 
@@ -223,7 +225,9 @@ def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: floa
     return out
 
 
-def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est):
+def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est,
+             extra_timing: dict | None = None):
+    extra_timing = extra_timing or {}
     truth = sim.link_rate_per_s * 60.0
     return {
         "scenario": cfg.to_dict(),
@@ -259,7 +263,7 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est)
         "shuttle_network": shuttle_coverage(sim.net, est, sim.visits, cfg.observer.range_m),
         "observer_notes": obs.notes,
         "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3),
-                     "sumo_stepping": round(sim.sumo_step_wall_s, 3)},
+                     "sumo_stepping": round(sim.sumo_step_wall_s, 3), **extra_timing},
     }
 
 
