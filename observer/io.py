@@ -12,6 +12,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 FLOAT_FORMAT = "%.9g"
@@ -75,7 +76,16 @@ def write_figures(estimates: pd.DataFrame, profile: pd.DataFrame, out_dir: str |
                 fmt="o", ms=3, capsize=2, label="moving observer")
     ax.set_xticks(list(x), estimates["link"], rotation=90, fontsize=6)
     ax.set_ylabel("arrival rate (ped/min)")
-    ax.legend(fontsize=7)
+    # clip the axis to the estimates, not to the widest interval (a link seen for a second
+    # has an upper bound of hundreds): bounds above it are cut, and the figure says so
+    est = r.to_numpy(float)[np.isfinite(r.to_numpy(float))]
+    top = max(1.0, 2.0 * float(np.quantile(est, 0.9)) if len(est) else 1.0)
+    ax.set_ylim(0.0, top)
+    cut = int((estimates["upper_per_min"] > top).sum())
+    if cut:
+        ax.text(0.01, 0.97, f"{cut} upper bound(s) above the axis are cut", fontsize=7,
+                transform=ax.transAxes, va="top", color="0.35")
+    ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     written.append(atomic_write(out_dir / "estimates.png",
                                 lambda p: fig.savefig(p, dpi=120, format="png")))

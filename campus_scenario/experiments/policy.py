@@ -87,14 +87,16 @@ def policy_run(task: Task) -> pd.DataFrame:
 
 
 def _per_run(df: pd.DataFrame) -> pd.DataFrame:
-    """Per run and checkpoint: max and mean width over links (unobserved links have an
-    infinite width), pooled ratio and coverage."""
-    d = df.assign(width=(df["upper_per_min"] - df["lower_per_min"]).fillna(np.inf))
+    """Per run and checkpoint: max and mean width over the observed links, the number not
+    observed yet, pooled ratio and coverage."""
+    d = df.assign(width=df["upper_per_min"] - df["lower_per_min"],
+                  unobserved=df["exposure_s"] <= 0)
     d["covered"] = (d["lower_per_min"] <= d["truth_per_min"]) & (
         d["truth_per_min"] <= d["upper_per_min"])
     d["expected"] = d["truth_per_min"] * d["exposure_s"] / 60.0
     g = d.groupby(["vehicles", "policy", "run", "checkpoint_min"], sort=False)
     return g.agg(max_width=("width", "max"), mean_width=("width", "mean"),
+                 unobserved=("unobserved", "sum"),
                  count=("count", "sum"), expected=("expected", "sum"),
                  coverage=("covered", "mean"), links=("link", "size")).reset_index()
 
@@ -109,9 +111,10 @@ def report_policy(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -
             gm = g[g["checkpoint_min"] == m]
             if len(gm):
                 row[f"max_width_{m}min"] = float(np.median(gm["max_width"]))
-                row[f"mean_width_{m}min"] = float(gm["mean_width"].replace(np.inf, np.nan)
-                                                  .mean())
-        reach = g[g["max_width"] < TARGET_WIDTH_PER_MIN].groupby("run")["checkpoint_min"].min()
+                row[f"mean_width_{m}min"] = float(gm["mean_width"].mean())
+                row[f"unobserved_{m}min"] = float(gm["unobserved"].mean())
+        done = g[(g["max_width"] < TARGET_WIDTH_PER_MIN) & (g["unobserved"] == 0)]
+        reach = done.groupby("run")["checkpoint_min"].min()
         row["runs_reaching_target"] = int(reach.notna().sum())
         row["median_min_to_target"] = float(reach.median()) if len(reach) else float("nan")
         last = g[g["checkpoint_min"] == g["checkpoint_min"].max()]
@@ -127,7 +130,7 @@ def report_policy(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -
         for pol, col in zip(POLICIES, ("tab:red", "tab:blue"), strict=True):
             g = r[(r["vehicles"] == k) & (r["policy"] == pol)]
             med = g.groupby("checkpoint_min")["max_width"].median()
-            mean = g.replace(np.inf, np.nan).groupby("checkpoint_min")["mean_width"].mean()
+            mean = g.groupby("checkpoint_min")["mean_width"].mean()
             ax.plot(med.index, med.to_numpy(), color=col, lw=1.5, label=f"{pol}: max")
             ax.plot(mean.index, mean.to_numpy(), color=col, lw=1, ls="--",
                     label=f"{pol}: mean")
@@ -146,7 +149,8 @@ def report_policy(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -
         "## policy (active sensing)\n\n"
         f"Scenario `{cfg.name}`: {world_text(cfg)} Least-visited vs width_gain (lookahead "
         f"{cfg.shuttle.lookahead_links} links) on the same seeds; widths over all "
-        f"{df['link'].nunique()} links (an unobserved link counts as infinitely wide); "
+        f"{df['link'].nunique()} links observed so far (`unobserved`: mean links not yet "
+        "seen); "
         f"max width = median over runs of the widest link; target "
         f"{TARGET_WIDTH_PER_MIN:g} ped/min; bias and coverage at the last checkpoint.",
         md_table(table), "![policy](policy.png)"])
