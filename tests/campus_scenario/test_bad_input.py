@@ -25,6 +25,10 @@ TOML_CASES = {
     "factor_inf": (b"[demand]\nprofile = [{start_s = 0, factor = inf}]\n",
                    "expected a finite number"),
     "rate_10000": (b"[demand]\nrate_per_min = 10000\n", "at most 20,000 are allowed"),
+    "policy_name": (b"[shuttle]\npolicy = 'fastest'\n", "expected one of ['least_visited', "
+                    "'width_gain']"),
+    "lookahead_0": (b"[shuttle]\nlookahead_links = 0\n", "lookahead_links must be an integer in "
+                    "1..8"),
     "peak_factor": (b"[demand]\nrate_per_min = 10\nprofile = [{start_s = 0, factor = 1},"
                     b" {start_s = 60, factor = 500}]\n", "walkers in the simulation at once"),
 }
@@ -50,6 +54,9 @@ def test_bad_scenario_file(tmp_path: Path, capsys, case: str) -> None:
     (["--duration", "nan"], "--duration: expected a finite positive number"),
     (["--duration", "1e9"], "duration_s must be in (0, 604800]"),
     (["--vehicles", "0"], "--vehicles: expected an integer >= 1"),
+    (["--policy", "fastest"], "--policy: invalid choice: 'fastest'"),
+    (["--lookahead", "0"], "--lookahead: expected an integer in 1..8"),
+    (["--lookahead", "-2"], "--lookahead: expected an integer in 1..8"),
 ])
 def test_bad_run_option(tmp_path: Path, capsys, args: list[str], message: str) -> None:
     out = tmp_path / "out"
