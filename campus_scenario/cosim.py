@@ -189,6 +189,14 @@ def check_scenario(cfg: ScenarioConfig, net: PedestrianNetwork
     return cfg, routes
 
 
+def configured_rates(cfg: ScenarioConfig, net: PedestrianNetwork,
+                     routes: list[Route] | None = None) -> np.ndarray:
+    """Every link's configured (ground-truth) rate, time-averaged over the run, shape (L,),
+    1/s (``cfg`` with its count profile resolved, as :func:`check_scenario` returns it)."""
+    routes = resolve_routes(net, cfg.demand) if routes is None else routes
+    return link_rates(net, routes) * mean_factor(cfg.demand, cfg.duration_s)
+
+
 def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
                 rng: np.random.Generator) -> list[str]:
     """The drive link each shuttle starts on (configured, or drawn without replacement).
@@ -514,7 +522,7 @@ def simulate(
         crowd = draw_crowd(net, routes, cfg.demand, cfg.walkers, cfg.duration_s, cfg.warmup_s,
                            crowd_rng)
     net_copy, rou, add, layout = write_sumo_files(cfg, net, routes, workdir, sumo_seed, crowd)
-    lam = link_rates(net, routes) * mean_factor(cfg.demand, cfg.duration_s)
+    lam = configured_rates(cfg, net, routes)
     perception = perception or OraclePerception(cfg.observer,
                                                 cfg.perception.candidate_margin_m)
     policy = make_policy(cfg, net)

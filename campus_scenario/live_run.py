@@ -96,7 +96,7 @@ class LivePublisher:
             columns=["time_s", "track_id", "x_m", "y_m", "vx_mps", "vy_mps"])
         methods = {"ground_truth": {"rate_per_min": self.truth}}
         measure_t = t_s - loop.warmup_steps * loop.truth.step_s
-        if len(poses) or len(tracks) or self.observer_started:
+        if self._pose_i:  # the shuttles have driven: the observer has something to see
             est = self.observer.update(tracks, poses, horizon_s=t_s)
             methods["moving_observer"] = {
                 k: est[k].to_numpy(float) for k in ("rate_per_min", "lower_per_min",
@@ -115,10 +115,6 @@ class LivePublisher:
                                            wall_s=wall))
         self.published += 1
         self.log.append((t_s, wall))
-
-    @property
-    def observer_started(self) -> bool:
-        return self._pose_i > 0
 
     def _last_poses(self, loop: CoSimulation) -> list[tuple]:
         last: dict[str, tuple] = {}

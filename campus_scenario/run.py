@@ -31,7 +31,7 @@ import pandas as pd
 import shapely
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
-from campus_scenario.cosim import SimulationResult, check_scenario
+from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
 from campus_scenario.pipeline import run_pipeline
@@ -139,9 +139,8 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
                         port=port, n_links=len(net.link_ids)).start()
     stack.callback(server.close)
     print(f"campus-mod: live view at {server.url}", file=sys.stderr, flush=True)
-    from campus_scenario.demand import link_rates, resolve_routes
-
-    truth = link_rates(net, resolve_routes(net, cfg.demand)) * 60.0
+    resolved, routes = check_scenario(cfg, net)
+    truth = configured_rates(resolved, net, routes) * 60.0  # as estimates.csv's ground truth
     t_end = cfg.warmup_s + cfg.duration_s
     return LivePublisher(net, cfg.observer, server, truth, t_end)
 
