@@ -56,3 +56,20 @@ def run_cli(argv: list[str]) -> tuple[int, str]:
 def cli():
     """:func:`run_cli` as a fixture."""
     return run_cli
+
+
+@pytest.fixture
+def fails(capsys):
+    """``fails(argv, *fragments)``: ``campus-mod ARGV`` exits 2 with one line on stderr, no
+    traceback, holding every fragment; returns that line."""
+    from campus_scenario.cli import main
+
+    def check(argv: list[str], *fragments: str) -> str:
+        assert main(argv) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+        for f in fragments:
+            assert f in err, err
+        return err
+
+    return check

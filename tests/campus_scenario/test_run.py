@@ -199,30 +199,24 @@ def test_fusion_perception_run(tmp_path):
     assert (a / "estimates.csv").read_bytes() == (b / "estimates.csv").read_bytes()
 
 
-def _fails(capsys, argv, *fragments):
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
-    for f in fragments:
-        assert f in err, err
 
 
-def test_bad_scenarios_exit_2(capsys, tmp_path, mini_net_path):
+def test_bad_scenarios_exit_2(fails, capsys, tmp_path, mini_net_path):
     p = tmp_path / "bad.toml"
     p.write_text("[demand]\nrate_per_min = 1.0\nspeed = 3\n")
-    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")], "bad.toml", "'speed'",
+    fails(["run", str(p), "--out", str(tmp_path / "o")], "bad.toml", "'speed'",
            "allowed:")
     p.write_text("[scenario]\nduration_s = -5.0\n")
-    _fails(capsys, ["run", str(p), "--out", str(tmp_path / "o")],
+    fails(["run", str(p), "--out", str(tmp_path / "o")],
            "duration_s must be in (0, 604800]")
     p.write_text("[[demand.routes]]\norigin = '5'\ndestination = '99'\nrate_per_min = 1.0\n")
-    _fails(capsys, ["run", str(p), "--net", str(mini_net_path), "--out", str(tmp_path / "o")],
+    fails(["run", str(p), "--net", str(mini_net_path), "--out", str(tmp_path / "o")],
            "unknown junction '99'")
-    _fails(capsys, ["run", str(tmp_path / "missing.toml")], "missing.toml", "no such file")
+    fails(["run", str(tmp_path / "missing.toml")], "missing.toml", "no such file")
     assert not (tmp_path / "o" / "estimates.csv").exists()
 
 
-def test_map_where_the_shuttle_drives_nowhere(capsys, tmp_path):
+def test_map_where_the_shuttle_drives_nowhere(fails, capsys, tmp_path):
     from sumo_net.build import build_network
 
     (tmp_path / "f.nod.xml").write_text(
@@ -232,7 +226,7 @@ def test_map_where_the_shuttle_drives_nowhere(capsys, tmp_path):
         '<edges><edge id="ab" from="a" to="b" allow="pedestrian" width="3"/>'
         '<edge id="bc" from="b" to="c" allow="pedestrian" width="3"/></edges>')
     net = build_network([tmp_path], tmp_path / "net" / "f.net.xml")
-    _fails(capsys, ["run", "--net", str(net), "--duration", "60", "--out",
+    fails(["run", "--net", str(net), "--duration", "60", "--out",
                     str(tmp_path / "o")], "f.net.xml", "the shuttle can drive nowhere")
 
 

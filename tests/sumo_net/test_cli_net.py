@@ -27,30 +27,23 @@ def test_net_info_json(mini_net_path, capsys):
     assert s["walker_strongly_connected"] and s["shuttle_strongly_connected"]
 
 
-def _fails(capsys, argv, *fragments):
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "Traceback" not in err
-    for f in fragments:
-        assert f in err
-    return err
 
 
-def test_missing_file(capsys, tmp_path):
-    _fails(capsys, ["net", "info", str(tmp_path / "nope.net.xml")], "nope.net.xml", "no such file")
+def test_missing_file(fails, capsys, tmp_path):
+    fails(["net", "info", str(tmp_path / "nope.net.xml")], "nope.net.xml", "no such file")
 
 
-def test_not_a_net(capsys, tmp_path):
+def test_not_a_net(fails, capsys, tmp_path):
     f = tmp_path / "x.net.xml"
     f.write_text("<routes><vType id='a'/></routes>")
-    _fails(capsys, ["net", "info", str(f)], "x.net.xml", "not a SUMO network", "<routes>")
+    fails(["net", "info", str(f)], "x.net.xml", "not a SUMO network", "<routes>")
     g = tmp_path / "garbage.net.xml"
     g.write_text("this is not xml at all")
-    _fails(capsys, ["net", "info", str(g)], "garbage.net.xml", "not a SUMO network")
+    fails(["net", "info", str(g)], "garbage.net.xml", "not a SUMO network")
 
 
 @pytest.mark.sumo
-def test_net_without_pedestrian_lanes(capsys, tmp_path):
+def test_net_without_pedestrian_lanes(fails, capsys, tmp_path):
     (tmp_path / "r.nod.xml").write_text(
         '<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/></nodes>')
     (tmp_path / "r.edg.xml").write_text(
@@ -58,24 +51,24 @@ def test_net_without_pedestrian_lanes(capsys, tmp_path):
     assert main(["net", "build", str(tmp_path), "-o", str(tmp_path / "out" / "r.net.xml")]) == 2
     err = capsys.readouterr().err
     assert "no pedestrian lanes" in err
-    _fails(capsys, ["net", "info", str(tmp_path / "out" / "r.net.xml")], "no pedestrian lanes")
+    fails(["net", "info", str(tmp_path / "out" / "r.net.xml")], "no pedestrian lanes")
 
 
-def test_unreadable_polygons(capsys, mini_net_path, tmp_path):
+def test_unreadable_polygons(fails, capsys, mini_net_path, tmp_path):
     p = tmp_path / "b.poly.xml"
     p.write_text("<additional><poly id='a' shape='0,0 1,1'")
-    _fails(capsys, ["net", "info", str(mini_net_path), "--poly", str(p)], "b.poly.xml",
+    fails(["net", "info", str(mini_net_path), "--poly", str(p)], "b.poly.xml",
            "unreadable polygon file")
     p.write_text("<additional><poly id='a' shape='0,0 x,1 2,2'/></additional>")
-    _fails(capsys, ["net", "info", str(mini_net_path), "--poly", str(p)], "'shape'")
+    fails(["net", "info", str(mini_net_path), "--poly", str(p)], "'shape'")
 
 
 @pytest.mark.sumo
-def test_build_errors_leave_nothing(capsys, tmp_path):
+def test_build_errors_leave_nothing(fails, capsys, tmp_path):
     (tmp_path / "r.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/></nodes>')
     (tmp_path / "r.edg.xml").write_text('<edges><edge id="ab" from="a" to="zz"/></edges>')
     out = tmp_path / "out" / "r.net.xml"
-    err = _fails(capsys, ["net", "build", str(tmp_path), "-o", str(out)], "netconvert failed")
+    err = fails(["net", "build", str(tmp_path), "-o", str(out)], "netconvert failed")
     assert "zz" in err or "Error" in err
     assert not out.exists()
 

@@ -38,30 +38,23 @@ def test_bad_bbox(text):
         BBox.parse(text)
 
 
-def _fails(capsys, argv, *fragments):
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "Traceback" not in err
-    for f in fragments:
-        assert f in err
-    return err
 
 
-def test_cli_bad_inputs(capsys, tmp_path):
-    _fails(capsys, ["net", "import", str(tmp_path / "no.osm"), "-o", str(tmp_path)],
+def test_cli_bad_inputs(fails, capsys, tmp_path):
+    fails(["net", "import", str(tmp_path / "no.osm"), "-o", str(tmp_path)],
            "no.osm", "no such file")
     (tmp_path / "x.txt").write_text("hello")
-    _fails(capsys, ["net", "import", str(tmp_path / "x.txt"), "-o", str(tmp_path)],
+    fails(["net", "import", str(tmp_path / "x.txt"), "-o", str(tmp_path)],
            "x.txt", ".osm.pbf")
     (tmp_path / "bad.osm").write_text("not xml")
-    _fails(capsys, ["net", "import", str(tmp_path / "bad.osm"), "-o", str(tmp_path)],
+    fails(["net", "import", str(tmp_path / "bad.osm"), "-o", str(tmp_path)],
            "bad.osm", "not a readable OpenStreetMap file")
     (tmp_path / "r.osm").write_text("<routes/>")
-    _fails(capsys, ["net", "import", str(tmp_path / "r.osm"), "-o", str(tmp_path)],
+    fails(["net", "import", str(tmp_path / "r.osm"), "-o", str(tmp_path)],
            "<routes>", "expected <osm>")
-    _fails(capsys, ["net", "import", str(OSM_GZ), "--bbox", "1,2,3,4", "-o", str(tmp_path)],
+    fails(["net", "import", str(OSM_GZ), "--bbox", "1,2,3,4", "-o", str(tmp_path)],
            "no node inside --bbox")
-    _fails(capsys, ["net", "import", str(OSM_GZ), "--bbox", "1,2", "-o", str(tmp_path)],
+    fails(["net", "import", str(OSM_GZ), "--bbox", "1,2", "-o", str(tmp_path)],
            "--bbox '1,2'")
     assert not list(tmp_path.glob("*.net.xml"))
 
