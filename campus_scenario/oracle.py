@@ -15,7 +15,7 @@ from campus_scenario.sensing import Pose
 from observer.config import ObserverConfig
 from observer.geometry import points_in_sector
 from observer.logs import tracks_table
-from sumo_net.session import NearbyPersons
+from sumo_net.session import NearbyPersons, stack_nearby
 
 
 class OraclePerception:
@@ -103,11 +103,9 @@ class OraclePerception:
         n = np.array([len(s[2]) for s in self._steps])
         t = np.repeat([s[0] for s in self._steps], n)
         pose = np.repeat(np.array([s[1] for s in self._steps], dtype=float), n, axis=0)
-        pid = np.array([i for s in self._steps for i in s[2].ids], dtype=object)
         veh = np.repeat(np.array([s[3] for s in self._steps], dtype=object), n)
-        xy = np.concatenate([s[2].xy for s in self._steps])
-        speed = np.concatenate([s[2].speed for s in self._steps])
-        yaw = np.concatenate([s[2].yaw for s in self._steps])
+        ids, xy, speed, yaw = stack_nearby([s[2] for s in self._steps])
+        pid = np.array(ids, dtype=object)
         self._steps = []
         m = points_in_sector(pose, xy, self.cfg)
         seen, tm, vm = pid[m], t[m], veh[m]

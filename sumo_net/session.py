@@ -84,9 +84,13 @@ class Snapshot:
     vehicle_pose: np.ndarray
 
 
-@dataclass(frozen=True)
 class NearbyPersons:
     """Persons near one vehicle after a step, from its context subscription.
+
+    Built from SUMO's raw context result (:meth:`from_context`), it keeps that result and
+    makes the arrays only when they are first read: the per-step loop hands it on without
+    numpy calls, and a batch consumer converts many steps at once with :func:`stack_nearby`
+    (the same values, element for element).
 
     Attributes
     ----------
@@ -100,18 +104,95 @@ class NearbyPersons:
         Walking directions (rad, counter-clockwise from +x).
     """
 
-    ids: tuple[str, ...]
-    xy: np.ndarray
-    speed: np.ndarray
-    yaw: np.ndarray
+    __slots__ = ("_raw", "_speed", "_xy", "_yaw", "ids")
+
+    def __init__(self, ids: Sequence[str], xy: np.ndarray, speed: np.ndarray,
+                 yaw: np.ndarray) -> None:
+        self.ids: tuple[str, ...] = tuple(ids)
+        self._raw: dict[str, Any] | None = None
+        self._xy, self._speed, self._yaw = xy, speed, yaw
+
+    @classmethod
+    def from_context(cls, res: dict[str, Any]) -> NearbyPersons:
+        """From ``getContextSubscriptionResults`` over :data:`CONTEXT_VARS` (not empty)."""
+        self = cls.__new__(cls)
+        self.ids = tuple(sorted(res))
+        self._raw = res
+        self._xy = self._speed = self._yaw = None
+        return self
+
+    def _rows(self) -> list[tuple[float, float, float, float]]:
+        """(x, y, speed, SUMO angle) of each person, in ``ids`` order (raw results only)."""
+        kp, ks, ka = CONTEXT_VARS
+        raw = self._raw
+        assert raw is not None
+        return [(*r[kp], r[ks], r[ka]) for r in map(raw.__getitem__, self.ids)]
+
+    def _materialise(self) -> None:
+        a = np.array(self._rows(), dtype=float)
+        self._xy, self._speed, self._yaw = a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3])
+        self._raw = None
+
+    @property
+    def xy(self) -> np.ndarray:
+        if self._raw is not None:
+            self._materialise()
+        return self._xy
+
+    @property
+    def speed(self) -> np.ndarray:
+        if self._raw is not None:
+            self._materialise()
+        return self._speed
+
+    @property
+    def yaw(self) -> np.ndarray:
+        if self._raw is not None:
+            self._materialise()
+        return self._yaw
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    def __repr__(self) -> str:
+        return f"NearbyPersons(ids={self.ids!r})"
 
     @property
     def vxy(self) -> np.ndarray:
         """Velocities (m/s), shape (m, 2), from speed and walking direction."""
         return np.column_stack([self.speed * np.cos(self.yaw), self.speed * np.sin(self.yaw)])
+
+
+def stack_nearby(items: Sequence[NearbyPersons]
+                 ) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
+    """Several results concatenated in order: ids, xy (n, 2) m, speed (n,) m/s, yaw (n,) rad.
+
+    Results still holding SUMO's raw rows are converted together (one array, one angle
+    conversion for all of them) instead of one small array per step.
+    """
+    ids: list[str] = []
+    chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    rows: list[tuple[float, float, float, float]] = []
+
+    def flush() -> None:
+        if rows:
+            a = np.array(rows, dtype=float)
+            chunks.append((a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3])))
+            rows.clear()
+
+    for p in items:
+        ids.extend(p.ids)
+        if p._raw is not None:
+            rows.extend(p._rows())
+        elif len(p):
+            flush()
+            chunks.append((np.asarray(p.xy, float).reshape(-1, 2),
+                           np.asarray(p.speed, float), np.asarray(p.yaw, float)))
+    flush()
+    if not chunks:
+        return ids, np.empty((0, 2)), np.empty(0), np.empty(0)
+    xy, speed, yaw = (np.concatenate(c) for c in zip(*chunks, strict=True))
+    return ids, xy, speed, yaw
 
 
 #: The result for a vehicle with nobody near (shared: it is immutable).
@@ -160,6 +241,7 @@ class SumoSession:
         self.seed = int(seed)
         self.options = list(options)
         self._ls: ModuleType | None = None
+        self._step: Any = None
         self._cache: dict[str, Any] = {}
         self._contexts: dict[str, float] = {}
         self.time_s = 0.0
@@ -196,6 +278,10 @@ class SumoSession:
         except Exception as exc:  # libsumo.TraCIException / FatalTraCIError carry SUMO's text
             raise SumoError(f"{self.net}: SUMO failed to start: {_sumo_message(exc)}") from None
         self._ls = ls
+        # SUMO's own step: libsumo's module-level simulationStep only adds traci-style step
+        # listeners (none are used here) around it
+        raw = getattr(ls, "_libsumo", None)
+        self._step = getattr(raw, "simulation_step", None) or ls.simulation.step
         _LIVE = self
         self.time_s = float(ls.simulation.getTime())
         return self
@@ -231,7 +317,7 @@ class SumoSession:
         ls = self._sumo
         try:
             t0 = time.perf_counter()
-            ls.simulationStep()
+            self._step(0.0)
             self.sumo_step_wall_s += time.perf_counter() - t0
         except Exception as exc:
             raise SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
@@ -412,11 +498,7 @@ class SumoSession:
         res = self._sumo.vehicle.getContextSubscriptionResults(vid)
         if not res:
             return NOBODY
-        kp, ks, ka = CONTEXT_VARS
-        ids = tuple(sorted(res))
-        # one array of (x, y, speed, angle) rows: one numpy call per step, not four
-        a = np.array([(*r[kp], r[ks], r[ka]) for r in map(res.__getitem__, ids)], dtype=float)
-        return NearbyPersons(ids, a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3]))
+        return NearbyPersons.from_context(res)
 
     # -- detectors ----------------------------------------------------------------------------
     def loop_last_interval_count(self, det_id: str) -> int:
