@@ -10,9 +10,11 @@ into a warning, so a figure can never cost a run its other outputs.
 
 from __future__ import annotations
 
+import contextlib
 import warnings
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -267,3 +269,108 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
             problems.append(msg)
             (warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3)))(msg)
     return problems
+
+
+def _figure_child(net: PedestrianNetwork, conn: Any) -> None:
+    """The forked drawing process: import matplotlib at once (while the parent simulates),
+    then draw the one job it is sent and send back the problems."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    with contextlib.suppress(Exception):  # a failing import shows up when drawing
+        _plt()
+    try:
+        est, out, title, poses = conn.recv()
+    except (EOFError, OSError):  # the parent went away or needs no figures
+        return
+    problems = write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None)
+    with contextlib.suppress(OSError):
+        conn.send(problems)
+
+
+class FigureProcess:
+    """:func:`write_run_figures` in a child process forked before the simulation.
+
+    The child imports matplotlib while SUMO runs in the parent (matplotlib costs about half a
+    second to import), and draws while the parent writes its tables: the figures leave the
+    run's critical path. The child is forked before libsumo starts (it never touches SUMO) and
+    ends when the parent closes it or goes away. Where ``fork`` is unavailable, or the child
+    fails, the figures are drawn in this process: the files and problems are the same.
+
+    Parameters
+    ----------
+    net : PedestrianNetwork
+        The run's network (the child inherits it).
+
+    Examples
+    --------
+    >>> with FigureProcess(net) as figs:  # doctest: +SKIP
+    ...     ...  # simulate
+    ...     figs.submit(est, out, title, poses)
+    ...     ...  # write the tables
+    ...     problems = figs.result(warn=print)
+    """
+
+    def __init__(self, net: PedestrianNetwork) -> None:
+        self.net = net
+        self._conn: Any = None
+        self._proc: Any = None
+        self._job: tuple[pd.DataFrame, Path, str, pd.DataFrame | None] | None = None
+        self._sent = False
+
+    def __enter__(self) -> FigureProcess:
+        import multiprocessing as mp
+
+        if "fork" in mp.get_all_start_methods():
+            ctx = mp.get_context("fork")
+            parent, child = ctx.Pipe()
+            self._proc = ctx.Process(target=_figure_child, args=(self.net, child),
+                                     name="campus-mod-figures", daemon=True)
+            self._proc.start()
+            child.close()
+            self._conn = parent
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def submit(self, est: pd.DataFrame, out: Path, title: str = "",
+               poses: pd.DataFrame | None = None) -> None:
+        """Hand the child the run's estimates (it starts drawing at once)."""
+        self._job = (est, out, title, poses)
+        if self._conn is not None:
+            try:
+                self._conn.send(self._job)
+                self._sent = True
+            except (OSError, ValueError):  # the child is gone: draw here
+                self._sent = False
+
+    def result(self, warn: Callable[[str], None] | None = None) -> list[str]:
+        """Wait for the figures; the problems, each also passed to ``warn``."""
+        if self._job is None:
+            raise RuntimeError("FigureProcess.result() before submit()")
+        problems: list[str] | None = None
+        if self._sent:
+            try:
+                problems = self._conn.recv()
+            except (EOFError, OSError):  # the child died: draw here
+                problems = None
+        if problems is None:
+            est, out, title, poses = self._job
+            return write_run_figures(self.net, est, out, title=title, poses=poses, warn=warn)
+        for m in problems:
+            (warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3)))(m)
+        return problems
+
+    def close(self) -> None:
+        """End the child (idempotent)."""
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+        if self._proc is not None:
+            self._proc.join(timeout=1.0)
+            if self._proc.is_alive():
+                self._proc.kill()
+                self._proc.join()
+            self._proc = None

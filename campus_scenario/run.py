@@ -111,6 +111,12 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     out.mkdir(parents=True, exist_ok=True)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
     with contextlib.ExitStack() as stack:
+        figs = None
+        if figures if figures is not None else cfg.output.figures:
+            from campus_scenario.figures import FigureProcess
+
+            # forked first: before SUMO and any server thread start
+            figs = stack.enter_context(FigureProcess(net))
         publisher = None
         if live_port is not None:
             publisher = _start_live(cfg, net, live_port, stack)
@@ -125,7 +131,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
             publisher.finish(run.sim.sim_time_s, run.estimates())
             run.timing_s["live_snapshots"] = publisher.published
             run.timing_s["live_publishing"] = publisher.busy_s
-    return _write_outputs(cfg, net, out, run, figures)
+        return _write_outputs(cfg, net, out, run, figs)
 
 
 def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
@@ -145,11 +151,16 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     return LivePublisher(net, cfg.observer, server, truth, t_end)
 
 
-def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | None
+def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None
                    ) -> RunOutput:
-    """Every output file of a finished (or stopped) run."""
+    """Every output file of a finished (or stopped) run; ``figs`` (a started
+    :class:`~campus_scenario.figures.FigureProcess`, or None for no figures) draws the
+    figures while the tables are written."""
     sim, obs = run.sim, run.observers[""]
     est = run.estimates()
+    if figs is not None:
+        figs.submit(est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
+                    poses=sim.poses)
     write_csv(est, out / "estimates.csv")
     truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
     write_csv(truth, out / "truth.csv")
@@ -169,13 +180,10 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | Non
     extra = {k: round(v, 3) for k, v in run.timing_s.items() if k.startswith("live_")}
     summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
                        run.timing_s["estimation"], extra)
-    if figures if figures is not None else cfg.output.figures:
-        from campus_scenario.figures import write_run_figures
-
+    if figs is not None:
         # a figure that fails is a warning: every other output is still written
-        summary["figure_problems"] = write_run_figures(
-            net, est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
-            poses=sim.poses, warn=lambda m: print(f"campus-mod: warning: {m}", file=sys.stderr))
+        summary["figure_problems"] = figs.result(
+            warn=lambda m: print(f"campus-mod: warning: {m}", file=sys.stderr))
     write_json(summary, out / "summary.json")
     return RunOutput(sim, obs, est, summary)
 
@@ -299,9 +307,12 @@ def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str
         for d in net.drive_links.values() if d.geometry is not None or d.link in net.links]
     reach: list[str] = []
     if lines:
-        area = shapely.union_all(lines).buffer(range_m)
-        geoms = [lk.geometry for lk in net.links.values()]
-        near = shapely.intersects(np.array(geoms, dtype=object), area)
+        # exact distances from a tree of the drive lines (buffering their union costs about
+        # a second on a campus, and its polygon only approximates the round buffer)
+        geoms = np.array([lk.geometry for lk in net.links.values()], dtype=object)
+        hit = shapely.STRtree(lines).query(geoms, predicate="dwithin", distance=range_m)[0]
+        near = np.zeros(len(geoms), dtype=bool)
+        near[hit] = True
         reach = [lid for lid, n in zip(net.link_ids, near, strict=True) if n]
     return {
         "vclass": SHUTTLE_VCLASS,

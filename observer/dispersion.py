@@ -41,8 +41,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
 
 @dataclass(frozen=True)
@@ -166,10 +164,34 @@ def unit_labels(hit_link: np.ndarray, hit_track: np.ndarray, pairs: PairStats | 
     ia = np.clip(np.searchsorted(nodes, ka), 0, len(nodes) - 1)
     ib = np.clip(np.searchsorted(nodes, kb), 0, len(nodes) - 1)
     ok = (nodes[ia] == ka) & (nodes[ib] == kb)
-    n = len(nodes)
-    g = coo_matrix((np.ones(int(ok.sum())), (ia[ok], ib[ok])), shape=(n, n))
-    _, comp = connected_components(g, directed=False)
+    comp = components(len(nodes), ia[ok], ib[ok])
     return _by_first(comp[inv].astype(np.int64))
+
+
+def components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Connected components of the undirected graph on nodes ``0..n-1`` with edges
+    ``(a[i], b[i])``: each node's label is the smallest node of its component, shape (n,).
+
+    Min-label hooking with pointer jumping in numpy (what
+    ``scipy.sparse.csgraph.connected_components`` gives up to the numbering, without
+    importing scipy.sparse at start-up); the rounds grow with the longest chain of a
+    component, a few for walking groups.
+    """
+    label = np.arange(n, dtype=np.int64)
+    a, b = np.asarray(a, np.int64), np.asarray(b, np.int64)
+    while True:
+        low = np.minimum(label[a], label[b])
+        new = label.copy()
+        np.minimum.at(new, label[a], low)  # hook each endpoint's root onto the lower root
+        np.minimum.at(new, label[b], low)
+        while True:  # every node points to its root
+            jumped = new[new]
+            if np.array_equal(jumped, new):
+                break
+            new = jumped
+        if np.array_equal(new, label):
+            return label
+        label = new
 
 
 def _by_first(label: np.ndarray) -> np.ndarray:
