@@ -19,6 +19,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import _tree  # noqa: F401  (this tree's code first on sys.path)
+
 from sumo_net.build import sumo_binary
 
 ROOT = Path(__file__).resolve().parents[1]

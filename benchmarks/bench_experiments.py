@@ -14,6 +14,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import _tree  # noqa: F401  (this tree's code first on sys.path)
+
 from campus_scenario.experiments.core import experiment_task
 from campus_scenario.experiments.network import network_tasks
 from campus_scenario.runner import run_tasks

@@ -21,6 +21,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import _tree  # noqa: F401  (this tree's code first on sys.path)
+
 from sumo_net.build import sumo_binary, sumo_env
 
 SPACINGS_M = (3.05, 3.1, 3.15, 3.2, 3.25, 3.3, 3.35, 3.4, 3.45, 3.5, 3.6, 3.8, 4.0, 5.0, 8.0)

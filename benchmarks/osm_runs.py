@@ -23,6 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import _tree  # noqa: F401  (this tree's code first on sys.path)
 import numpy as np
 import pandas as pd
 

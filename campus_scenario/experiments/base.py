@@ -17,6 +17,7 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.outputs import atomic_write, estimate_stats
 from campus_scenario.pipeline import run_pipeline
 from campus_scenario.runner import Task
+from sumo_net.network import PedestrianNetwork, load_network
 
 #: The moving observer's exposure rules every rate study reports side by side: each link's own
 #: speed (the default), one pooled speed, and the paper's harmonic mean of each window.
@@ -62,6 +63,25 @@ def base_cfg(scenario: ScenarioConfig | None = None, **changes: Any) -> Scenario
     return replace(cfg, **changes)
 
 
+#: Networks loaded by this process, by file and its size and modification time: a worker
+#: process runs many tasks on the same map, and a network is never changed by a run.
+_NETWORKS: dict[tuple[str, ...], PedestrianNetwork] = {}
+
+
+def worker_network(cfg: ScenarioConfig) -> PedestrianNetwork:
+    """The network of ``cfg``, loaded once per process (what :func:`load_network` gives,
+    reloaded when the file, or the buildings file beside it, changes)."""
+    path = cfg.map_path().resolve()
+    key: tuple[str, ...] = (str(path),)
+    for f in (path, path.with_name(path.name.removesuffix(".net.xml") + ".poly.xml")):
+        st = f.stat() if f.is_file() else None
+        key += (f"{st.st_size}:{st.st_mtime_ns}" if st else "-",)
+    if key not in _NETWORKS:
+        _NETWORKS.clear()  # one map at a time is what studies use
+        _NETWORKS[key] = load_network(path)
+    return _NETWORKS[key]
+
+
 def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
                           extra: dict[str, Any] | None = None,
                           keep_profile: bool = False) -> pd.DataFrame | dict[str, pd.DataFrame]:
@@ -76,7 +96,8 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     configs = {avg: dataclasses.replace(cfg.observer, speed_average=avg)
                for avg in SPEED_AVERAGES}
     with tempfile.TemporaryDirectory(prefix="campus-mod-") as tmp:
-        run = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs=configs)
+        run = run_pipeline(cfg, Path(tmp) / "sumo", net=worker_network(cfg),
+                           observer_configs=configs)
     sim = run.sim
     frames = [run.observers[avg].estimates.assign(speed_average=avg) for avg in SPEED_AVERAGES]
     frames.append(run.reference.assign(speed_average=""))

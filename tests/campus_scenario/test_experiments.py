@@ -194,3 +194,21 @@ def test_killing_the_parent_of_a_study_ends_its_workers(tmp_path):
     p.kill()
     p.wait()
     assert _gone(workers)
+
+
+def test_a_worker_loads_each_network_once_and_again_when_it_changes(tmp_path, mini_net_path):
+    import shutil
+
+    from campus_scenario.experiments.base import base_cfg, worker_network
+    from sumo_net.network import load_network
+
+    net_file = tmp_path / "m.net.xml"
+    shutil.copyfile(mini_net_path, net_file)
+    cfg = base_cfg(map=str(net_file))
+    first = worker_network(cfg)
+    assert worker_network(cfg) is first  # the second run of the worker reuses it
+    assert first.link_ids == load_network(net_file).link_ids
+    shutil.copyfile(mini_net_path.with_name("mini.poly.xml"), tmp_path / "m.poly.xml")
+    with_buildings = worker_network(cfg)  # a buildings file appeared beside it
+    assert with_buildings is not first and len(with_buildings.buildings) > 0
+    assert len(first.buildings) == 0

@@ -99,3 +99,45 @@ def test_a_failing_figure_only_warns(tmp_path, monkeypatch):
         problems = figures.write_run_figures(net, _est(net), tmp_path, title="t")
     assert problems == ["map.png not written: ValueError: broken geometry"]
     assert (tmp_path / "rates.png").is_file() and not (tmp_path / "map.png").exists()
+
+
+def test_figure_process_draws_what_the_run_would_draw_in_process(tmp_path):
+    net = _net(3)
+    est = _est(net)
+    with figures.FigureProcess(net) as figs:
+        assert figs._proc is not None and figs._proc.pid != 0  # a child, not this process
+        figs.submit(est, tmp_path, title="t")
+        assert figs.result() == []
+    assert figs._proc is None  # closed with the block
+    inline = tmp_path / "inline"
+    inline.mkdir()
+    assert figures.write_run_figures(net, est, inline, title="t") == []
+    for name in ("rates.png", "map.png"):
+        assert (tmp_path / name).stat().st_size > 0
+        # the same figure: same pixels size, similar bytes (PNG metadata may differ)
+        assert abs((tmp_path / name).stat().st_size - (inline / name).stat().st_size) < 2000
+
+
+def test_figure_process_problems_and_a_dead_child(tmp_path, monkeypatch):
+    net = _net(3)
+
+    def boom(*_a, **_k):
+        raise ValueError("no map today")
+
+    monkeypatch.setattr(figures, "plot_rate_map", boom)  # before the fork: the child has it
+    seen: list[str] = []
+    with figures.FigureProcess(net) as figs:
+        figs.submit(_est(net), tmp_path, title="t")
+        assert figs.result(warn=seen.append) == ["map.png not written: ValueError: no map today"]
+    assert seen == ["map.png not written: ValueError: no map today"]
+    assert (tmp_path / "rates.png").is_file() and not (tmp_path / "map.png").exists()
+    monkeypatch.undo()
+    # a child that died before its job: the figures are drawn in this process instead
+    out = tmp_path / "dead"
+    out.mkdir()
+    with figures.FigureProcess(net) as figs:
+        figs._proc.kill()
+        figs._proc.join()
+        figs.submit(_est(net), out, title="t")
+        assert figs.result() == []
+    assert (out / "rates.png").is_file() and (out / "map.png").is_file()

@@ -7,7 +7,14 @@ import pytest
 import sumolib
 from shapely.geometry import LineString, Point
 
-from sumo_net.session import SumoError, SumoSession, angle_to_yaw, yaw_to_angle
+from sumo_net.session import (
+    NearbyPersons,
+    SumoError,
+    SumoSession,
+    angle_to_yaw,
+    stack_nearby,
+    yaw_to_angle,
+)
 
 pytestmark = pytest.mark.sumo
 
@@ -76,6 +83,38 @@ def test_context_subscription_returns_nearby_persons(mini_net_path, routes):
         assert np.allclose(near_p.xy, allxy[idx])
         assert np.allclose(near_p.speed, s.person_speed()[idx])
         assert np.allclose(np.hypot(*near_p.vxy.T), near_p.speed)
+
+
+def test_batched_context_results_equal_the_per_step_arrays(mini_net_path, routes):
+    """The loop keeps SUMO's raw context results; converting many steps at once
+    (stack_nearby) gives exactly, bit for bit, the arrays of converting each step alone,
+    also when some steps were already converted (a consumer read their arrays)."""
+    with SumoSession(mini_net_path, routes=[routes], seed=1) as s:
+        s.add_vehicle("gem", ["1to2"], type_id="shuttle", speed_mps=0.0)
+        s.step()
+        s.subscribe_persons_near("gem", 40.0)
+        raws = []
+        for _ in range(400):
+            s.step()
+            res = s._sumo.vehicle.getContextSubscriptionResults("gem")
+            if res:
+                raws.append(dict(res))
+    assert len(raws) > 50
+    one_by_one = [NearbyPersons.from_context(r) for r in raws]
+    xy = np.concatenate([p.xy for p in one_by_one])
+    speed = np.concatenate([p.speed for p in one_by_one])
+    yaw = np.concatenate([p.yaw for p in one_by_one])
+    ids = [i for p in one_by_one for i in p.ids]
+    batch = [NearbyPersons.from_context(r) for r in raws]
+    for p in batch[::7]:  # some already converted
+        _ = p.xy
+    got = stack_nearby(batch)
+    assert got[0] == ids
+    for a, b in zip(got[1:], (xy, speed, yaw), strict=True):
+        assert a.shape == b.shape and np.array_equal(a, b)
+    assert np.array_equal(yaw, angle_to_yaw([r[i][0x43] for r in raws for i in sorted(r)]))
+    empty = stack_nearby([])
+    assert empty[0] == [] and empty[1].shape == (0, 2)
 
 
 def test_route_index_keeps_passed_edges_and_arrivals_are_reported(mini_net_path, routes):
