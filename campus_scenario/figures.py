@@ -36,6 +36,9 @@ MAX_NODE_LABELS = 60
 #: times the others, which would leave every other link at the bottom of the scale).
 COLOR_QUANTILE = 0.95
 
+#: The figures of a run, in the order they are drawn.
+RUN_FIGURES: tuple[str, ...] = ("rates.png", "map.png")
+
 #: Directed links are drawn this far (m) to the right of their centre line, so that the two
 #: links of a path sit side by side.
 LINK_OFFSET_M = 2.5
@@ -235,7 +238,8 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
 
 def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, title: str = "",
                       poses: pd.DataFrame | None = None,
-                      warn: Callable[[str], None] | None = None) -> list[str]:
+                      warn: Callable[[str], None] | None = None,
+                      only: tuple[str, ...] = RUN_FIGURES) -> list[str]:
     """Draw ``rates.png`` and ``map.png`` into ``out``; a figure that fails is skipped.
 
     Parameters
@@ -248,6 +252,8 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
         Title of the rate figure.
     warn : callable, optional
         Called with each failure message (default: :func:`warnings.warn`).
+    only : tuple of str
+        Draw only these of :data:`RUN_FIGURES`.
 
     Returns
     -------
@@ -261,6 +267,8 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
         ("map.png", lambda: plot_rate_map(net, est, out / "map.png", poses=poses)),
     ]
     for name, job in jobs:
+        if name not in only:
+            continue
         try:
             job()
         except Exception as exc:  # a figure must never cost the run its other outputs
@@ -271,9 +279,9 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
     return problems
 
 
-def _figure_child(net: PedestrianNetwork, conn: Any) -> None:
-    """The forked drawing process: import matplotlib at once (while the parent simulates),
-    then draw the one job it is sent and send back the problems."""
+def _figure_child(net: PedestrianNetwork, conn: Any, only: tuple[str, ...]) -> None:
+    """A forked drawing process: import matplotlib at once (while the parent simulates),
+    then draw its figures (``only``) of the one job it is sent and send back the problems."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
@@ -284,24 +292,27 @@ def _figure_child(net: PedestrianNetwork, conn: Any) -> None:
         est, out, title, poses = conn.recv()
     except (EOFError, OSError):  # the parent went away or needs no figures
         return
-    problems = write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None)
+    problems = write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None,
+                                 only=only)
     with contextlib.suppress(OSError):
         conn.send(problems)
 
 
 class FigureProcess:
-    """:func:`write_run_figures` in a child process forked before the simulation.
+    """:func:`write_run_figures` in child processes forked before the simulation, one per
+    figure.
 
-    The child imports matplotlib while SUMO runs in the parent (matplotlib costs about half a
-    second to import), and draws while the parent writes its tables: the figures leave the
-    run's critical path. The child is forked before libsumo starts (it never touches SUMO) and
-    ends when the parent closes it or goes away. Where ``fork`` is unavailable, or the child
-    fails, the figures are drawn in this process: the files and problems are the same.
+    The children import matplotlib while SUMO runs in the parent (matplotlib costs about half
+    a second to import), and draw the figures side by side while the parent writes its
+    tables: the figures leave the run's critical path but for the slower one's drawing. They
+    are forked before libsumo starts (they never touch SUMO) and end when the parent closes
+    them or goes away. Where ``fork`` is unavailable, or a child fails, its figure is drawn in
+    this process: the files and problems are the same.
 
     Parameters
     ----------
     net : PedestrianNetwork
-        The run's network (the child inherits it).
+        The run's network (the children inherit it).
 
     Examples
     --------
@@ -314,22 +325,29 @@ class FigureProcess:
 
     def __init__(self, net: PedestrianNetwork) -> None:
         self.net = net
-        self._conn: Any = None
-        self._proc: Any = None
+        #: per figure: (pipe to its child, the child) or None (drawn here)
+        self._children: dict[str, tuple[Any, Any] | None] = {}
+        self._sent: dict[str, bool] = {}
         self._job: tuple[pd.DataFrame, Path, str, pd.DataFrame | None] | None = None
-        self._sent = False
+
+    @property
+    def _procs(self) -> list[Any]:
+        return [c[1] for c in self._children.values() if c is not None]
 
     def __enter__(self) -> FigureProcess:
         import multiprocessing as mp
 
-        if "fork" in mp.get_all_start_methods():
-            ctx = mp.get_context("fork")
-            parent, child = ctx.Pipe()
-            self._proc = ctx.Process(target=_figure_child, args=(self.net, child),
-                                     name="campus-mod-figures", daemon=True)
-            self._proc.start()
-            child.close()
-            self._conn = parent
+        fork = "fork" in mp.get_all_start_methods()
+        for name in RUN_FIGURES:
+            self._children[name] = None
+            if fork:
+                ctx = mp.get_context("fork")
+                parent, child = ctx.Pipe()
+                proc = ctx.Process(target=_figure_child, args=(self.net, child, (name,)),
+                                   name=f"campus-mod-{name}", daemon=True)
+                proc.start()
+                child.close()
+                self._children[name] = (parent, proc)
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -337,40 +355,49 @@ class FigureProcess:
 
     def submit(self, est: pd.DataFrame, out: Path, title: str = "",
                poses: pd.DataFrame | None = None) -> None:
-        """Hand the child the run's estimates (it starts drawing at once)."""
+        """Hand the children the run's estimates (they start drawing at once)."""
         self._job = (est, out, title, poses)
-        if self._conn is not None:
-            try:
-                self._conn.send(self._job)
-                self._sent = True
-            except (OSError, ValueError):  # the child is gone: draw here
-                self._sent = False
+        for name, c in self._children.items():
+            self._sent[name] = False
+            if c is not None:
+                try:
+                    c[0].send(self._job)
+                    self._sent[name] = True
+                except (OSError, ValueError):  # the child is gone: drawn here
+                    pass
 
     def result(self, warn: Callable[[str], None] | None = None) -> list[str]:
-        """Wait for the figures; the problems, each also passed to ``warn``."""
+        """Wait for the figures; the problems (in :data:`RUN_FIGURES` order), each also passed
+        to ``warn``."""
         if self._job is None:
             raise RuntimeError("FigureProcess.result() before submit()")
-        problems: list[str] | None = None
-        if self._sent:
-            try:
-                problems = self._conn.recv()
-            except (EOFError, OSError):  # the child died: draw here
-                problems = None
-        if problems is None:
-            est, out, title, poses = self._job
-            return write_run_figures(self.net, est, out, title=title, poses=poses, warn=warn)
-        for m in problems:
-            (warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3)))(m)
+        est, out, title, poses = self._job
+        warn = warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3))
+        problems: list[str] = []
+        for name, c in self._children.items():
+            got: list[str] | None = None
+            if c is not None and self._sent.get(name):
+                try:
+                    got = c[0].recv()
+                except (EOFError, OSError):  # the child died: drawn here
+                    got = None
+            if got is None:
+                got = write_run_figures(self.net, est, out, title=title, poses=poses,
+                                        warn=lambda m: None, only=(name,))
+            for m in got:
+                warn(m)
+            problems += got
         return problems
 
     def close(self) -> None:
-        """End the child (idempotent)."""
-        if self._conn is not None:
-            self._conn.close()
-            self._conn = None
-        if self._proc is not None:
-            self._proc.join(timeout=1.0)
-            if self._proc.is_alive():
-                self._proc.kill()
-                self._proc.join()
-            self._proc = None
+        """End the children (idempotent)."""
+        for name, c in list(self._children.items()):
+            if c is None:
+                continue
+            conn, proc = c
+            conn.close()
+            proc.join(timeout=1.0)
+            if proc.is_alive():
+                proc.kill()
+                proc.join()
+            self._children[name] = None

@@ -105,10 +105,10 @@ def test_figure_process_draws_what_the_run_would_draw_in_process(tmp_path):
     net = _net(3)
     est = _est(net)
     with figures.FigureProcess(net) as figs:
-        assert figs._proc is not None and figs._proc.pid != 0  # a child, not this process
+        assert len(figs._procs) == 2  # a child per figure
         figs.submit(est, tmp_path, title="t")
         assert figs.result() == []
-    assert figs._proc is None  # closed with the block
+    assert figs._procs == []  # closed with the block
     inline = tmp_path / "inline"
     inline.mkdir()
     assert figures.write_run_figures(net, est, inline, title="t") == []
@@ -136,8 +136,9 @@ def test_figure_process_problems_and_a_dead_child(tmp_path, monkeypatch):
     out = tmp_path / "dead"
     out.mkdir()
     with figures.FigureProcess(net) as figs:
-        figs._proc.kill()
-        figs._proc.join()
+        for proc in figs._procs:
+            proc.kill()
+            proc.join()
         figs.submit(_est(net), out, title="t")
         assert figs.result() == []
     assert (out / "rates.png").is_file() and (out / "map.png").is_file()
