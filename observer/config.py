@@ -14,6 +14,7 @@ SpeedAverage = Literal["link", "pooled", "paper"]
 IntervalMethod = Literal["garwood", "jeffreys", "midp", "score"]
 HalfwidthSource = Literal["link", "network"]
 ProfileTime = Literal["arrival", "observation"]
+DispersionScope = Literal["network", "link"]
 
 SPEED_AVERAGES: tuple[str, ...] = ("link", "pooled", "paper")
 INTERVAL_METHODS: tuple[str, ...] = ("garwood", "jeffreys", "midp", "score")
@@ -79,8 +80,14 @@ class ObserverConfig:
     speed_credibility_k : float or None
         Buhlmann credibility constant k = sigma^2 / tau^2 of the ``"link"`` rule, in
         effective walkers: a link with m effective walkers weighs its own mean m / (m + k).
-        None (default): estimated from the log (Buhlmann-Straub moments); a number is an
-        assumption that replaces the estimate (0 = no shrinkage).
+        Default 0: no shrinkage, each seen link's own mean (the only choice unbiased link by
+        link; :mod:`observer.exposure` shows the measured pace bias of shrinking). None:
+        estimated from the log (Buhlmann-Straub moments; lower mean squared error, biased
+        toward the campus mean); another number is an assumption that replaces it.
+    ci_speed : bool
+        Widen the interval of a ``"link"``-rule rate by its exposure speed's uncertainty
+        (:attr:`observer.exposure.LinkSpeeds.log_var`, combined on the log scale). Default
+        True; the ``"pooled"`` and ``"paper"`` rules never widen.
     prior_speed_mps : float
         Expected walking speed used before (or without) any observed speed (m/s); one
         pseudo-sample of the pooled mean. Assumption: 1.4 m/s, a typical free walking speed.
@@ -94,6 +101,9 @@ class ObserverConfig:
         Widen the interval by the observed overdispersion of N_c (a walker counted in several
         accepted windows, walkers arriving in groups; :mod:`observer.dispersion`). Default
         True; False gives the paper's eqs. 5-6 as they stand.
+    dispersion_scope : {"network", "link"}
+        Whose walking units estimate phi (:func:`observer.dispersion.dispersion`): default
+        ``"network"``, one phi from every link's units; ``"link"`` each link's own.
     group_distance_m : float
         Two tracks of one link are one walking group when they are seen together at two or
         more instants and never farther apart along the link than this (m). 0 = no groups
@@ -132,10 +142,12 @@ class ObserverConfig:
     halfwidth_source: HalfwidthSource = "link"
     band_cap_m: float | None = None
     speed_average: SpeedAverage = "link"
-    speed_credibility_k: float | None = None
+    speed_credibility_k: float | None = 0.0
+    ci_speed: bool = True
     prior_speed_mps: float = 1.4
     interval: IntervalMethod = "jeffreys"
     ci_overdispersion: bool = True
+    dispersion_scope: DispersionScope = "network"
     group_distance_m: float = 2.0
     occlusion: bool = False
     velocity_window_s: float = 1.0
@@ -154,12 +166,14 @@ class ObserverConfig:
         """The estimator's rules before per-link speeds, groups and per-link bands.
 
         ``speed_average="pooled"``, ``interval="garwood"``, ``group_distance_m=0``,
+        ``dispersion_scope="link"``,
         ``halfwidth_source="network"``, ``profile_time="observation"``, and the old
         floating-point arithmetic of merging observed pieces: the same estimates and
         observations, byte for byte, as before them on logs with velocities, whole-log
         (``changes`` override fields). The profile's interval now includes phi.
         """
         base = {"speed_average": "pooled", "interval": "garwood", "group_distance_m": 0.0,
+                "dispersion_scope": "link",
                 "halfwidth_source": "network", "profile_time": "observation"}
         base.update(changes)
         return LegacyObserverConfig(**base)
@@ -198,7 +212,8 @@ class ObserverConfig:
         for name, allowed in (("speed_average", SPEED_AVERAGES),
                               ("interval", INTERVAL_METHODS),
                               ("halfwidth_source", ("link", "network")),
-                              ("profile_time", ("arrival", "observation"))):
+                              ("profile_time", ("arrival", "observation")),
+                              ("dispersion_scope", ("network", "link"))):
             if getattr(self, name) not in allowed:
                 raise ObserverInputError(
                     f"observer config field {name!r}: expected one of "
@@ -208,7 +223,7 @@ class ObserverConfig:
             raise ObserverInputError("observer config field 'mount_offset_m': expected "
                                      f"(forward, left) in m, got {off!r}")
         object.__setattr__(self, "mount_offset_m", (float(off[0]), float(off[1])))
-        for name in ("occlusion", "ci_overdispersion"):
+        for name in ("occlusion", "ci_overdispersion", "ci_speed"):
             if not isinstance(getattr(self, name), bool):
                 raise ObserverInputError(f"observer config field {name!r}: expected true or "
                                          f"false, got {getattr(self, name)!r}")

@@ -181,9 +181,10 @@ def _by_first(label: np.ndarray) -> np.ndarray:
 
 
 def dispersion(
-    link: np.ndarray, hit_window: np.ndarray, hit_unit: np.ndarray, n_links: int
+    link: np.ndarray, hit_window: np.ndarray, hit_unit: np.ndarray, n_links: int,
+    scope: str = "link",
 ) -> np.ndarray:
-    """Per-link overdispersion phi = sum_c M_c^2 / sum_c M_c (>= 1; 1 without counts).
+    """Overdispersion phi = sum_c M_c^2 / sum_c M_c of every link (>= 1; 1 without counts).
 
     Parameters
     ----------
@@ -192,11 +193,23 @@ def dispersion(
     hit_window, hit_unit : ndarray of int, shape (H,)
         (accepted window, walking unit) hits counted; a unit belongs to one link.
     n_links : int
+    scope : {"link", "network"}
+        ``"link"``: each link's own units. ``"network"``: one phi from the units of every
+        link, given to every link (the quasi-Poisson model's single dispersion parameter,
+        McCullagh & Nelder, Generalized Linear Models, 2nd ed. 1989, sec. 4.5 and 9.2). A
+        link's own phi rests on its few units (on 1 h logs: ~5-15), and a link that saw no
+        group gets phi = 1 however common groups are; since the interval's width grows with
+        phi, that noise makes the intervals under-cover (measured on the realistic campus,
+        16 runs x 1 h: 0.873 with ``"link"``, 0.913 with ``"network"``). The network scope
+        assumes that group sizes and repeat counts are a property of the campus's crowd
+        and the observer rather than of a link.
     """
     phi = np.ones(n_links)
     if len(hit_window) == 0:
         return phi
     _, first, m = np.unique(hit_unit, return_index=True, return_counts=True)
+    if scope == "network":
+        return np.full(n_links, float((m.astype(float) ** 2).sum() / m.sum()))
     ul = link[hit_window[first]].astype(np.int64)
     s1 = np.bincount(ul, weights=m, minlength=n_links)
     s2 = np.bincount(ul, weights=m.astype(float) ** 2, minlength=n_links)

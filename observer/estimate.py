@@ -97,6 +97,9 @@ class Solution:
         Walking unit of every hit.
     link_speed_mps : ndarray, shape (L,)
     pooled_speed_mps : float
+    speed_log_var : ndarray, shape (L,)
+        Variance of the log of each link's exposure speed that the interval includes (0 when
+        it includes none).
     """
 
     speed: np.ndarray
@@ -111,12 +114,13 @@ class Solution:
     hit_unit: np.ndarray
     link_speed_mps: np.ndarray
     pooled_speed_mps: float
+    speed_log_var: np.ndarray
 
 
 #: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
 SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
-                "ci_overdispersion", "confidence", "profile_window_s", "profile_step_s",
-                "profile_time")
+                "ci_overdispersion", "dispersion_scope", "ci_speed", "confidence",
+                "profile_window_s", "profile_step_s", "profile_time")
 
 
 def _stage1(cfg: ObserverConfig) -> ObserverConfig:
@@ -143,10 +147,13 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
                        weight=np.bincount(unit, minlength=n_units),
                        sum_speed=np.bincount(unit, weights=cand.hit_speed, minlength=n_units))
     pool = pooled_speed(w, cfg)
+    log_var = np.zeros(n_links)
     if cfg.speed_average == "link":
         ls = link_speeds(w, units, n_links, cfg)
         link_v = ls.speed_mps
         v = link_v[w.link]
+        if cfg.ci_speed:
+            log_var = ls.log_var
     else:
         v = exposure_speed(w, cfg)
         link_v = np.full(n_links, pool if cfg.speed_average == "pooled" else np.nan)
@@ -163,10 +170,11 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
     nobs = np.bincount(w.link[acc], minlength=n_links)
     if cfg.ci_overdispersion:
         acc_hit = keep[cand.hit_window] if len(keep) else np.zeros(0, bool)
-        phi = dispersion(w.link, cand.hit_window[acc_hit], unit[acc_hit], n_links)
+        phi = dispersion(w.link, cand.hit_window[acc_hit], unit[acc_hit], n_links,
+                         cfg.dispersion_scope)
     else:
         phi = np.ones(n_links)
-    return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool)
+    return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool, log_var)
 
 
 class MovingObserver:
@@ -295,7 +303,8 @@ class MovingObserver:
                                  f"candidate windows (only {', '.join(SOLVE_FIELDS)} may)")
             s = solve(cand, config, len(self.geometry.link_ids), self.compiled_min_windows)
             cfg = config
-        return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg)
+        return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg,
+                             s.speed_log_var)
 
     def candidates(self) -> Candidates:
         """The candidate windows of every row fed so far."""
@@ -333,8 +342,11 @@ class MovingObserver:
         ok = hw >= 0
         sw = sliding_windows(w.link[acc], t_bin, w.n[acc], s.tau[acc], n_links, centres,
                              cfg.profile_window_s, hw[ok], s.hit_unit[ok])
+        # the whole log's phi under the network scope (a window's own units are fewer still)
+        phi = s.phi[sw.link] if cfg.dispersion_scope == "network" else sw.phi
         return profile_rows(self.geometry.link_ids, sw.link, sw.centre_s, sw.count,
-                            sw.exposure_s, sw.observations, sw.phi, cfg)
+                            sw.exposure_s, sw.observations, phi, cfg,
+                            s.speed_log_var[sw.link])
 
     def notes(self) -> list[str]:
         """Repairs made to the rows so far, and links whose band is capped."""

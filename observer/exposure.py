@@ -71,8 +71,39 @@ ch. 4):
 
 When links do not differ (t2_hat = 0) every Z_l is 0 and the rule is the pooled one exactly;
 with a long log a link's own mean dominates (Z_l -> 1) and its estimate is unbiased for its
-own pace. ``speed_credibility_k`` replaces k_hat by a fixed constant: an assumption in units
-of effective walkers (0 = no shrinkage).
+own pace.
+
+Why the default does not shrink
+-------------------------------
+Credibility minimises the mean squared error over the *collective* of links, not the error
+on a given link: E[v_hat_l | v_e,l] = v_e,l + (1 - Z_l)(v_pool - v_e,l), so a link slower
+than the campus is estimated too fast and vice versa, by (1 - Z_l) of its difference, and
+lambda_hat (linear in the speed) inherits that bias. On 1 h SUMO logs a link has only
+m_l ~ 3-4 effective walkers and k_hat ~ 2, so Z_l ~ 0.55: measured on the realistic campus
+(paths of 1.15 / 1.5 / 1.85 m/s), the shrunk speeds were 1.21 / 1.42 / 1.56 m/s against
+link means of 1.12 / 1.46 / 1.73 m/s and true harmonic mean paces of 1.12 / 1.42 / 1.75, and
+the rates 1.07 / 1.01 / 0.87 of the truth. Only Z_l = 1 is unbiased link by link, so the
+default ``speed_credibility_k = 0`` uses a seen link's own mean and the pooled speed only
+where a link has no own snapshot (then its count is 0 and the speed sets only the
+exposure); the speed's own uncertainty goes into the interval instead (below).
+``speed_credibility_k = None`` estimates k by Buhlmann-Straub as above (lower mean squared
+error, biased by pace); a number is a fixed k, in effective walkers.
+
+The speed's uncertainty
+-----------------------
+lambda_hat = N_c v_hat_l / sum_i d_i is a product of a count and a speed, given the counts
+nearly independent (the snapshot speeds are i.i.d. g given n). On the log scale the two
+variances add (delta method): Var(log lambda_hat) ~ Var(log N_c) + Var(log v_hat_l), and
+Var(log v_hat_l) ~ MSE(v_hat_l) / v_hat_l^2 with
+
+    MSE(v_hat_l) = Z_l^2 s2 / m_l + (1 - Z_l)^2 t2
+
+(the first term the noise of the link's own mean, the second the pooled speed standing in
+for a link that differs from it by t2 in variance; for the Buhlmann-optimal Z_l this is
+Z_l s2 / m_l = (1 - Z_l) t2). :attr:`LinkSpeeds.log_var` holds it; the rows widen the
+count's interval by it (:func:`observer.rows.rate_columns`). When no link has two units,
+s2 is the variance of all units about the pooled mean (which includes the between-link
+part, so it errs wide).
 """
 
 from __future__ import annotations
@@ -125,6 +156,8 @@ class LinkSpeeds:
         t2_hat ((m/s)^2).
     pooled_mps : float
         v_pool.
+    log_var : ndarray
+        Approximate variance of log v_hat_l (module docstring, "The speed's uncertainty").
     """
 
     speed_mps: np.ndarray
@@ -135,6 +168,7 @@ class LinkSpeeds:
     within_var: float
     between_var: float
     pooled_mps: float
+    log_var: np.ndarray
 
 
 def pooled_speed(cand: Windows, cfg: ObserverConfig) -> float:
@@ -179,7 +213,23 @@ def link_speeds(cand: Windows, units: SpeedUnits, n_links: int, cfg: ObserverCon
     else:
         z = np.where(seen, m_eff / (m_eff + k) if k > 0 else 1.0, 0.0)
     speed = np.where(z > 0, z * np.nan_to_num(own) + (1.0 - z) * pool, pool)
-    return LinkSpeeds(speed, own, m_eff, z, k, s2, t2, pool)
+    s2_any = s2 if np.isfinite(s2) else _all_units_var(units, pool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        own_var = np.where(m_eff > 0, s2_any / m_eff, 0.0)
+    mse = z * z * own_var + (1.0 - z) ** 2 * t2
+    return LinkSpeeds(speed, own, m_eff, z, k, s2, t2, pool, mse / speed ** 2)
+
+
+def _all_units_var(units: SpeedUnits, pool: float) -> float:
+    """Weighted variance of every unit's mean speed about the pooled speed ((m/s)^2; 0 with
+    fewer than two units)."""
+    w = units.weight.astype(float)
+    if len(w) < 2:
+        return 0.0
+    u = units.sum_speed / np.maximum(w, 1.0)
+    big_w = float(w.sum())
+    m = big_w ** 2 / float((w * w).sum())
+    return float((w * (u - pool) ** 2).sum() / (big_w * (1.0 - 1.0 / m)))
 
 
 def exposure_speed(cand: Windows, cfg: ObserverConfig, units: SpeedUnits | None = None,

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy import special
 
 from observer.config import ObserverConfig
 from observer.poisson import poisson_rate_interval
@@ -26,25 +27,57 @@ PROFILE_COLUMNS = ("link", "time_s", "rate_per_min", "lower_per_min", "upper_per
 
 
 def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
-                 cfg: ObserverConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 cfg: ObserverConfig, log_var: np.ndarray | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Rate and interval per minute of ``count`` in ``exposure_s`` (s).
 
     With ``cfg.ci_overdispersion`` the interval is that of ``count / phi`` counts in
     ``exposure_s / phi`` (quasi-Poisson, :mod:`observer.dispersion`); the rate is
     ``count / exposure_s`` either way.
+
+    ``log_var`` (per row): variance of the log of a factor the rate is multiplied by
+    (the exposure speed, :mod:`observer.exposure`), independent of the count. Each side of
+    the count's interval is widened on the log scale by adding the factor's share in
+    quadrature, ``log(hi / r) -> sqrt(log(hi / r)^2 + z^2 log_var)`` with z the normal
+    quantile of the confidence (delta method, as for a ratio of rates); a zero count keeps
+    its lower bound 0 and multiplies its upper bound by ``exp(z sqrt(log_var))``. Rows with
+    ``log_var = 0`` are unchanged bit for bit.
     """
     if not cfg.ci_overdispersion:
         phi = np.ones_like(np.asarray(exposure_s, float))
     r, lo, hi = poisson_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
                                       cfg.interval)
+    if log_var is not None:
+        lo, hi = widen_log(r, lo, hi, np.asarray(log_var, float), cfg.confidence)
     return r * 60.0, lo * 60.0, hi * 60.0
 
 
+def widen_log(r: np.ndarray, lo: np.ndarray, hi: np.ndarray, log_var: np.ndarray,
+              confidence: float) -> tuple[np.ndarray, np.ndarray]:
+    """Widen the interval ``[lo, hi]`` around ``r`` by an independent log-scale variance
+    (:func:`rate_columns`); rows with ``log_var == 0`` are returned unchanged."""
+    r, lo, hi = (np.asarray(a, float) for a in (r, lo, hi))
+    z2v = special.ndtri(0.5 + 0.5 * confidence) ** 2 * log_var
+    on = z2v > 0
+    if not on.any():
+        return lo, hi
+    lo, hi = lo.copy(), hi.copy()
+    pos = on & (r > 0) & (lo > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lo[pos] = r[pos] * np.exp(-np.sqrt(np.log(r[pos] / lo[pos]) ** 2 + z2v[pos]))
+        up = on & (r > 0)
+        hi[up] = r[up] * np.exp(np.sqrt(np.log(hi[up] / r[up]) ** 2 + z2v[up]))
+        zero = on & ~(r > 0) & np.isfinite(hi)
+        hi[zero] = hi[zero] * np.exp(np.sqrt(z2v[zero]))
+    return lo, hi
+
+
 def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
-                  observations: np.ndarray, phi: np.ndarray, cfg: ObserverConfig
-                  ) -> pd.DataFrame:
-    """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`)."""
-    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg)
+                  observations: np.ndarray, phi: np.ndarray, cfg: ObserverConfig,
+                  log_var: np.ndarray | None = None) -> pd.DataFrame:
+    """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`);
+    ``log_var`` as in :func:`rate_columns`."""
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var)
     links = list(network.links.values())
     return pd.DataFrame({
         "link": [lk.id for lk in links],
@@ -59,11 +92,13 @@ def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
 
 def profile_rows(link_ids: tuple[str, ...], link: np.ndarray, centre_s: np.ndarray,
                  count: np.ndarray, exposure_s: np.ndarray, observations: np.ndarray,
-                 phi: np.ndarray, cfg: ObserverConfig) -> pd.DataFrame:
-    """``profile.csv`` rows (:data:`PROFILE_COLUMNS`), link-major."""
+                 phi: np.ndarray, cfg: ObserverConfig, log_var: np.ndarray | None = None
+                 ) -> pd.DataFrame:
+    """``profile.csv`` rows (:data:`PROFILE_COLUMNS`), link-major; ``log_var`` per row as
+    in :func:`rate_columns`."""
     if len(link) == 0:
         return pd.DataFrame(columns=list(PROFILE_COLUMNS))
-    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg)
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var)
     return pd.DataFrame({
         "link": np.array(link_ids, dtype=object)[link], "time_s": centre_s,
         "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,

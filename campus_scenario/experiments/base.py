@@ -78,7 +78,13 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     with tempfile.TemporaryDirectory(prefix="campus-mod-") as tmp:
         run = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs=configs)
     sim = run.sim
-    frames = [run.observers[avg].estimates.assign(speed_average=avg) for avg in SPEED_AVERAGES]
+    frames = []
+    for avg in SPEED_AVERAGES:
+        res = run.observers[avg]
+        obs = res.observations
+        seen = (obs["x1_m"] - obs["x2_m"]).groupby(obs["link"]).sum()
+        frames.append(res.estimates.assign(
+            speed_average=avg, observed_m=res.estimates["link"].map(seen).fillna(0.0)))
     frames.append(run.reference.assign(speed_average=""))
     df = pd.concat(frames, ignore_index=True)
     truth = dict(zip(sim.net.link_ids, sim.link_rate_per_s * 60.0, strict=True))
@@ -159,6 +165,7 @@ def metrics(df: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
                     "mean_estimate_per_min": st["mean_estimate"],
                     "bias_per_min": st["bias"], "mean_ratio": st["mean_ratio"],
                     "pooled_ratio": _pooled_ratio(g),
+                    "length_ratio": _length_ratio(g),
                     "ratio_se": st["ratio_se"], "rmse_per_min": st["rmse"],
                     "coverage_90": st["coverage"],
                     "mean_ci_width_per_min": st["mean_ci_width"]})
@@ -170,6 +177,24 @@ def _pooled_ratio(g: pd.DataFrame) -> float:
     truth (short exposures weigh little, unlike in the per-link mean ratio)."""
     expected = float((g["truth_per_min"] * g["exposure_s"]).sum() / 60.0)
     return float(g["count"].sum()) / expected if expected > 0 else float("nan")
+
+
+def _length_ratio(g: pd.DataFrame) -> float:
+    """Sum of estimate x observed length over the sum of truth x observed length: the mean
+    estimate / truth weighted by how much of each link was seen (m).
+
+    Unlike :func:`_pooled_ratio`, whose weights are the *estimated* exposures, these weights
+    do not depend on the estimated speed: a link seen with no walker (estimate 0 whatever
+    its speed) gets exposure d / v_pool in the pooled ratio, too long on a fast link, and
+    drags that ratio below 1 although every estimate is unbiased. NaN for methods without
+    an observed length (the counter).
+    """
+    if "observed_m" not in g or g["observed_m"].isna().all():
+        return float("nan")
+    d = g["observed_m"].fillna(0.0)
+    expected = float((g["truth_per_min"] * d).sum())
+    return float((g["rate_per_min"].fillna(0.0) * d).sum()) / expected if expected > 0 \
+        else float("nan")
 
 
 def md_table(df: pd.DataFrame, floatfmt: str = "{:.3f}") -> str:

@@ -90,3 +90,21 @@ def test_bad_confidence_and_method():
         poisson_rate_interval(1, 1.0, 1.5)
     with pytest.raises(ValueError, match="method"):
         poisson_rate_interval(1, 1.0, 0.9, "wald")
+
+
+def test_speed_variance_widens_on_the_log_scale_and_zero_changes_nothing():
+    from observer.rows import widen_log
+
+    r = np.array([2.0, 2.0, 0.0, 3.0])
+    lo = np.array([1.0, 1.0, 0.0, 1.5])
+    hi = np.array([4.0, 4.0, 1.5, 6.0])
+    v = np.array([0.0, 0.04, 0.04, 0.01])
+    new_lo, new_hi = widen_log(r, lo, hi, v, 0.9)
+    z = stats.norm.ppf(0.95)
+    # log(r/lo) = log 2 on the second row: widened to sqrt(log(2)^2 + z^2 * 0.04)
+    half = np.sqrt(np.log(2.0) ** 2 + z * z * 0.04)
+    assert new_lo[0] == lo[0] and new_hi[0] == hi[0]          # bit for bit unchanged
+    assert new_lo[1] == pytest.approx(2.0 * np.exp(-half))
+    assert new_hi[1] == pytest.approx(2.0 * np.exp(half))
+    assert new_lo[2] == 0.0 and new_hi[2] == pytest.approx(1.5 * np.exp(z * 0.2))
+    assert new_lo[3] < lo[3] and new_hi[3] > hi[3]
