@@ -64,17 +64,24 @@ def base_cfg(scenario: ScenarioConfig | None = None, **changes: Any) -> Scenario
 
 def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
                           extra: dict[str, Any] | None = None,
-                          keep_profile: bool = False) -> pd.DataFrame | dict[str, pd.DataFrame]:
+                          keep_profile: bool = False,
+                          observation_time_profile: bool = False,
+                          ) -> pd.DataFrame | dict[str, pd.DataFrame]:
     """Simulate ``cfg`` and estimate every link by every method.
 
     Returns one row per (link, method, speed_average): the moving observer with each of
     :data:`SPEED_AVERAGES`, the stationary counter and the configured truth, with the run's
     seed, wall time and ``extra`` columns. ``links`` restricts the rows. With
     ``keep_profile`` a dict: ``estimates`` (those rows), ``profile`` (the observer's
-    sliding-window profile per speed average) and ``counters`` (counts per period).
+    sliding-window profile per speed average) and ``counters`` (counts per period);
+    ``observation_time_profile`` adds the ``"link"`` rule's profile binned by observation
+    time (speed_average ``"link, observation time"``), the rule before arrival binning.
     """
     configs = {avg: dataclasses.replace(cfg.observer, speed_average=avg)
                for avg in SPEED_AVERAGES}
+    if observation_time_profile:
+        configs[OBSERVATION_TIME] = dataclasses.replace(cfg.observer, speed_average="link",
+                                                        profile_time="observation")
     with tempfile.TemporaryDirectory(prefix="campus-mod-") as tmp:
         run = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs=configs)
     sim = run.sim
@@ -111,9 +118,13 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     per = pd.DataFrame(sim.counter_per_period, columns=np.arange(sim.counter_per_period.shape[1])
                        * sim.counter_period_s)
     per.insert(0, "link", sim.net.link_ids)
-    profiles = [run.observers[avg].profile.assign(speed_average=avg) for avg in SPEED_AVERAGES]
+    profiles = [run.observers[avg].profile.assign(speed_average=avg) for avg in configs]
     return {"estimates": df, "profile": pd.concat(profiles, ignore_index=True),
             "counters": per}
+
+
+#: speed_average label of the profile binned by observation time (:func:`simulate_and_estimate`)
+OBSERVATION_TIME = "link, observation time"
 
 
 def world_text(cfg: ScenarioConfig) -> str:

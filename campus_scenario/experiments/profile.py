@@ -19,6 +19,7 @@ from campus_scenario.config import (
 )
 from campus_scenario.crowd import count_profile
 from campus_scenario.experiments.base import (
+    OBSERVATION_TIME,
     Experiment,
     base_cfg,
     make_task,
@@ -64,7 +65,8 @@ def profile_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
 
 def profile_run(task: Task) -> pd.DataFrame:
     """The profiles of one run."""
-    out = simulate_and_estimate(task["config"], keep_profile=True, extra={"run": task["id"]})
+    out = simulate_and_estimate(task["config"], keep_profile=True, extra={"run": task["id"]},
+                                observation_time_profile=True)
     assert isinstance(out, dict)
     return _profile_rows(out, task["config"], task["id"])
 
@@ -124,6 +126,36 @@ def pooled_profile(df: pd.DataFrame, confidence: float = 0.9) -> pd.DataFrame:
     return g.assign(rate_per_min=r * 60, lower_per_min=lo * 60, upper_per_min=hi * 60)
 
 
+def corr_and_lag(t_s: np.ndarray, est: np.ndarray, truth_t_s: np.ndarray,
+                 truth: np.ndarray, max_lag_s: float = 600.0, step_s: float = 30.0
+                 ) -> tuple[float, float]:
+    """Correlation of an estimated profile with the (step) truth profile, and its lag.
+
+    The truth is a step function (value from each time on); the estimate is compared with
+    it at its own times within the truth's span. The lag (s) is the shift L in
+    [-max_lag_s, max_lag_s] (grid ``step_s``) that maximises corr(est(t), truth(t - L)):
+    positive when the estimate follows the truth late. NaN when either is constant.
+    """
+    def truth_at(tt: np.ndarray) -> np.ndarray:
+        i = np.clip(np.searchsorted(truth_t_s, tt, side="right") - 1, 0, len(truth) - 1)
+        return truth[i]
+
+    inside = (t_s >= truth_t_s[0]) & (t_s <= truth_t_s[-1])
+    t_s, est = t_s[inside], est[inside]
+    if len(est) < 3 or np.std(est) == 0:
+        return float("nan"), float("nan")
+
+    def corr(lag: float) -> float:
+        tr = truth_at(t_s - lag)
+        return float(np.corrcoef(est, tr)[0, 1]) if np.std(tr) > 0 else float("nan")
+
+    c0 = corr(0.0)
+    lags = np.arange(-max_lag_s, max_lag_s + 1e-9, step_s)
+    cs = np.array([corr(float(lag)) for lag in lags])
+    best = float(lags[np.nanargmax(cs)]) if np.isfinite(cs).any() else float("nan")
+    return c0, best
+
+
 def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> str:
     plt = pyplot()
     runs = df["run"].nunique()
@@ -136,23 +168,31 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
              .sort_values("time_s"))
         row: dict[str, Any] = {"link": lid}
         for meth, avg, col in (("moving_observer", "link", "tab:blue"),
+                               ("moving_observer", OBSERVATION_TIME, "tab:cyan"),
                                ("stationary_counter", "", "tab:red")):
             g = pooled[(pooled["link"] == lid) & (pooled["method"] == meth)
                        & (pooled["speed_average"] == avg)].sort_values("time_s")
             g = g[(g["time_s"] >= 0) & (g["time_s"] <= t["time_s"].max())]
             tm = g["time_s"] / 60
-            ax.plot(tm, g["rate_per_min"], color=col, lw=1.2, label=meth.replace("_", " "))
-            ax.fill_between(tm, g["lower_per_min"], g["upper_per_min"], color=col, alpha=0.15)
-            # does the estimate follow the peak? correlation with the truth profile
+            label = meth.replace("_", " ") + (" (by observation time)"
+                                              if avg == OBSERVATION_TIME else "")
+            ax.plot(tm, g["rate_per_min"], color=col, lw=1.2, label=label)
+            if avg != OBSERVATION_TIME:
+                ax.fill_between(tm, g["lower_per_min"], g["upper_per_min"], color=col,
+                                alpha=0.15)
+            # does the estimate follow the peak? correlation with the truth profile, and
+            # the shift of the truth that correlates best (the estimate's lag)
             ok = g.dropna(subset=["rate_per_min"])
-            ok = ok[(ok["time_s"] >= 0) & (ok["time_s"] <= t["time_s"].max())]
-            tr = np.interp(ok["time_s"], t["time_s"], t["rate_per_min"])
-            fine = len(ok) > 2 and np.std(ok["rate_per_min"]) > 0 and np.std(tr) > 0
-            short = "moving" if meth == "moving_observer" else "counter"
-            row[f"corr_{short}_vs_truth"] = (float(np.corrcoef(ok["rate_per_min"], tr)[0, 1])
-                                             if fine else np.nan)
-            row[f"{short}_peak_per_min"] = float(ok["rate_per_min"].max()) if len(ok) \
-                else np.nan
+            short = {"link": "moving", OBSERVATION_TIME: "moving_obs_time", "": "counter"}[avg]
+            corr, lag = corr_and_lag(ok["time_s"].to_numpy(float),
+                                     ok["rate_per_min"].to_numpy(float),
+                                     t["time_s"].to_numpy(float),
+                                     t["rate_per_min"].to_numpy(float))
+            row[f"corr_{short}_vs_truth"] = corr
+            row[f"lag_{short}_s"] = lag
+            if avg != OBSERVATION_TIME:
+                row[f"{short}_peak_per_min"] = float(ok["rate_per_min"].max()) if len(ok) \
+                    else np.nan
         row["truth_peak_per_min"] = float(t["rate_per_min"].max())
         lines.append(row)
         ax.step(t["time_s"] / 60, t["rate_per_min"], where="post", color="black", lw=1,
@@ -164,16 +204,24 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
         ax.set_xlabel("time since the measurement start (min)")
     for ax in axes[:, 0]:
         ax.set_ylabel("ped/min")
-    fig.suptitle(f"noon-peak profile, {runs} run(s) pooled: 10-min sliding window, 90% CI "
-                 "shaded", fontsize=9)
+    cfg0 = tasks[0]["config"] if tasks else None
+    counts = cfg0 is not None and cfg0.name.endswith("-counts")
+    world = (f"`{cfg0.name}`: the hourly count profile of the scenario's table, "
+             f"{cfg0.duration_s / 60:g} min" if counts else
+             f"noon peak: factors {', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min "
+             "per 10-minute piece (1.5 h)")
+    fig.suptitle(f"{'count' if counts else 'noon-peak'} profile, {runs} run(s) pooled: "
+                 "10-min sliding window, 90% CI shaded", fontsize=9)
     save_figure(fig, out / "profile.png")
     plt.close(fig)
-    return "\n\n".join(["## profile (Fig. 5)\n\nNoon peak: factors "
-                        f"{', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min per "
-                        f"10-minute piece (1.5 h); {runs} run(s) (\"days\") pooled: per "
-                        "window time, summed counts over summed exposures.",
-                        md_table(pd.DataFrame(lines)), "![profile](profile.png)"])
-
+    return "\n\n".join([
+        f"## profile (Fig. 5)\n\n{world[0].upper() + world[1:]}; {runs} run(s) (\"days\") "
+        "pooled: per window time, summed counts over summed exposures. `corr_*` is the "
+        "correlation with the truth profile, `lag_*_s` the shift of the truth that "
+        "correlates best (positive: the estimate is late); `moving` bins each window by its "
+        "projected arrival time (the default), `moving_obs_time` by its observation time "
+        "(the rule before).",
+        md_table(pd.DataFrame(lines)), "![profile](profile.png)"])
 
 
 EXPERIMENT = Experiment("profile", 20, profile_tasks, profile_run, report_profile)
