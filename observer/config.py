@@ -14,7 +14,7 @@ SpeedAverage = Literal["link", "pooled", "paper"]
 IntervalMethod = Literal["garwood", "jeffreys", "midp", "score"]
 HalfwidthSource = Literal["link", "network"]
 ProfileTime = Literal["arrival", "observation"]
-DispersionScope = Literal["network", "link"]
+DispersionScope = Literal["shrunk", "network", "link"]
 
 SPEED_AVERAGES: tuple[str, ...] = ("link", "pooled", "paper")
 INTERVAL_METHODS: tuple[str, ...] = ("garwood", "jeffreys", "midp", "score")
@@ -101,9 +101,15 @@ class ObserverConfig:
         Widen the interval by the observed overdispersion of N_c (a walker counted in several
         accepted windows, walkers arriving in groups; :mod:`observer.dispersion`). Default
         True; False gives the paper's eqs. 5-6 as they stand.
-    dispersion_scope : {"network", "link"}
+    dispersion_scope : {"shrunk", "network", "link"}
         Whose walking units estimate phi (:func:`observer.dispersion.dispersion`): default
-        ``"network"``, one phi from every link's units; ``"link"`` each link's own.
+        ``"shrunk"``, each link's own units with ``dispersion_prior_hits`` pseudo-hits at the
+        network's phi; ``"network"`` one phi from every link's units; ``"link"`` each link's
+        own alone (the rule before). The whole log's phi also widens the time profile
+        unless ``"link"``.
+    dispersion_prior_hits : float
+        Pseudo-hits kappa of the ``"shrunk"`` scope (hits, >= 0). Assumption: 10, chosen on
+        synthetic logs (:func:`observer.dispersion.dispersion` gives the measurements).
     group_distance_m : float
         Two tracks of one link are one walking group when they are seen together at two or
         more instants and never farther apart along the link than this (m). 0 = no groups
@@ -147,7 +153,8 @@ class ObserverConfig:
     prior_speed_mps: float = 1.4
     interval: IntervalMethod = "jeffreys"
     ci_overdispersion: bool = True
-    dispersion_scope: DispersionScope = "network"
+    dispersion_scope: DispersionScope = "shrunk"
+    dispersion_prior_hits: float = 10.0
     group_distance_m: float = 2.0
     occlusion: bool = False
     velocity_window_s: float = 1.0
@@ -193,7 +200,7 @@ class ObserverConfig:
                 raise ObserverInputError(f"observer config field {name!r}: expected a "
                                          f"positive number, got {v!r}")
         for name in ("min_speed_mps", "visibility_halfwidth_m", "speed_credibility_k",
-                     "group_distance_m"):
+                     "group_distance_m", "dispersion_prior_hits"):
             v = getattr(self, name)
             if v is None and name in ("visibility_halfwidth_m", "speed_credibility_k"):
                 continue
@@ -213,7 +220,7 @@ class ObserverConfig:
                               ("interval", INTERVAL_METHODS),
                               ("halfwidth_source", ("link", "network")),
                               ("profile_time", ("arrival", "observation")),
-                              ("dispersion_scope", ("network", "link"))):
+                              ("dispersion_scope", ("shrunk", "network", "link"))):
             if getattr(self, name) not in allowed:
                 raise ObserverInputError(
                     f"observer config field {name!r}: expected one of "

@@ -182,7 +182,7 @@ def _by_first(label: np.ndarray) -> np.ndarray:
 
 def dispersion(
     link: np.ndarray, hit_window: np.ndarray, hit_unit: np.ndarray, n_links: int,
-    scope: str = "link",
+    scope: str = "link", prior_hits: float = 10.0,
 ) -> np.ndarray:
     """Overdispersion phi = sum_c M_c^2 / sum_c M_c of every link (>= 1; 1 without counts).
 
@@ -193,26 +193,39 @@ def dispersion(
     hit_window, hit_unit : ndarray of int, shape (H,)
         (accepted window, walking unit) hits counted; a unit belongs to one link.
     n_links : int
-    scope : {"link", "network"}
+    scope : {"link", "network", "shrunk"}
         ``"link"``: each link's own units. ``"network"``: one phi from the units of every
         link, given to every link (the quasi-Poisson model's single dispersion parameter,
-        McCullagh & Nelder, Generalized Linear Models, 2nd ed. 1989, sec. 4.5 and 9.2). A
-        link's own phi rests on its few units (on 1 h logs: ~5-15), and a link that saw no
-        group gets phi = 1 however common groups are; since the interval's width grows with
-        phi, that noise makes the intervals under-cover (measured on the realistic campus,
-        16 runs x 1 h: 0.873 with ``"link"``, 0.913 with ``"network"``). The network scope
-        assumes that group sizes and repeat counts are a property of the campus's crowd
-        and the observer rather than of a link.
+        McCullagh & Nelder, Generalized Linear Models, 2nd ed. 1989, sec. 9.2).
+        ``"shrunk"``: the link's own sums with ``prior_hits`` pseudo-hits at the network's
+        ratio, (sum_c M_c^2 + kappa phi_net) / (sum_c M_c + kappa).
+    prior_hits : float
+        kappa of ``"shrunk"`` (hits).
+
+    Notes
+    -----
+    A link's own phi rests on its few units (on 1 h logs ~5-15), and a link that saw no
+    group gets phi = 1 however common groups are; the interval's width grows with phi, so
+    that noise makes intervals under-cover (realistic SUMO campus, 30 runs x 1 h: 0.854
+    with ``"link"``; see :mod:`observer.exposure` for the speed part). One network phi
+    assumes that group sizes and repeat counts do not differ between links, which fails
+    where they do (synthetic logs with half the paths group-heavy: 0.879 on those, 0.944
+    on the rest). ``"shrunk"`` with kappa = 10 holds both: 0.917 / 0.917 there (kappa 5:
+    0.920 / 0.907, 15: 0.917 / 0.917) and 0.92-0.93 on the SUMO campus. kappa is an
+    assumption chosen on the synthetic logs, not on the SUMO campus it is reported on.
     """
     phi = np.ones(n_links)
     if len(hit_window) == 0:
         return phi
     _, first, m = np.unique(hit_unit, return_index=True, return_counts=True)
-    if scope == "network":
-        return np.full(n_links, float((m.astype(float) ** 2).sum() / m.sum()))
     ul = link[hit_window[first]].astype(np.int64)
     s1 = np.bincount(ul, weights=m, minlength=n_links)
     s2 = np.bincount(ul, weights=m.astype(float) ** 2, minlength=n_links)
+    net = float(s2.sum() / s1.sum())
+    if scope == "network":
+        return np.full(n_links, net)
+    if scope == "shrunk":
+        return (s2 + prior_hits * net) / (s1 + prior_hits)
     ok = s1 > 0
     phi[ok] = s2[ok] / s1[ok]
     return phi

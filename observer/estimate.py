@@ -119,8 +119,8 @@ class Solution:
 
 #: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
 SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
-                "ci_overdispersion", "dispersion_scope", "ci_speed", "confidence",
-                "profile_window_s", "profile_step_s", "profile_time")
+                "ci_overdispersion", "dispersion_scope", "dispersion_prior_hits", "ci_speed",
+                "confidence", "profile_window_s", "profile_step_s", "profile_time")
 
 
 def _stage1(cfg: ObserverConfig) -> ObserverConfig:
@@ -171,7 +171,7 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
     if cfg.ci_overdispersion:
         acc_hit = keep[cand.hit_window] if len(keep) else np.zeros(0, bool)
         phi = dispersion(w.link, cand.hit_window[acc_hit], unit[acc_hit], n_links,
-                         cfg.dispersion_scope)
+                         cfg.dispersion_scope, cfg.dispersion_prior_hits)
     else:
         phi = np.ones(n_links)
     return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool, log_var)
@@ -342,8 +342,8 @@ class MovingObserver:
         ok = hw >= 0
         sw = sliding_windows(w.link[acc], t_bin, w.n[acc], s.tau[acc], n_links, centres,
                              cfg.profile_window_s, hw[ok], s.hit_unit[ok])
-        # the whole log's phi under the network scope (a window's own units are fewer still)
-        phi = s.phi[sw.link] if cfg.dispersion_scope == "network" else sw.phi
+        # the whole log's phi unless per link (a window's own units are fewer still)
+        phi = s.phi[sw.link] if cfg.dispersion_scope != "link" else sw.phi
         return profile_rows(self.geometry.link_ids, sw.link, sw.centre_s, sw.count,
                             sw.exposure_s, sw.observations, phi, cfg,
                             s.speed_log_var[sw.link])

@@ -104,3 +104,6 @@ def test_network_dispersion_pools_every_links_units():
                                [5 / 3, 1.0, 1.0])
     np.testing.assert_allclose(dispersion(link, hit_window, hit_unit, 3, "network"),
                                [6 / 4] * 3)
+    # shrunk: own sums plus kappa pseudo-hits at the network's 1.5
+    np.testing.assert_allclose(dispersion(link, hit_window, hit_unit, 3, "shrunk", 10.0),
+                               [(5 + 15) / 13, (1 + 15) / 11, 1.5])

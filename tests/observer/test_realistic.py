@@ -67,3 +67,4 @@ def test_ignoring_groups_undercovers_group_heavy_links(study):
     r = study["no groups"].subset(HEAVY)
     lo, _ = _band(len(r))
     assert r.coverage < lo, (r.coverage, lo)
+
