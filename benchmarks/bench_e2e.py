@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -26,11 +27,16 @@ from sumo_net.build import sumo_binary
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def timed(cmd: list[str], cwd: Path) -> float:
+def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
+    """Wall time and CPU time (user + system, the process and every child it waited for) of
+    one command (s)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, cwd=cwd, check=True, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
 
 
 def main() -> None:
@@ -39,16 +45,20 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
-    runs, sumos, inner = [], [], []
+    runs, sumos, inner, run_cpu, sumo_cpu = [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out"
         for _ in range(a.repeats):
-            runs.append(timed([sys.executable, "-m", "campus_scenario.cli", "run",
-                               "--duration", f"{a.duration:g}", "--seed", str(a.seed),
-                               "--quiet", "--out", str(out)], ROOT))
+            w, c = timed([sys.executable, "-m", "campus_scenario.cli", "run",
+                          "--duration", f"{a.duration:g}", "--seed", str(a.seed),
+                          "--quiet", "--out", str(out)], ROOT)
+            runs.append(w)
+            run_cpu.append(c)
             inner.append(json.loads((out / "summary.json").read_text())["timing_s"])
-            sumos.append(timed([str(sumo_binary("sumo")), "-c", "scenario.sumocfg",
-                                "--no-step-log", "true"], out / "sumo"))
+            w, c = timed([str(sumo_binary("sumo")), "-c", "scenario.sumocfg",
+                          "--no-step-log", "true"], out / "sumo")
+            sumos.append(w)
+            sumo_cpu.append(c)
     r, s = statistics.median(runs), statistics.median(sumos)
     sim = statistics.median(t["simulation"] for t in inner)
     step = statistics.median(t["sumo_stepping"] for t in inner)
@@ -57,6 +67,9 @@ def main() -> None:
     print(f"sumo -c of its exported scenario:            median {s:.2f} s "
           f"({', '.join(f'{x:.2f}' for x in sumos)})")
     print(f"ratio end to end: {r / s:.2f}")
+    rc, sc = statistics.median(run_cpu), statistics.median(sumo_cpu)
+    print(f"CPU time (user + system, children included): run {rc:.2f} s, sumo -c {sc:.2f} s, "
+          f"ratio {rc / sc:.2f}")
     print(f"inside the run: simulation {sim:.2f} s, of which SUMO's own steps {step:.2f} s "
           f"(loop / stepping {sim / step:.2f}); the rest is start-up, estimation, outputs")
 

@@ -37,35 +37,42 @@ def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) ->
     routes = resolve_routes(net, cfg.demand)
     net_copy, rou, add, _ = write_sumo_files(cfg, net, routes, workdir, seed)
     n = round((cfg.warmup_s + cfg.duration_s) / cfg.step_s)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     with SumoSession(net_copy, routes=[rou], additional=[add] if detectors else [],
                      step_s=cfg.step_s, seed=seed,
                      options=[*SUMO_OPTIONS, "--end",
                               f"{cfg.warmup_s + cfg.duration_s:g}"]) as s:
         for _ in range(n):
             s.step()
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
-def full_run(cfg, net, workdir: Path) -> tuple[float, int, int]:
-    """The pipeline's simulation (perception included), without estimation."""
-    t0 = time.perf_counter()
+def full_run(cfg, net, workdir: Path) -> tuple[float, float, int, int]:
+    """The pipeline's simulation (perception included), without estimation: wall and CPU
+    time (s), track rows, truth polls."""
+    t0, c0 = time.perf_counter(), time.process_time()
     res = run_pipeline(cfg, workdir, net=net, observer_configs={}).sim
-    return time.perf_counter() - t0, len(res.tracks), res.truth_polls
+    return (time.perf_counter() - t0, time.process_time() - c0, len(res.tracks),
+            res.truth_polls)
 
 
 def bench_net(cfg, net, repeats: int, tmp: Path, label: str) -> dict:
     """Medians of ``repeats`` alternating stepping-only / bare-stepping / run measurements."""
-    base_t, bare_t, run_t = [], [], []
+    base_t, bare_t, run_t, base_c, run_c = [], [], [], [], []
     for k in range(repeats):
-        base_t.append(stepping_only(cfg, net, tmp / f"{label}b{k}", 12345))
-        bare_t.append(stepping_only(cfg, net, tmp / f"{label}n{k}", 12345, detectors=False))
-        t, rows, polls = full_run(cfg, net, tmp / f"{label}r{k}")
+        w, c = stepping_only(cfg, net, tmp / f"{label}b{k}", 12345)
+        base_t.append(w)
+        base_c.append(c)
+        bare_t.append(stepping_only(cfg, net, tmp / f"{label}n{k}", 12345, detectors=False)[0])
+        t, c, rows, polls = full_run(cfg, net, tmp / f"{label}r{k}")
         run_t.append(t)
+        run_c.append(c)
         print(f"  repeat {k}: stepping {base_t[-1]:.2f} s (no detectors {bare_t[-1]:.2f} s), "
-              f"campus-mod run {t:.2f} s ({rows} track rows, {polls} truth polls)", flush=True)
+              f"campus-mod run {t:.2f} s ({rows} track rows, {polls} truth polls); CPU "
+              f"stepping {base_c[-1]:.2f} s, run {run_c[-1]:.2f} s", flush=True)
     return {"stepping": statistics.median(base_t), "bare": statistics.median(bare_t),
-            "run": statistics.median(run_t)}
+            "run": statistics.median(run_t), "stepping_cpu": statistics.median(base_c),
+            "run_cpu": statistics.median(run_c)}
 
 
 def main() -> None:
@@ -100,6 +107,9 @@ def main() -> None:
                   f"{m['run']:7.2f} s")
             print(f"  ratio run / stepping: {m['run'] / m['stepping']:.2f}   (vs no detectors: "
                   f"{m['run'] / m['bare']:.2f})")
+            print(f"  CPU time (what other jobs on the machine disturb less): stepping "
+                  f"{m['stepping_cpu']:.2f} s, run {m['run_cpu']:.2f} s, ratio "
+                  f"{m['run_cpu'] / m['stepping_cpu']:.2f}")
             print(f"  per simulated hour: run {m['run'] / hours:.1f} s, stepping "
                   f"{m['stepping'] / hours:.1f} s")
             print(f"  real-time factor of the run: {(a.duration + c.warmup_s) / m['run']:.0f}x "
