@@ -110,27 +110,28 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     net = load_network(cfg.map_path(base))
     out.mkdir(parents=True, exist_ok=True)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
-    with contextlib.ExitStack() as stack:
+    with contextlib.ExitStack() as drawing:
         figs = None
         if figures if figures is not None else cfg.output.figures:
             from campus_scenario.figures import FigureProcess
 
             # forked first: before SUMO and any server thread start
-            figs = stack.enter_context(FigureProcess(net))
-        publisher = None
-        if live_port is not None:
-            publisher = _start_live(cfg, net, live_port, stack)
-        try:
-            # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
-            # reads them
-            run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
-                               logs_shown_as=shown_as, stop=stop, tick=publisher)
-        finally:
-            bar.close()
-        if publisher is not None:
-            publisher.finish(run.sim.sim_time_s, run.estimates())
-            run.timing_s["live_snapshots"] = publisher.published
-            run.timing_s["live_publishing"] = publisher.busy_s
+            figs = drawing.enter_context(FigureProcess(net))
+        with contextlib.ExitStack() as stack:
+            publisher = None
+            if live_port is not None:
+                publisher = _start_live(cfg, net, live_port, stack)
+            try:
+                # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
+                # reads them
+                run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
+                                   logs_shown_as=shown_as, stop=stop, tick=publisher)
+            finally:
+                bar.close()
+            if publisher is not None:
+                publisher.finish(run.sim.sim_time_s, run.estimates())
+                run.timing_s["live_snapshots"] = publisher.published
+                run.timing_s["live_publishing"] = publisher.busy_s
         return _write_outputs(cfg, net, out, run, figs)
 
 
