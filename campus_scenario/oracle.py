@@ -1,9 +1,10 @@
 """Oracle perception: every true person inside the sensing sector, with its true velocity.
 
 The upper bound of what a tracker can give the observer, and the perception of the paper's
-rate experiments. It runs as a batch: :meth:`OraclePerception.observe` keeps each step's
-arrays and :meth:`OraclePerception.finish` runs one vectorised sector test over the whole run,
-which costs far less than small numpy calls every step.
+rate experiments. It runs in batches: :meth:`OraclePerception.observe` keeps each step's
+persons as SUMO gave them and every few thousand steps (and at :meth:`OraclePerception.finish`)
+one vectorised sector test runs over the batch, which costs far less than small numpy calls
+every step.
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ class OraclePerception:
         self._owner: dict[int, str] = {}  # track id -> person (tracker identity)
         self._ids: dict[str, int] = {}
         self._steps: list[tuple[float, Pose, NearbyPersons, str]] = []
-        self._rows: list[tuple[np.ndarray, ...]] = []  # flushed (t, id, xy, vxy) chunks
+        self._rows: list[tuple[np.ndarray, ...]] = []  # processed (t, id, xy, vxy) chunks
+        self._flushed = 0  # chunks already returned by flush()
 
     @property
     def candidate_radius_m(self) -> float:
@@ -62,20 +64,30 @@ class OraclePerception:
         return (self.cfg.range_m + max(abs(x) for x in self.cfg.mount_offset_m)
                 + self.candidate_margin_m)
 
+    #: Kept steps are processed in batches of this many (the same tracks as one batch over
+    #: the whole run): what is held besides the tracks stays bounded however long the run.
+    batch_steps: int = 4096
+
     def observe(self, t_s: float, vehicle: str, pose: Pose, persons: NearbyPersons) -> None:
-        """Keep one shuttle's step (nothing is computed until :meth:`finish`)."""
+        """Keep one shuttle's step (processed in batches of :attr:`batch_steps`)."""
         if len(persons):
             self._steps.append((t_s, pose, persons, vehicle))
+            if len(self._steps) >= self.batch_steps:
+                chunk = self._process()
+                assert chunk is not None
+                self._rows.append(chunk)
 
     def flush(self) -> pd.DataFrame:
         """Tracks of the steps kept since the last flush (for a live view); :meth:`finish`
         still returns the whole run, the same as without flushing."""
         chunk = self._process()
-        if chunk is None:
+        if chunk is not None:
+            self._rows.append(chunk)
+        new, self._flushed = self._rows[self._flushed:], len(self._rows)
+        if not new:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
-        self._rows.append(chunk)
-        return self._table(*chunk)
+        return self._table(*(np.concatenate(c) for c in zip(*new, strict=True)))
 
     def _table(self, t, tid, xy, vxy, veh) -> pd.DataFrame:
         df = tracks_table(t, tid, xy, vxy)
@@ -92,7 +104,7 @@ class OraclePerception:
         if not self._rows:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
-        rows, self._rows = self._rows, []
+        rows, self._rows, self._flushed = self._rows, [], 0
         return self._table(*(np.concatenate(c) for c in zip(*rows, strict=True)))
 
     def _process(self) -> tuple[np.ndarray, ...] | None:

@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from campus_scenario.cosim import CoSimulation
@@ -538,3 +539,37 @@ def test_tracker_identity_is_per_shuttle_and_breaks_after_a_gap() -> None:
         plain.observe(t, v, pose, _seen("p", 5.0))
     df = plain.finish()
     assert set(df["track_id"]) == {0} and "vehicle_id" not in df
+
+
+@pytest.mark.parametrize("identity", ["person", "tracker"])
+def test_oracle_batches_and_live_flushes_give_the_tracks_of_one_batch(identity) -> None:
+    """Processing the kept steps every few steps (bounded memory) and flushing for a live
+    view give exactly the tracks of one batch over the whole run."""
+    rng = np.random.default_rng(5)
+    steps = []
+    for k in range(300):
+        ids = [f"p{i}" for i in rng.choice(12, size=int(rng.integers(0, 6)), replace=False)]
+        res = {pid: {0x42: (float(rng.uniform(-25, 25)), float(rng.uniform(-25, 25))),
+                     0x40: float(rng.uniform(0.5, 2.0)), 0x43: float(rng.uniform(0, 360))}
+               for pid in ids}
+        steps.append((k * 0.1, f"gem{k % 2}", (0.0, 0.0, float(k % 7)), res))
+
+    def tracks(batch: int, flush_every: int = 0) -> tuple[pd.DataFrame, list[pd.DataFrame]]:
+        o = OraclePerception(ObserverConfig(), identity=identity, track_gap_s=0.3)
+        o.batch_steps = batch
+        live = []
+        for k, (t, v, pose, res) in enumerate(steps):
+            o.observe(t, v, pose, NearbyPersons.from_context(res) if res else NOBODY)
+            if flush_every and k % flush_every == 0:
+                live.append(o.flush())
+        return o.finish(), live
+
+    whole, _ = tracks(10**9)
+    assert len(whole) > 100
+    for batch, every in ((7, 0), (1, 0), (13, 5), (13, 40), (3, 10)):
+        got, live = tracks(batch, every)
+        pd.testing.assert_frame_equal(got, whole, check_exact=True)
+        if live:
+            seen = pd.concat([d for d in live if len(d)], ignore_index=True)
+            pd.testing.assert_frame_equal(seen, whole.iloc[:len(seen)].reset_index(drop=True),
+                                          check_exact=True)
