@@ -44,6 +44,9 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=1800.0, help="measured s")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--tree", type=Path, default=ROOT,
+                    help="run the code of this checkout (e.g. an earlier commit in a git "
+                    "worktree, for a before/after)")
     a = ap.parse_args()
     runs, sumos, inner, run_cpu, sumo_cpu = [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
@@ -51,7 +54,7 @@ def main() -> None:
         for _ in range(a.repeats):
             w, c = timed([sys.executable, "-m", "campus_scenario.cli", "run",
                           "--duration", f"{a.duration:g}", "--seed", str(a.seed),
-                          "--quiet", "--out", str(out)], ROOT)
+                          "--quiet", "--out", str(out)], a.tree.resolve())
             runs.append(w)
             run_cpu.append(c)
             inner.append(json.loads((out / "summary.json").read_text())["timing_s"])
