@@ -11,6 +11,7 @@ into a warning, so a figure can never cost a run its other outputs.
 from __future__ import annotations
 
 import contextlib
+import os
 import warnings
 from collections.abc import Callable
 from pathlib import Path
@@ -279,12 +280,22 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
     return problems
 
 
-def _figure_child(net: PedestrianNetwork, conn: Any, only: tuple[str, ...]) -> None:
+def _figure_child(net: PedestrianNetwork, conn: Any, only: tuple[str, ...],
+                  parent_ends: list[Any], parent_pid: int) -> None:
     """A forked drawing process: import matplotlib at once (while the parent simulates),
-    then draw its figures (``only``) of the one job it is sent and send back the problems."""
+    then draw its figures (``only``) of the one job it is sent and send back the problems.
+
+    ``parent_ends`` are the parent's ends of every figure pipe so far, inherited by the fork:
+    closed at once, so that the parent's death reaches this child as the end of its pipe
+    (and, on Linux, as SIGKILL too).
+    """
     import signal
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    from campus_scenario.runner import _die_with_parent
+
+    for end in parent_ends:
+        end.close()
+    _die_with_parent(parent_pid)  # also ignores SIGINT: Ctrl-C is the parent's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     with contextlib.suppress(Exception):  # a failing import shows up when drawing
         _plt()
@@ -338,12 +349,15 @@ class FigureProcess:
         import multiprocessing as mp
 
         fork = "fork" in mp.get_all_start_methods()
+        ends: list[Any] = []
         for name in RUN_FIGURES:
             self._children[name] = None
             if fork:
                 ctx = mp.get_context("fork")
                 parent, child = ctx.Pipe()
-                proc = ctx.Process(target=_figure_child, args=(self.net, child, (name,)),
+                ends.append(parent)
+                proc = ctx.Process(target=_figure_child,
+                                   args=(self.net, child, (name,), list(ends), os.getpid()),
                                    name=f"campus-mod-{name}", daemon=True)
                 proc.start()
                 child.close()

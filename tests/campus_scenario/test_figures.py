@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -142,3 +144,50 @@ def test_figure_process_problems_and_a_dead_child(tmp_path, monkeypatch):
         figs.submit(_est(net), out, title="t")
         assert figs.result() == []
     assert (out / "rates.png").is_file() and (out / "map.png").is_file()
+
+
+def test_figure_children_end_when_the_run_is_killed(tmp_path):
+    """SIGKILL of the run (nothing cleans up) still ends its figure children at once."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    code = ("import sys, time\n"
+            "from tests.campus_scenario.test_figures import _net\n"
+            "from campus_scenario import figures\n"
+            "figs = figures.FigureProcess(_net(3)).__enter__()\n"
+            "print(' '.join(str(p.pid) for p in figs._procs), flush=True)\n"
+            "time.sleep(60)\n")
+    root = Path(__file__).resolve().parents[2]
+    run = subprocess.Popen([sys.executable, "-c", code], cwd=root, stdout=subprocess.PIPE,
+                           text=True)
+    pids = [int(x) for x in run.stdout.readline().split()]
+    assert len(pids) == 2
+    run.send_signal(signal.SIGKILL)
+    run.wait()
+    deadline = time.monotonic() + 10.0
+    alive = pids
+    while alive and time.monotonic() < deadline:
+        time.sleep(0.05)
+        alive = [p for p in alive if _running(p)]
+    for p in alive:  # leave nothing behind, even when the check fails
+        os.kill(p, signal.SIGKILL)
+    assert alive == []
+
+
+def _running(pid: int) -> bool:
+    import os
+
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split(")")[-1].split()[0] != "Z"  # a zombie has ended
+    except FileNotFoundError:
+        return False
+    except OSError:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        return True
