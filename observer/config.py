@@ -8,6 +8,7 @@ from typing import Any, ClassVar, Literal
 
 import numpy as np
 
+from observer.detection import Detection
 from observer.errors import ObserverInputError
 
 SpeedAverage = Literal["link", "pooled", "paper"]
@@ -118,6 +119,12 @@ class ObserverConfig:
         Which time a window has in the profile: ``"arrival"`` (default) the middle of its
         projected arrival window (t1 + t2) / 2, the time the counted walkers entered the
         link; ``"observation"`` the observation time t (later by (x1 + x2) / (2 v)).
+    detection : observer.detection.Detection or None
+        Detection calibration HITS/TOTAL of the perception that made the tracks: rates are
+        divided by p = HITS/TOTAL and the intervals widened for its uncertainty
+        (:mod:`observer.detection`); estimates.csv then also carries the uncorrected rate and
+        bounds. Given as a Detection, ``"HITS/TOTAL"``, ``[HITS, TOTAL]`` or
+        ``{hits, total}``. Default None: tracks are taken to miss no walker.
     """
 
     range_m: float = 20.0
@@ -144,6 +151,7 @@ class ObserverConfig:
     profile_window_s: float = 600.0
     profile_step_s: float = 60.0
     profile_time: ProfileTime = "arrival"
+    detection: Detection | None = None
 
     #: Merge observed pieces with the old arithmetic (offset per (pose, link) group), which
     #: loses ~1e-10 m of a piece's end; only :meth:`legacy` configs do.
@@ -208,6 +216,9 @@ class ObserverConfig:
             raise ObserverInputError("observer config field 'mount_offset_m': expected "
                                      f"(forward, left) in m, got {off!r}")
         object.__setattr__(self, "mount_offset_m", (float(off[0]), float(off[1])))
+        if self.detection is not None:
+            object.__setattr__(self, "detection", Detection.parse(
+                self.detection, "observer config field 'detection'"))
         for name in ("occlusion", "ci_overdispersion"):
             if not isinstance(getattr(self, name), bool):
                 raise ObserverInputError(f"observer config field {name!r}: expected true or "

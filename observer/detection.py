@@ -68,10 +68,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy import special
 
 from observer.errors import ObserverInputError
-from observer.poisson import mean_interval, poisson_rate_interval
 
 #: Gauss-Hermite nodes of the integral over p. Relative error of the bounds against adaptive
 #: quadrature of the Jeffreys posterior: below 1e-13 for 214/237 and 5/5, 4e-10 / 6e-4 for
@@ -170,6 +168,8 @@ def beta_nodes(a: np.ndarray | float, b: np.ndarray | float, nodes: int = NODES
     walkers (the Beta is nearly normal), so few nodes give machine precision there.
     ``a``, ``b`` broadcast; the outputs have their shape + (nodes,).
     """
+    from scipy import special  # here: the config that holds a Detection stays light to import
+
     z, w = np.polynomial.hermite_e.hermegauss(nodes)
     u = special.ndtr(z)
     a = np.asarray(a, float)[..., None]
@@ -181,6 +181,8 @@ def beta_nodes(a: np.ndarray | float, b: np.ndarray | float, nodes: int = NODES
 def _confidence_distribution(n: np.ndarray, mu: np.ndarray, method: str, upper: bool
                              ) -> np.ndarray:
     """``C(mu)`` of the module docstring for counts ``n`` (broadcast), lower or upper bound."""
+    from scipy import special
+
     with np.errstate(divide="ignore", invalid="ignore"):
         if method == "garwood":
             a = n + 1.0 if upper else n
@@ -234,6 +236,8 @@ def detected_mean_interval(n: np.ndarray, alpha: float, method: str, a: np.ndarr
     lower, upper : ndarray
         In counts (divide by the exposure for a rate).
     """
+    from observer.poisson import mean_interval
+
     n = np.asarray(n, float)
     n, a, b = np.broadcast_arrays(n, np.asarray(a, float), np.asarray(b, float))
     p, w = beta_nodes(a, b, nodes)
@@ -282,6 +286,8 @@ def detected_rate_interval(
     >>> round(float(r) * 60, 3), round(float(lo) * 60, 3), round(float(hi) * 60, 3)
     (5.537, 4.362, 6.982)
     """
+    from observer.poisson import poisson_rate_interval
+
     rate, lower, upper = poisson_rate_interval(count, exposure_s, confidence, method)
     if detection is None:
         return rate, lower, upper

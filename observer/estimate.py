@@ -116,7 +116,7 @@ class Solution:
 #: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
 SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
                 "ci_overdispersion", "confidence", "profile_window_s", "profile_step_s",
-                "profile_time")
+                "profile_time", "detection")
 
 
 def _stage1(cfg: ObserverConfig) -> ObserverConfig:

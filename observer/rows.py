@@ -7,11 +7,13 @@ method, the confidence level and the over-dispersion rule.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pandas as pd
 
 from observer.config import ObserverConfig
-from observer.poisson import poisson_rate_interval
+from observer.detection import detected_rate_interval
 
 METHOD = "moving_observer"
 ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
@@ -23,6 +25,10 @@ OBSERVATION_COLUMNS = ("link", "vehicle_id", "t_s", "t1_s", "t2_s", "x2_m", "x1_
 #: profile.csv: sliding-window estimate per link centred at time_s.
 PROFILE_COLUMNS = ("link", "time_s", "rate_per_min", "lower_per_min", "upper_per_min",
                    "count", "exposure_s", "observations")
+#: Appended to estimates.csv when a detection calibration corrects the rates: the rate and
+#: bounds without the correction (per min).
+UNCORRECTED_COLUMNS = ("uncorrected_rate_per_min", "uncorrected_lower_per_min",
+                       "uncorrected_upper_per_min")
 
 
 def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
@@ -31,22 +37,25 @@ def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
 
     With ``cfg.ci_overdispersion`` the interval is that of ``count / phi`` counts in
     ``exposure_s / phi`` (quasi-Poisson, :mod:`observer.dispersion`); the rate is
-    ``count / exposure_s`` either way.
+    ``count / exposure_s`` either way. With ``cfg.detection`` the rate is divided by the
+    detection probability and the interval widened for its uncertainty
+    (:func:`observer.detection.detected_rate_interval`).
     """
     if not cfg.ci_overdispersion:
         phi = np.ones_like(np.asarray(exposure_s, float))
-    r, lo, hi = poisson_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
-                                      cfg.interval)
+    r, lo, hi = detected_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
+                                       cfg.interval, cfg.detection)
     return r * 60.0, lo * 60.0, hi * 60.0
 
 
 def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
                   observations: np.ndarray, phi: np.ndarray, cfg: ObserverConfig
                   ) -> pd.DataFrame:
-    """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`)."""
+    """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`, and
+    :data:`UNCORRECTED_COLUMNS` after them when ``cfg.detection`` corrects the rates)."""
     rate, lo, hi = rate_columns(count, exposure_s, phi, cfg)
     links = list(network.links.values())
-    return pd.DataFrame({
+    df = pd.DataFrame({
         "link": [lk.id for lk in links],
         "from_node": [lk.from_node for lk in links],
         "to_node": [lk.to_node for lk in links],
@@ -55,6 +64,11 @@ def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
         "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
         "count": count, "exposure_s": exposure_s, "observations": observations,
     }, columns=list(ESTIMATE_COLUMNS))
+    if cfg.detection is not None:
+        raw = rate_columns(count, exposure_s, phi, replace(cfg, detection=None))
+        for name, values in zip(UNCORRECTED_COLUMNS, raw, strict=True):
+            df[name] = values
+    return df
 
 
 def profile_rows(link_ids: tuple[str, ...], link: np.ndarray, centre_s: np.ndarray,

@@ -105,3 +105,45 @@ def test_velocities_optional(tmp_path, mini_net_path, logs):
     assert rc == 0
     est = pd.read_csv(out / "estimates.csv")
     assert est["count"].sum() > 0
+
+
+def test_detection_corrects_the_rates_and_keeps_the_uncorrected(tmp_path, mini_net_path, logs):
+    """--detection 214/237: rate = uncorrected / (214/237), bounds no lower than the
+    uncorrected ones, and the uncorrected columns are the run without --detection, exactly."""
+    rc, plain = _run(tmp_path / "plain", mini_net_path, logs.tracks, logs.poses)
+    assert rc == 0
+    rc, out = _run(tmp_path / "det", mini_net_path, logs.tracks, logs.poses,
+                   extra=("--detection", "214/237"))
+    assert rc == 0
+    a, b = pd.read_csv(plain / "estimates.csv"), pd.read_csv(out / "estimates.csv")
+    assert list(b.columns) == [*a.columns, "uncorrected_rate_per_min",
+                               "uncorrected_lower_per_min", "uncorrected_upper_per_min"]
+    for col in ("rate_per_min", "lower_per_min", "upper_per_min"):
+        pd.testing.assert_series_equal(b[f"uncorrected_{col}"], a[col], check_names=False)
+    seen = a["exposure_s"] > 0
+    np.testing.assert_allclose(b.loc[seen, "rate_per_min"], a.loc[seen, "rate_per_min"]
+                               / (214 / 237), rtol=1e-8)
+    assert (b.loc[seen, "lower_per_min"] >= a.loc[seen, "lower_per_min"]).all()
+    assert (b.loc[seen, "upper_per_min"] > a.loc[seen, "upper_per_min"]).all()
+    pd.testing.assert_series_equal(b["count"], a["count"])
+
+
+@pytest.mark.parametrize("value", ["0/0", "5/3", "-1/4", "abc", "3/", "0/7", "1.5/3"])
+def test_bad_detection_is_one_line_exit_2(fails, tmp_path, mini_net_path, logs, value):
+    logs.tracks.to_csv(tmp_path / "t.csv", index=False)
+    logs.poses.to_csv(tmp_path / "p.csv", index=False)
+    fails(["estimate", "--net", str(mini_net_path), "--tracks", str(tmp_path / "t.csv"),
+           "--poses", str(tmp_path / "p.csv"), "--out", str(tmp_path / "out"), "--quiet",
+           f"--detection={value}"],
+          "--detection: expected HITS/TOTAL, two integers with 1 <= HITS <= TOTAL", value)
+    assert not (tmp_path / "out").exists()
+
+
+def test_negative_detection_without_equals_sign(tmp_path, mini_net_path, capsys):
+    """``--detection -1/4`` reads like an option to argparse: still one line, exit 2."""
+    with pytest.raises(SystemExit) as e:
+        main(["estimate", "--net", str(mini_net_path), "--tracks", "t.csv", "--poses", "p.csv",
+              "--detection", "-1/4"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--detection" in err and "Traceback" not in err
