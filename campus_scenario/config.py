@@ -21,6 +21,7 @@ from typing import Any, Literal
 from fusion.config import FusionPerceptionConfig
 from fusion.errors import FusionConfigError
 from observer.config import ObserverConfig
+from observer.detection import Detection
 from observer.errors import ObserverInputError
 from sumo_net.errors import InputError
 
@@ -292,6 +293,13 @@ class PerceptionConfig:
         Fusion: the LIDAR + camera pipeline's sections (``[perception.fusion.lidar]``,
         ``.camera``, ``.localization``, ``.static_map``, ``.dynamic_means``,
         ``.association``) and ``noise``, ``batch_s``.
+    detection : observer.detection.Detection or None
+        Fusion: detection calibration of this perception, ``"HITS/TOTAL"`` (e.g. ``"196/217"``,
+        what a fusion run writes to ``detection.txt``), ``[HITS, TOTAL]`` or
+        ``{hits = .., total = ..}``. The moving observer's rates are divided by HITS/TOTAL and
+        their intervals widened for its uncertainty (:mod:`observer.detection`); estimates.csv
+        keeps the uncorrected ones beside them. Not applied under oracle perception. Default
+        None: no correction.
     """
 
     mode: Literal["oracle", "fusion"] = "oracle"
@@ -301,8 +309,15 @@ class PerceptionConfig:
     clutter_per_100m: float = 4.0
     clutter_offset_m: tuple[float, float] = (5.8, 9.0)
     fusion: FusionPerceptionConfig = field(default_factory=FusionPerceptionConfig)
+    detection: Detection | None = None
 
     def __post_init__(self) -> None:
+        if self.detection is not None:
+            try:
+                det = Detection.parse(self.detection, "perception.detection")
+            except ObserverInputError as exc:
+                raise InputError(str(exc)) from None
+            object.__setattr__(self, "detection", det)
         if self.mode not in ("oracle", "fusion"):
             _fail("perception", f"mode must be 'oracle' or 'fusion', got {self.mode!r}")
         if not self.oracle_track_gap_s > 0:

@@ -22,13 +22,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from campus_scenario.config import ScenarioConfig
+from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.outputs import method_rows, write_csv
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from observer.config import ObserverConfig
+from observer.detection import CalibrationCounts, calibrate_detection
 from observer.estimate import (
     METHOD,
     OBSERVATION_COLUMNS,
@@ -58,6 +59,52 @@ def make_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
     from campus_scenario.fusion_bridge import FusionBridge
 
     return FusionBridge(cfg, net, rng)
+
+
+def estimator_config(cfg: ScenarioConfig) -> ObserverConfig:
+    """The moving observer's config of a run: ``cfg.observer``, with the scenario's detection
+    calibration (``perception.detection``) when the perception is ``fusion``.
+
+    The oracle sees every walker inside the sensing region, so a calibration is not applied
+    to its tracks.
+    """
+    det = cfg.perception.detection
+    if det is None or cfg.perception.mode != "fusion":
+        return cfg.observer
+    return replace(cfg.observer, detection=det)
+
+
+def truth_tracks(perception: object) -> pd.DataFrame:
+    """The true walkers each shuttle's fusion perception had in reach, as a tracks table.
+
+    ``time_s, track_id, x_m, y_m, vehicle_id`` at the perception's step times, track ids
+    ``VEHICLE:PERSON`` (a walker near two shuttles is one track per shuttle, as the fusion
+    tracks are). Empty for a perception without a truth table (the oracle).
+    """
+    frames = []
+    for vid, p in getattr(perception, "perceptions", {}).items():
+        t = p.truth_table()
+        frames.append(pd.DataFrame({
+            "time_s": t["time_s"].to_numpy(float),
+            "track_id": (f"{vid}:" + t["person_id"].astype(str)).to_numpy(object),
+            "x_m": t["x_m"].to_numpy(float), "y_m": t["y_m"].to_numpy(float),
+            "vehicle_id": vid}))
+    if not frames:
+        return pd.DataFrame({c: [] for c in ("time_s", "track_id", "x_m", "y_m", "vehicle_id")})
+    df = pd.concat(frames, ignore_index=True)
+    return df.sort_values(["time_s", "track_id"], kind="stable").reset_index(drop=True)
+
+
+def measure_detection(run: PipelineRun, cfg: ScenarioConfig) -> CalibrationCounts | None:
+    """HITS/TOTAL of a fusion run's tracks against its true walkers
+    (:func:`observer.detection.calibrate_detection`); None for other perceptions or when no
+    shuttle drove."""
+    sim = run.sim
+    truth = truth_tracks(sim.perception)
+    if len(truth) == 0 or len(sim.poses) == 0:
+        return None
+    ocfg = replace(cfg.observer, detection=None)
+    return calibrate_detection(sim.net, sim.tracks, truth, sim.poses, ocfg)
 
 
 @dataclass
@@ -147,8 +194,9 @@ def run_pipeline(
         The folder named in messages for those files (default ``logs_dir``), e.g. the final
         output folder when ``logs_dir`` is a temporary one.
     observer_configs : mapping of str -> ObserverConfig, optional
-        Estimate once per configuration (default ``{"": cfg.observer}``; empty: simulate
-        only, e.g. to evaluate perception).
+        Estimate once per configuration (default ``{"": estimator_config(cfg)}``: the
+        scenario's observer, with its detection calibration under fusion perception; empty:
+        simulate only, e.g. to evaluate perception).
     stop : StopRequest, optional
         Ends the simulation early when requested (see :mod:`campus_scenario.signals`).
     tick : Tick, optional
@@ -178,7 +226,8 @@ def run_pipeline(
         tracks, poses = read_table(paths["tracks"]), read_table(paths["poses"])
         shown = logs_shown_as or logs_dir
         names = {"tracks_name": str(shown / "tracks.csv"), "poses_name": str(shown / "poses.csv")}
-    configs = dict({"": cfg.observer} if observer_configs is None else observer_configs)
+    configs = dict({"": estimator_config(cfg)} if observer_configs is None
+                   else observer_configs)
     if configs and len(poses) == 0:
         if sim.completed:
             raise InputError(f"{names['poses_name']}: the run ended before any shuttle pose")

@@ -11,7 +11,12 @@ Outputs in ``--out DIR``:
 - ``counters.csv``: stationary-counter counts per link and minute;
 - ``walkers.csv``, ``paces.csv`` (realistic walkers only): every drawn walker (group, pace
   factor, stop) and every link's mean pace (:mod:`campus_scenario.crowd`);
-- ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``;
+- ``detection.txt`` (fusion perception only): ``HITS/TOTAL`` of this run's tracks measured
+  against its true walkers by the observer's own windows
+  (:func:`observer.detection.calibrate_detection`), the value for ``--detection`` or
+  ``perception.detection`` of runs and logs of the same perception;
+- ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``, and
+  ``detection`` (the calibration applied, if any, and the one measured);
 - ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` for sumo-gui / ``sumo -c``.
 """
 
@@ -34,9 +39,10 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
-from campus_scenario.pipeline import run_pipeline
+from campus_scenario.pipeline import measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
+from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, load_network
 
 
@@ -125,7 +131,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
             publisher.finish(run.sim.sim_time_s, run.estimates())
             run.timing_s["live_snapshots"] = publisher.published
             run.timing_s["live_publishing"] = publisher.busy_s
-    return _write_outputs(cfg, net, out, run, figures)
+        calibration = measure_detection(run, cfg)
+    return _write_outputs(cfg, net, out, run, figures, calibration)
 
 
 def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
@@ -145,10 +152,14 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     return LivePublisher(net, cfg.observer, server, truth, t_end)
 
 
-def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | None
-                   ) -> RunOutput:
-    """Every output file of a finished (or stopped) run."""
+def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | None,
+                   calibration=None) -> RunOutput:
+    """Every output file of a finished (or stopped) run (``calibration``: the detection
+    measured on it, :func:`campus_scenario.pipeline.measure_detection`)."""
     sim, obs = run.sim, run.observers[""]
+    if calibration is not None:
+        (out / "detection.txt").write_text(f"{calibration.hits}/{calibration.total}\n",
+                                           encoding="utf-8")
     est = run.estimates()
     write_csv(est, out / "estimates.csv")
     truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
@@ -169,6 +180,9 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | Non
     extra = {k: round(v, 3) for k, v in run.timing_s.items() if k.startswith("live_")}
     summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
                        run.timing_s["estimation"], extra)
+    applied = run.observers[""].estimates.columns.isin(UNCORRECTED_COLUMNS).any()
+    if applied or calibration is not None:
+        summary["detection"] = detection_summary(cfg, est, sim, calibration, bool(applied))
     if figures if figures is not None else cfg.output.figures:
         from campus_scenario.figures import write_run_figures
 
@@ -186,23 +200,55 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figures: bool | Non
 MIN_HEADLINE_EXPOSURE_S = 60.0
 
 
-def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: float
+def detection_summary(cfg: ScenarioConfig, est: pd.DataFrame, sim: SimulationResult,
+                      calibration, applied: bool) -> dict[str, Any]:
+    """summary.json's ``detection``: the calibration applied to the moving observer (and its
+    headline without the correction) and the one measured on this run."""
+    out: dict[str, Any] = {"applied": None, "measured": None}
+    det = cfg.perception.detection
+    if applied and det is not None:
+        mo = est["method"] == "moving_observer"
+        raw = est.copy()
+        for col in ("rate_per_min", "lower_per_min", "upper_per_min"):
+            raw.loc[mo, col] = raw.loc[mo, f"uncorrected_{col}"]
+        out["applied"] = {"hits": det.hits, "total": det.total, "p": det.p,
+                          "posterior_sd": det.posterior_sd(),
+                          "uncorrected_metrics": headline(
+                              raw, sim.link_rate_per_s * 60.0, cfg.observer.confidence,
+                              methods=("moving_observer",))["moving_observer"]}
+    if calibration is not None:
+        out["measured"] = calibration.as_dict()
+    return out
+
+
+def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: float,
+             methods: tuple[str, ...] = ("moving_observer", "stationary_counter"),
              ) -> dict[str, dict[str, float]]:
     """Per method: the exposure-weighted (pooled) estimate / truth and the CI coverage over
     links with at least :data:`MIN_HEADLINE_EXPOSURE_S` of exposure, those links apart, and
-    the per-link means over every estimated link (the unweighted view)."""
+    the per-link means over every estimated link (the unweighted view).
+
+    The pooled ratio is the sum of ``rate x exposure`` (the count, divided by the detection
+    probability when a calibration corrects the rates) over the sum of ``truth x exposure``.
+    """
     out: dict[str, dict[str, float]] = {}
     truth = np.asarray(truth_rate_per_min, dtype=float)
-    for method in ("moving_observer", "stationary_counter"):
+    for method in methods:
         g = est[est["method"] == method]
         st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"], truth)
         expo = g["exposure_s"].to_numpy(float)
         enough = expo >= MIN_HEADLINE_EXPOSURE_S
         lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
         expected = float((truth[enough] * expo[enough] / 60.0).sum())
+        counted = float(g["count"].to_numpy()[enough].sum())
+        corrected = ("uncorrected_rate_per_min" in g.columns and method == "moving_observer"
+                     and not np.array_equal(g["rate_per_min"], g["uncorrected_rate_per_min"],
+                                            equal_nan=True))
+        if corrected:  # the count over the detection probability
+            counted = float((g["rate_per_min"].to_numpy(float)[enough]
+                             * expo[enough] / 60.0).sum())
         out[method] = {
-            "pooled_ratio_to_truth": (float(g["count"].to_numpy()[enough].sum()) / expected
-                                      if expected > 0 else float("nan")),
+            "pooled_ratio_to_truth": (counted / expected if expected > 0 else float("nan")),
             f"ci{round(confidence * 100)}_coverage_enough_exposure": (
                 float(((lo <= truth) & (truth <= hi))[enough].mean()) if enough.any()
                 else float("nan")),
@@ -349,6 +395,16 @@ def format_table(summary: dict[str, Any]) -> str:
                      f"{sn['observed_links_in_reach']} of {sn['links_in_reach']} within "
                      f"{sn['reach_m']:g} m of its roads, {sn['observed_links']} of "
                      f"{sn['links']} links")
+    det = summary.get("detection") or {}
+    if det.get("applied"):
+        a = det["applied"]
+        lines.append(f"moving observer corrected for detection {a['hits']}/{a['total']} "
+                     f"(p = {a['p']:.3f}); uncorrected estimate / truth (pooled) "
+                     f"{a['uncorrected_metrics']['pooled_ratio_to_truth']:.3f}")
+    if det.get("measured"):
+        m = det["measured"]
+        lines.append(f"detection measured on this run: {m['text']} (p = {m['p']:.3f}; "
+                     "detection.txt, for --detection / perception.detection)")
     state = "complete" if summary["completed"] else "INCOMPLETE (stopped early)"
     lines.append(f"simulated {summary['simulated_s']:.0f} s ({state}); "
                  f"{summary['walkers_entered']} link entries; "

@@ -307,3 +307,94 @@ def detected_rate_interval(
         lower = np.where(ok, lo_x / safe_t, np.nan)
         upper = np.where(ok, hi_x / safe_t, np.nan)
     return rate / detection.p, lower, upper
+
+
+@dataclass(frozen=True)
+class CalibrationCounts:
+    """What a calibration against the truth found, window by accepted window.
+
+    Attributes
+    ----------
+    hits : int
+        Sum over the accepted windows of ``min(tracked, true)`` walkers: true walkers the
+        tracks counted (HITS).
+    total : int
+        Sum over the accepted windows of the true walkers counted (TOTAL).
+    surplus : int
+        Sum of ``max(tracked - true, 0)``: counts the tracks made beyond the true walkers
+        (false tracks, or a walker's track displaced into a neighbouring window).
+    windows : int
+        Accepted windows compared.
+    """
+
+    hits: int
+    total: int
+    surplus: int
+    windows: int
+
+    @property
+    def detection(self) -> Detection:
+        """The calibration as :class:`Detection` (error when no true walker was counted)."""
+        if self.total < 1 or self.hits < 1:
+            raise ObserverInputError(f"detection calibration: {self.hits} of {self.total} "
+                                     "true walkers tracked; expected at least one of each")
+        return Detection(self.hits, self.total)
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain data (summary.json): hits, total, p, surplus, windows, text."""
+        p = self.hits / self.total if self.total else float("nan")
+        return {"hits": self.hits, "total": self.total, "p": p, "surplus": self.surplus,
+                "windows": self.windows, "text": f"{self.hits}/{self.total}"}
+
+
+def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any,
+                        config: Any = None, geometry: Any = None) -> CalibrationCounts:
+    """HITS/TOTAL of a perception measured against the true walkers, by the observer's rule.
+
+    The moving observer counts walkers per window (a stretch of a link at an observation
+    instant), so its detection probability is the fraction of the true walkers it would count
+    there that the perception's tracks let it count. Both logs are put through the same
+    windows of the same poses: TOTAL is the true walkers of the windows the truth accepts
+    (its independence rule), HITS the part of them the tracks count (per window, at most the
+    true number). Tracks carry no person ids, so a window's hits are counts, not identities.
+
+    Parameters
+    ----------
+    network : PedestrianNetwork
+    tracks : DataFrame
+        The perception's tracks (the format of :func:`observer.estimate.estimate_from_logs`).
+    truth_tracks : DataFrame
+        The true walkers' positions in the same format (ids need not match the tracks').
+    poses : DataFrame
+    config : ObserverConfig, optional
+        The estimator's (its ``detection`` is ignored).
+    geometry : LinkGeometry, optional
+
+    Returns
+    -------
+    CalibrationCounts
+    """
+    import pandas as pd
+
+    from observer.estimate import MovingObserver
+
+    def solved(df: Any, name: str) -> tuple[Any, Any]:
+        obs = MovingObserver(network, config, geometry=geometry)
+        obs._feed(df, poses, np.inf, name, "poses", require_poses=True)
+        return obs._solve()
+
+    cand_t, sol_t = solved(truth_tracks, "truth tracks")
+    cand_f, _ = solved(tracks, "tracks")
+    wt, wf = cand_t.windows, cand_f.windows
+    vt = np.array(cand_t.vehicle_ids, dtype=object)
+    vf = np.array(cand_f.vehicle_ids, dtype=object)
+    acc = sol_t.accepted
+    left = pd.DataFrame({"t": wt.t_s[acc], "v": vt[wt.vehicle[acc]], "link": wt.link[acc],
+                         "x2": wt.x2_m[acc], "x1": wt.x1_m[acc], "n_true": wt.n[acc]})
+    right = pd.DataFrame({"t": wf.t_s, "v": vf[wf.vehicle] if len(wf) else vf[:0],
+                          "link": wf.link, "x2": wf.x2_m, "x1": wf.x1_m, "n_track": wf.n})
+    m = left.merge(right, on=["t", "v", "link", "x2", "x1"], how="left")
+    n_track = m["n_track"].fillna(0).to_numpy(np.int64)
+    n_true = m["n_true"].to_numpy(np.int64)
+    return CalibrationCounts(int(np.minimum(n_track, n_true).sum()), int(n_true.sum()),
+                             int(np.maximum(n_track - n_true, 0).sum()), len(m))
