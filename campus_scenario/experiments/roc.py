@@ -134,11 +134,44 @@ def report_roc(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> s
                  fontsize=9)
     save_figure(fig, out / "roc.png")
     plt.close(fig)
+    det = write_detection(df, out / "detection.txt")
     return "\n\n".join([
         "## roc (Fig. 4)\n\nDefault campus at "
         f"{ROC_RATE_PER_MIN:g} ped/min per link, one shuttle, fusion perception (50 Hz LIDAR, "
         "3 cameras at 30 fps); hit rate at the best threshold with at most 1.5 false tracks "
-        "per minute.", md_table(pd.DataFrame(table)), "![roc](roc.png)"])
+        "per minute.", md_table(pd.DataFrame(table)), "![roc](roc.png)",
+        "Pooled HITS/TOTAL at that operating point (`detection.txt`; TOTAL = the pedestrians "
+        "of the ground-truth set, HITS = those a confirmed track follows): "
+        + ", ".join(f"{k} {v}" for k, v in det.items()) + "."])
+
+
+def write_detection(df: pd.DataFrame, path: Path) -> dict[str, str]:
+    """Write HITS/TOTAL at the 1.5 false tracks/min operating point, pooled over the runs of
+    each (setting, method), to ``path``; returns ``{"setting method": "HITS/TOTAL"}``.
+
+    TOTAL is the ground-truth set of :func:`fusion.evaluation.ground_truth_set`: pedestrians
+    sensed by at least 3 LIDAR returns within 20 m of the LIDAR, all around the shuttle, for
+    at least 1 s; HITS those a confirmed track follows (:func:`fusion.evaluation.match_tracks`)
+    at each run's best threshold with at most 1.5 false tracks per minute. That is a
+    whole-pass, per-person rate at the study's threshold; the moving observer counts per
+    window inside its 160 deg sector at the run's own threshold, which ``campus-mod run
+    --perception fusion`` measures in its own ``detection.txt``.
+    """
+    per_run = df.drop_duplicates(["setting", "method", "run"])
+    hits = np.rint(per_run["hit_rate_at_1_5"].to_numpy(float)
+                   * per_run["n_truth"].to_numpy(float)).astype(np.int64)
+    per_run = per_run.assign(hits=hits)
+    out: dict[str, str] = {}
+    lines = ["# HITS/TOTAL at <= 1.5 false tracks/min, pooled over runs (campus-mod experiment "
+             "roc); TOTAL = pedestrians sensed by >= 3 LIDAR returns within 20 m for >= 1 s, "
+             "HITS = those a confirmed track follows",
+             "# setting method HITS/TOTAL mean_threshold"]
+    for (setting, method), g in per_run.groupby(["setting", "method"], sort=False):
+        text = f"{int(g['hits'].sum())}/{int(g['n_truth'].sum())}"
+        out[f"{setting} {method}"] = text
+        lines.append(f"{setting} {method} {text} {float(g['threshold_at_1_5'].mean()):.1f}")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return out
 
 
 EXPERIMENT = Experiment("roc", 3, roc_tasks, roc_run, report_roc)
