@@ -71,3 +71,17 @@ def _run(argv: list[str]) -> int:
         return main(argv)
     except SystemExit as exc:  # argparse's own exit (the project's one-line parser error)
         return int(exc.code or 0)
+
+
+@pytest.mark.parametrize("value", ["'5/3'", "'0/0'", "'-1/4'", "'most'", "'3/'", "0.9",
+                                   "[5, 3]"])
+def test_bad_detection_calibration(tmp_path: Path, capsys, value: str) -> None:
+    f = tmp_path / "s.toml"
+    f.write_text(f"[perception]\nmode = 'fusion'\ndetection = {value}\n")
+    out = tmp_path / "out"
+    assert main(["run", str(f), "--quiet", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert f"{f}: perception.detection: expected HITS/TOTAL, two integers with 1 <= HITS <= " \
+        "TOTAL" in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]  # nothing written

@@ -121,3 +121,38 @@ def test_parse(text, hits: int, total: int) -> None:
 def test_parse_refuses(text) -> None:
     with pytest.raises(ObserverInputError, match=r"^--detection: expected HITS/TOTAL"):
         Detection.parse(text, "--detection")
+
+
+@pytest.fixture(scope="module")
+def logs(mini_net):
+    from observer.synthetic import network_logs
+
+    return network_logs(np.random.default_rng(11), mini_net, duration_s=1200.0,
+                        rate_per_s=4.0 / 60.0)
+
+
+def test_calibration_of_perfect_tracks_is_all_hits(mini_net, logs) -> None:
+    from observer.detection import calibrate_detection
+    from observer.estimate import estimate_from_logs
+
+    c = calibrate_detection(mini_net, logs.tracks, logs.tracks, logs.poses)
+    est = estimate_from_logs(mini_net, logs.tracks, logs.poses).estimates
+    assert c.total == int(est["count"].sum()) > 50
+    assert (c.hits, c.surplus) == (c.total, 0)
+    assert c.windows == int(est["observations"].sum())
+
+
+def test_calibration_finds_the_thinning(mini_net, logs) -> None:
+    """Tracks of a random 70 % of the walkers: HITS/TOTAL is the kept share of the counted
+    walkers, within 5 binomial sd (a walker is in one accepted window of a link, mostly).
+    Dropping the truth side instead (calibrating truth against itself) would give 1."""
+    from observer.detection import calibrate_detection
+
+    ids = np.unique(logs.tracks["track_id"].to_numpy())
+    keep = np.random.default_rng(5).random(len(ids)) < 0.7
+    kept = logs.tracks[logs.tracks["track_id"].isin(ids[keep])].reset_index(drop=True)
+    c = calibrate_detection(mini_net, kept, logs.tracks, logs.poses)
+    assert c.surplus == 0 and 0 < c.hits < c.total
+    sd = np.sqrt(0.7 * 0.3 / c.total)
+    assert abs(c.hits / c.total - 0.7) < 5 * sd, (c.hits, c.total)
+    assert c.detection.text == f"{c.hits}/{c.total}"
