@@ -240,13 +240,19 @@ def detected_mean_interval(n: np.ndarray, alpha: float, method: str, a: np.ndarr
 
     n = np.asarray(n, float)
     n, a, b = np.broadcast_arrays(n, np.asarray(a, float), np.asarray(b, float))
-    p, w = beta_nodes(a, b, nodes)
-    lo0, hi0 = mean_interval(n, alpha, method)
+    shape = n.shape
+    # each distinct (count, posterior) once: counts repeat across links and profile rows
+    key = np.stack([n.ravel(), a.ravel(), b.ravel()], axis=1)
+    uniq, inverse = np.unique(key, axis=0, return_inverse=True)
+    nu, au, bu = uniq[:, 0], uniq[:, 1], uniq[:, 2]
+    p, w = beta_nodes(au, bu, nodes)
+    lo0, hi0 = mean_interval(nu, alpha, method)
     pos = lo0 > 0
-    lo = np.where(pos, _solve(n, alpha / 2.0, np.where(pos, lo0, 1.0), p, w, method, False,
+    lo = np.where(pos, _solve(nu, alpha / 2.0, np.where(pos, lo0, 1.0), p, w, method, False,
                               iterations), 0.0)
-    hi = _solve(n, 1.0 - alpha / 2.0, hi0, p, w, method, True, iterations)
-    return lo, hi
+    hi = _solve(nu, 1.0 - alpha / 2.0, hi0, p, w, method, True, iterations)
+    inverse = inverse.ravel()
+    return lo[inverse].reshape(shape), hi[inverse].reshape(shape)
 
 
 def detected_rate_interval(
