@@ -26,6 +26,10 @@ from fusion.raycast import _circle_t, _segment_t
 #: Box truth codes besides person row indices (>= 0).
 BOX_FALSE = -1
 BOX_LOOKALIKE = -2
+#: Agent kinds a perception is given with its persons: walkers, and moving non-pedestrians
+#: (cyclists) that the LIDAR sees like a walker and the person detector mostly rejects.
+AGENT_PEDESTRIAN = 0
+AGENT_NONPEDESTRIAN = 1
 
 #: Targets closer to the camera centre than this are not imaged (m): the silhouette would
 #: fill the frame and the tangent construction degenerates (our choice).
@@ -155,6 +159,100 @@ def _occluded(
     return occ
 
 
+def markov_states(prev: np.ndarray, u: np.ndarray, stay_prob: float,
+                  enter_prob: float) -> np.ndarray:
+    """States of two-state Markov chains over frames.
+
+    Parameters
+    ----------
+    prev : (n,) bool array
+        State of each chain before the first frame (True: the "on" state).
+    u : (n, f) float array
+        Uniform draws in [0, 1), one per chain and frame.
+    stay_prob : float
+        P(on -> on).
+    enter_prob : float
+        P(off -> on).
+
+    Returns
+    -------
+    (n, f) bool array
+        State in each frame: ``s_j = u_j < stay_prob`` if ``s_{j-1}`` else ``u_j < enter_prob``.
+    """
+    out = np.empty(u.shape, bool)
+    s = np.asarray(prev, bool)
+    for j in range(u.shape[1]):
+        s = np.where(s, u[:, j] < stay_prob, u[:, j] < enter_prob)
+        out[:, j] = s
+    return out
+
+
+class DetectorStreaks:
+    """The detector's memory: per-agent miss streaks and per-lookalike firing streaks.
+
+    Two-state Markov chains stepped at the camera frame rate (``CameraConfig.miss_enter_prob``,
+    ``miss_stay_prob``, ``lookalike_streak_frames``). A chain seen for the first time starts
+    in its stationary distribution. States persist between batches, keyed by agent id and by
+    the lookalike's index in the whole static world.
+
+    Parameters
+    ----------
+    config : CameraConfig
+    rng : numpy.random.Generator
+        Source of the chains' draws (its own stream: switching streaks on does not change the
+        other sensors' draws).
+    """
+
+    def __init__(self, config: CameraConfig, rng: np.random.Generator | None) -> None:
+        self.config = config
+        self.rng = rng
+        self._miss: dict[str, bool] = {}
+        self._fire: dict[int, bool] = {}
+
+    @property
+    def misses(self) -> bool:
+        """Whether agents have miss streaks."""
+        return self.config.miss_enter_prob > 0
+
+    @property
+    def fires(self) -> bool:
+        """Whether lookalikes fire in streaks."""
+        return self.config.lookalike_streak_frames > 0
+
+    def _step(self, memory: dict, keys: list, n_frames: int, stay: float,
+              enter: float) -> np.ndarray:
+        pi = enter / (enter + 1.0 - stay) if enter + 1.0 - stay > 0 else 1.0
+        new = [k for k in keys if k not in memory]
+        if new:
+            start = self.rng.random(len(new)) < pi
+            memory.update(zip(new, start.tolist(), strict=True))
+        prev = np.array([memory[k] for k in keys], bool)
+        st = markov_states(prev, self.rng.random((len(keys), n_frames)), stay, enter)
+        if n_frames:
+            memory.update(zip(keys, st[:, -1].tolist(), strict=True))
+        return st
+
+    def miss(self, agent_ids: np.ndarray, n_frames: int) -> np.ndarray:
+        """Miss state of each agent in each of the next ``n_frames`` camera frames: (n, f)
+        bool (all False without miss streaks, and no draws)."""
+        if not self.misses or not len(agent_ids):
+            return np.zeros((len(agent_ids), n_frames), bool)
+        c = self.config
+        return self._step(self._miss, list(np.asarray(agent_ids).tolist()), n_frames,
+                          c.miss_stay_prob, c.miss_enter_prob)
+
+    def fire_prob(self, lookalike_ids: np.ndarray, n_frames: int) -> np.ndarray | None:
+        """Probability that each lookalike gives a box in each of the next frames: (f, k),
+        1 or 0 from its chain; None without streaks (then ``lookalike_prob`` applies)."""
+        if not self.fires:
+            return None
+        c = self.config
+        keys = [int(k) for k in np.asarray(lookalike_ids).tolist()]
+        st = self._step(self._fire, keys, n_frames, 1.0 - 1.0 / c.lookalike_streak_frames,
+                        c.lookalike_quiet_to_fire_prob)
+        return st.T.astype(np.float64)
+
+
 class CameraRig:
     """The vehicle's cameras and pedestrian detector.
 
@@ -191,6 +289,8 @@ class CameraRig:
         rng: np.random.Generator | None = None,
         noise: bool = True,
         body_radius_m: float = 0.22,
+        person_scale: np.ndarray | None = None,
+        lookalike_p: np.ndarray | None = None,
     ) -> Boxes:
         """Boxes of ``f`` camera frames (every camera of the rig per frame).
 
@@ -214,18 +314,32 @@ class CameraRig:
             False: every visible person in range is detected exactly, no false boxes.
         body_radius_m : float
             Radius persons occlude with (m).
+        person_scale : (n,) float array, optional
+            Factor on each person row's detection probability (0 in a miss streak, the
+            acceptance probability for a non-pedestrian; see :class:`DetectorStreaks`).
+            Default 1. Every row still occludes the others.
+        lookalike_p : (f, k) float array, optional
+            Probability that each lookalike gives a box in each frame (in every camera that
+            sees it). Default ``config.lookalike_prob`` everywhere.
 
         Returns
         -------
         Boxes
         """
         rng = self.rng if rng is None else rng
+        c = self.config
+        n_rows = len(np.asarray(person_frame).reshape(-1))
+        n_look = len(np.asarray(lookalike_xy).reshape(-1, 2))
+        n_fr = len(np.asarray(true_pose).reshape(-1, 3))
+        person_scale = (np.ones(n_rows) if person_scale is None
+                        else np.ascontiguousarray(person_scale, np.float64).reshape(-1))
+        lookalike_p = (np.full((n_fr, n_look), float(c.lookalike_prob)) if lookalike_p is None
+                       else np.ascontiguousarray(lookalike_p, np.float64).reshape(n_fr, n_look))
         if self.compiled:
             from fusion.kernels.camera import detect
 
             return detect(self, true_pose, believed_pose, person_frame, person_xy, segments,
-                          lookalike_xy, rng, noise, body_radius_m)
-        c = self.config
+                          lookalike_xy, rng, noise, body_radius_m, person_scale, lookalike_p)
         cal = self.calibration
         true_pose = np.asarray(true_pose, float).reshape(-1, 3)
         believed_pose = np.asarray(believed_pose, float).reshape(-1, 3)
@@ -240,12 +354,14 @@ class CameraRig:
         tgt_frame = np.r_[pf, np.repeat(np.arange(nf), nl)]
         tgt_xy = np.r_[pxy, np.tile(look, (nf, 1))] if nl else pxy
         tgt_kind = np.r_[np.arange(len(pf)), np.full(nf * nl, BOX_LOOKALIKE)]
+        # Source of each target: its person row, or its lookalike index.
+        tgt_src = np.r_[np.arange(len(pf)), np.tile(np.arange(nl), nf)].astype(np.int64)
         o = cam0[tgt_frame]
         v = tgt_xy - o
         rng_m = np.hypot(v[:, 0], v[:, 1])
         near = (rng_m <= c.max_range_m) & (rng_m > MIN_TARGET_RANGE_M)
-        tgt_frame, tgt_xy, tgt_kind, o, v, rng_m = (a[near] for a in
-                                                     (tgt_frame, tgt_xy, tgt_kind, o, v, rng_m))
+        tgt_frame, tgt_xy, tgt_kind, tgt_src, o, v, rng_m = (
+            a[near] for a in (tgt_frame, tgt_xy, tgt_kind, tgt_src, o, v, rng_m))
         tgt_circle = np.where(tgt_kind >= 0, tgt_kind, -1)
         # Three rays per target: tangents of the silhouette and the centre.
         half = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / rng_m))
@@ -259,8 +375,13 @@ class CameraRig:
                             np.full(len(o), TARGET_CLEARANCE_M))
             vis += ~occ
         visible = vis >= MIN_VISIBLE_RAYS
-        tgt_frame, tgt_xy, tgt_kind, rng_m = (a[visible] for a in
-                                              (tgt_frame, tgt_xy, tgt_kind, rng_m))
+        tgt_frame, tgt_xy, tgt_kind, tgt_src, rng_m = (
+            a[visible] for a in (tgt_frame, tgt_xy, tgt_kind, tgt_src, rng_m))
+        is_p = tgt_kind >= 0
+        scale_t = (person_scale[np.where(is_p, tgt_src, 0)] if len(person_scale)
+                   else np.ones(len(tgt_src)))
+        look_t = (lookalike_p[tgt_frame, np.where(is_p, 0, tgt_src)] if lookalike_p.size
+                  else np.zeros(len(tgt_src)))
         # Each visible target in each camera's image.
         fx0 = c.fx_px
         cx = c.width_px / 2.0
@@ -283,10 +404,11 @@ class CameraRig:
             if noise:
                 if rng is None:
                     raise ValueError("CameraRig.detect: rng is required when noise=True")
-                pdet = np.where(tgt_kind >= 0,
+                pdet = np.where(is_p,
                                 c.detect_prob_near / (1 + np.exp((r - c.detect_range50_m)
-                                                                 / c.detect_range_scale_m)),
-                                c.lookalike_prob)
+                                                                 / c.detect_range_scale_m))
+                                * scale_t,
+                                look_t)
                 ok &= rng.random(len(r)) < pdet
             else:
                 ok &= tgt_kind >= 0

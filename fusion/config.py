@@ -117,8 +117,25 @@ class CameraConfig:
     false_boxes_per_frame: float = 0.1
     """Mean number of false-positive boxes per camera frame at random columns."""
     lookalike_prob: float = 0.03
-    """Per-frame probability that a visible pedestrian-like clutter object (tree, pole) gives
-    a false box (our choice: VeryFast-style detectors fire on such shapes)."""
+    """Fraction of camera frames in which a visible pedestrian-like clutter object (tree,
+    pole) gives a false box (our choice: VeryFast-style detectors fire on such shapes)."""
+    lookalike_streak_frames: float = 0.0
+    """Mean length of a lookalike's firing streak (camera frames). 0: it fires independently
+    in each frame with ``lookalike_prob``; >= 1: each lookalike is a two-state Markov chain
+    (quiet/firing) with P(firing -> firing) = 1 - 1/L and P(quiet -> firing) chosen so that it
+    fires in a fraction ``lookalike_prob`` of frames, the same in every camera that sees it
+    (our assumption: a detector's response to a fixed object changes only as the view
+    changes, so its false boxes come in runs)."""
+    miss_enter_prob: float = 0.0
+    """P(hit -> miss) per camera frame of a per-agent two-state Markov chain: in the miss
+    state the detector does not see the agent at all (pose, clothing, contrast); in the hit
+    state the range model applies. 0: no miss streaks (misses independent frame to frame)."""
+    miss_stay_prob: float = 0.0
+    """P(miss -> miss) per camera frame; mean miss streak 1 / (1 - p) frames."""
+    nonpedestrian_accept_prob: float = 0.2
+    """Factor on the detection probability of a moving non-pedestrian (a cyclist): the person
+    detector rejects it in the other 1 - p of the frames (our assumption: a rider is a person
+    half hidden by the bicycle; detectors trained on walkers fire on some riders)."""
     calib_yaw_sigma_deg: float = 1.5
     """Standard deviation of each camera's extrinsic yaw error, drawn once per run (deg)."""
     calib_yaw_offset_deg: tuple[float, ...] = ()
@@ -135,8 +152,17 @@ class CameraConfig:
         for n in ("pixel_sigma_px", "false_boxes_per_frame", "calib_yaw_sigma_deg",
                   "calib_xy_sigma_m", "calib_focal_rel_sigma"):
             _pos(f"camera.{n}", getattr(self, n), allow_zero=True)
-        for n in ("detect_prob_near", "lookalike_prob"):
+        for n in ("detect_prob_near", "lookalike_prob", "miss_enter_prob", "miss_stay_prob",
+                  "nonpedestrian_accept_prob"):
             _prob(f"camera.{n}", getattr(self, n))
+        L = self.lookalike_streak_frames
+        if not (L == 0 or (L >= 1 and math.isfinite(L))):
+            raise _bad("camera.lookalike_streak_frames", f"must be 0 or a number >= 1, got {L!r}")
+        if L and self.lookalike_quiet_to_fire_prob > 1:
+            raise _bad("camera.lookalike_streak_frames",
+                       f"too short for lookalike_prob {self.lookalike_prob}: a chain firing that "
+                       f"often needs streaks of at least "
+                       f"{self.lookalike_prob / (1 - self.lookalike_prob):.3g} frames")
         for n in ("width_px", "height_px"):
             if getattr(self, n) <= 0:
                 raise _bad(f"camera.{n}", f"must be a positive integer, got {getattr(self, n)!r}")
@@ -150,6 +176,15 @@ class CameraConfig:
             raise _bad("camera.calib_yaw_offset_deg",
                        f"must list one value per camera ({len(self.yaws_deg)}), got {len(off)}")
         object.__setattr__(self, "calib_yaw_offset_deg", off)
+
+    @property
+    def lookalike_quiet_to_fire_prob(self) -> float:
+        """P(quiet -> firing) of the lookalike chain: pi (1 - b) / (1 - pi) with the firing
+        fraction pi = ``lookalike_prob`` and b = 1 - 1 / ``lookalike_streak_frames``."""
+        pi = self.lookalike_prob
+        if self.lookalike_streak_frames == 0 or pi == 0:
+            return pi
+        return math.inf if pi >= 1 else pi / (self.lookalike_streak_frames * (1 - pi))
 
     @property
     def fx_px(self) -> float:

@@ -319,11 +319,91 @@ def clear_mot(
             "num_misses": int(r["num_misses"]), "num_objects": int(r["num_objects"])}
 
 
+def sector_counts(
+    tracks: pd.DataFrame,
+    truth: pd.DataFrame,
+    sensor: pd.DataFrame,
+    range_m: float = 20.0,
+    fov_deg: float = 160.0,
+    match_radius_m: float = 1.0,
+    every_s: float = 0.5,
+) -> dict[str, float]:
+    """What the rate estimator sees: confirmed tracks against true walkers in the sector.
+
+    The sensing sector is the estimator's (radius ``range_m``, field of view ``fov_deg``
+    centred on the LIDAR heading, at the LIDAR). At one step every ``every_s``, every true
+    pedestrian inside the sector (sensed or occluded) and every confirmed track inside it are
+    counted.
+
+    Parameters
+    ----------
+    tracks : DataFrame
+        Confirmed tracks ``time_s, track_id, x_m, y_m`` (e.g. :func:`confirmed_rows`).
+    truth : DataFrame
+        ``FusionPerception.truth_table()`` (pedestrians only).
+    sensor : DataFrame
+        ``FusionPerception.sensor_table()``: LIDAR pose per step.
+    range_m, fov_deg : float
+        Sector radius (m) and field of view (deg).
+    match_radius_m : float
+        A true pedestrian is *covered* when a confirmed track is within this distance (m).
+    every_s : float
+        Evaluated step spacing (s).
+
+    Returns
+    -------
+    dict
+        ``true_person_steps``, ``track_steps``, ``tracks_per_person`` (track steps / true
+        person steps: the estimator's count ratio, duplicates and false tracks included) and
+        ``coverage`` (fraction of true person steps with a confirmed track within
+        ``match_radius_m``).
+    """
+    dt = _step_s(sensor["time_s"].to_numpy()) if len(sensor) else 1.0
+    stride = max(1, round(every_s / dt))
+    sk = np.round(sensor["time_s"].to_numpy() / dt).astype(np.int64)
+    keep = sk % stride == 0
+    sk, pose = sk[keep], sensor[["x_m", "y_m", "yaw_rad"]].to_numpy()[keep]
+    half = np.radians(fov_deg) / 2
+
+    def inside(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+        k = np.round(df["time_s"].to_numpy() / dt).astype(np.int64)
+        j = np.searchsorted(sk, k)
+        ok = (j < len(sk)) & (sk[np.minimum(j, len(sk) - 1)] == k) if len(sk) else k < 0
+        j = np.minimum(j, max(len(sk) - 1, 0))
+        xy = df[["x_m", "y_m"]].to_numpy()
+        v = xy - pose[j, :2] if len(sk) else xy
+        r = np.hypot(v[:, 0], v[:, 1])
+        a = np.abs(np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0]) - pose[j, 2])))) if len(
+            sk) else r
+        ok &= (r <= range_m) & (a <= half)
+        return ok, k
+
+    g_in, gk = inside(truth)
+    h_in, hk = inside(tracks)
+    n_true, n_trk = int(g_in.sum()), int(h_in.sum())
+    covered = 0
+    if n_true and n_trk:
+        gxy = truth[["x_m", "y_m"]].to_numpy()[g_in]
+        hxy = tracks[["x_m", "y_m"]].to_numpy()[h_in]
+        gk, hk = gk[g_in], hk[h_in]
+        o = np.argsort(hk, kind="stable")
+        hk, hxy = hk[o], hxy[o]
+        lo, hi = np.searchsorted(hk, gk, "left"), np.searchsorted(hk, gk, "right")
+        for i in np.nonzero(hi > lo)[0]:
+            d = np.hypot(*(hxy[lo[i]:hi[i]] - gxy[i]).T)
+            covered += bool((d <= match_radius_m).any())
+    return {"true_person_steps": n_true, "track_steps": n_trk,
+            "tracks_per_person": n_trk / n_true if n_true else float("nan"),
+            "coverage": covered / n_true if n_true else float("nan")}
+
+
 def evaluate_perception(
     perception: FusionPerception,
     duration_s: float,
     rule: MatchRule = DEFAULT_RULE,
     at_false_per_min: float = 1.5,
+    with_mot: bool = True,
+    with_sector: bool = True,
 ) -> tuple[dict[str, RocCurve], dict]:
     """ROC curves of every associator of a perception that has run, and a summary.
 
@@ -337,6 +417,9 @@ def evaluate_perception(
         Ground-truth set and matching rule.
     at_false_per_min : float
         Operating point of the summary (false tracks per minute).
+    with_mot, with_sector : bool
+        Add the CLEAR-MOT/IDF1 metrics and :func:`sector_counts` at the operating point (for
+        sweeps over many associators, leave out what is not needed).
 
     Returns
     -------
@@ -344,7 +427,8 @@ def evaluate_perception(
         One curve per associator.
     summary : dict
         ``n_truth``, ``duration_min`` and, per associator, the hit rate, detected count, false
-        tracks and threshold at the operating point with the CLEAR-MOT/IDF1 metrics there.
+        tracks and threshold at the operating point with the CLEAR-MOT/IDF1 metrics there and
+        the :func:`sector_counts` (keys prefixed ``sector_``).
     """
     hist = perception.history()
     truth = perception.truth_table()
@@ -357,7 +441,9 @@ def evaluate_perception(
         hr, nd, nf, th = c.at_false_rate(at_false_per_min)
         rows = confirmed_rows(hist, perception.final_hits(name), th, name, True)
         mot = (clear_mot(rows, truth, gt, rule, sensor=perception.sensor_table())
-               if np.isfinite(th) else {})
+               if np.isfinite(th) and with_mot else {})
+        sec = (sector_counts(rows, truth, perception.sensor_table(),
+                             match_radius_m=rule.match_radius_m) if with_sector else {})
         summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
-                         **mot}
+                         **mot, **{f"sector_{k}": v for k, v in sec.items()}}
     return curves, summary

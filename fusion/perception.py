@@ -70,7 +70,7 @@ from fusion.association import (
     alignment_distance,
     pair_boxes_with_clusters,
 )
-from fusion.camera import Calibration, CameraRig
+from fusion.camera import AGENT_PEDESTRIAN, Calibration, CameraRig, DetectorStreaks
 from fusion.config import FusionPerceptionConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.frames import mount_pose
@@ -130,7 +130,8 @@ class _SnapshotBatch:
     """Consecutive snapshots as arrays over the union of their persons.
 
     ``t`` (s,) step times; ``pose`` (s, 3) with yaw unwrapped; ``person_id`` (n,) sorted ids;
-    ``xy``, ``vxy`` (n, s, 2); ``present`` (n, s) bool.
+    ``xy``, ``vxy`` (n, s, 2); ``present`` (n, s) bool; ``kind`` (n,) agent kind
+    (:data:`fusion.camera.AGENT_PEDESTRIAN` unless the snapshots say otherwise).
     """
 
     t: np.ndarray
@@ -139,10 +140,16 @@ class _SnapshotBatch:
     xy: np.ndarray
     vxy: np.ndarray
     present: np.ndarray
+    kind: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind is None:
+            object.__setattr__(self, "kind", np.zeros(len(self.person_id), np.int8))
 
     @staticmethod
     def of(snaps: list[tuple], compiled: bool = False) -> _SnapshotBatch:
-        """The batch of ``snaps`` (``compiled``: unwrap and fill in compiled loops)."""
+        """The batch of ``snaps`` (``compiled``: unwrap and fill in compiled loops); a
+        snapshot ``(t, pose, ids, xy, vxy)`` may carry a sixth item, its agents' kinds."""
         t = np.array([s[0] for s in snaps])
         pose = np.array([s[1] for s in snaps])
         if compiled:
@@ -172,7 +179,7 @@ class _SnapshotBatch:
         xy[inv, col] = np.concatenate([s[3] for s in snaps])
         vxy[inv, col] = np.concatenate([s[4] for s in snaps])
         present[inv, col] = True
-        return _SnapshotBatch(t, pose, uid, xy, vxy, present)
+        return _SnapshotBatch(t, pose, uid, xy, vxy, present, kind)
 
     @property
     def n_out(self) -> int:
@@ -288,6 +295,9 @@ class FusionPerception:
         False turns off the sensors' random errors (see ``FusionPerceptionConfig.noise``).
     batch_s : float
         Longest stretch of sensor time processed in one vectorised batch (s).
+    streaks : DetectorStreaks, optional
+        The detector's miss and false-positive streaks (default: none, whatever the camera
+        config says).
     """
 
     def __init__(
@@ -303,6 +313,7 @@ class FusionPerception:
         *,
         noise: bool = True,
         batch_s: float = 1.0,
+        streaks: DetectorStreaks | None = None,
     ) -> None:
         self.lidar = lidar
         self.cameras = cameras
@@ -314,6 +325,7 @@ class FusionPerception:
         self.world = world
         self.noise = noise
         self.batch_s = batch_s
+        self.streaks = streaks
         self._prev: tuple | None = None
         # Clusters of the last LIDAR frame of the previous batch: camera boxes taken before
         # the next LIDAR frame are fused with them.
@@ -345,7 +357,8 @@ class FusionPerception:
             Unmapped static objects: seen by the sensors, not in the static map.
         rng : numpy.random.Generator
             Root generator of this perception; children are spawned for the LIDAR, the
-            cameras, the localization error and the calibration error, in that order.
+            cameras, the localization error, the calibration error and the detector's
+            streaks, in that order.
         associators : mapping of str to Associator, optional
             Default :func:`default_associators`; ``config.association.method`` names the one that
             confirms online tracks.
@@ -364,7 +377,7 @@ class FusionPerception:
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
         a = config.association
         tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled)
-        r_lidar, r_cam, r_loc, r_cal = rng.spawn(4)
+        r_lidar, r_cam, r_loc, r_cal, r_streak = rng.spawn(5)
         calibration = (Calibration.draw(config.camera, r_cal) if config.noise
                        else Calibration.exact(len(config.camera.yaws_deg)))
         return cls(
@@ -378,6 +391,7 @@ class FusionPerception:
             StaticWorld.build(tuple(buildings), clutter),
             noise=config.noise,
             batch_s=config.batch_s,
+            streaks=DetectorStreaks(config.camera, r_streak) if config.noise else None,
         )
 
     @property
@@ -393,6 +407,7 @@ class FusionPerception:
         person_ids: np.ndarray,
         person_xy: np.ndarray,
         person_vxy: np.ndarray,
+        person_kind: np.ndarray | None = None,
     ) -> Tracks:
         """Process the sensor frames since the previous call; return the online tracks.
 
@@ -407,13 +422,18 @@ class FusionPerception:
             True positions (m).
         person_vxy : (n, 2) float array
             True velocities (m/s).
+        person_kind : (n,) int array, optional
+            :data:`~fusion.camera.AGENT_PEDESTRIAN` (default) or
+            :data:`~fusion.camera.AGENT_NONPEDESTRIAN` (a cyclist: sensed and occluding like a
+            walker, mostly rejected by the person detector, never in the truth table).
 
         Returns
         -------
         Tracks
             Confirmed tracks observed since the previous call.
         """
-        out = self.process([t_s], [pose], [person_ids], [person_xy], [person_vxy])
+        out = self.process([t_s], [pose], [person_ids], [person_xy], [person_vxy],
+                           None if person_kind is None else [person_kind])
         return out[-1]
 
     def process(
@@ -423,6 +443,7 @@ class FusionPerception:
         person_ids: Sequence[np.ndarray],
         person_xy: Sequence[np.ndarray],
         person_vxy: Sequence[np.ndarray],
+        person_kind: Sequence[np.ndarray] | None = None,
     ) -> list[Tracks]:
         """Process many SUMO steps at once (same result as calling :meth:`step` for each).
 
@@ -434,6 +455,8 @@ class FusionPerception:
             True front-bumper poses.
         person_ids, person_xy, person_vxy : sequences of length s
             Per step, as in :meth:`step`.
+        person_kind : sequence of length s, optional
+            Per step, as in :meth:`step` (an agent keeps its kind).
 
         Returns
         -------
@@ -450,7 +473,8 @@ class FusionPerception:
         snaps = [
             (float(times[i]), poses_a[i], _as_str(person_ids[i]),
              np.asarray(person_xy[i], float).reshape(-1, 2),
-             np.asarray(person_vxy[i], float).reshape(-1, 2))
+             np.asarray(person_vxy[i], float).reshape(-1, 2),
+             None if person_kind is None else np.asarray(person_kind[i], np.int8))
             for i in range(len(times))
         ]
         results: list[Tracks] = []
@@ -596,8 +620,11 @@ class FusionPerception:
             ret = ret.reshape(npers, n_out)
         lid = _mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m, self.lidar.compiled)
         self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
-        # Step by step, the persons present at each step (ascending rows).
+        # Step by step, the pedestrians present at each step (ascending rows).
         step, rows = np.nonzero(batch.present[:, 1:].T)
+        if (batch.kind != AGENT_PEDESTRIAN).any():
+            ped = batch.kind[rows] == AGENT_PEDESTRIAN
+            step, rows = step[ped], rows[ped]
         xy = batch.xy[rows, step + 1]
         rr = np.hypot(xy[:, 0] - lid[step + 1, 0], xy[:, 1] - lid[step + 1, 1])
         self._truth.append((batch.t[1:][step], batch.person_id[rows], xy, ret[rows, step], rr))
@@ -608,11 +635,21 @@ class FusionPerception:
         if not len(tc):
             return {}
         lc, cc = self.lidar.config, self.cameras.config
-        pose_c, cpf, _, cpxy, _ = batch.at(tc, self.cameras.compiled)
+        pose_c, cpf, cprow, cpxy, _ = batch.at(tc, self.cameras.compiled)
         look = world.circles[world.lookalike, :2]
         bld = world.segments[: world.n_building_segments]
+        scale, look_p = None, None
+        if self.noise:
+            nonped = batch.kind != AGENT_PEDESTRIAN
+            if nonped.any():
+                scale = np.where(nonped[cprow], cc.nonpedestrian_accept_prob, 1.0)
+            if self.streaks is not None:
+                if self.streaks.misses:
+                    miss = self.streaks.miss(batch.person_id, len(tc))[cprow, cpf]
+                    scale = np.where(miss, 0.0, 1.0 if scale is None else scale)
+                look_p = self.streaks.fire_prob(world.circle_id[world.lookalike], len(tc))
         boxes = self.cameras.detect(pose_c, pose_c + err_c, cpf, cpxy, bld, look, None,
-                                    self.noise, lc.body_radius_m)
+                                    self.noise, lc.body_radius_m, scale, look_p)
         # Fuse each box with the clusters of the latest LIDAR frame at or before it.
         box_k = np.floor(tc[boxes.frame] * lc.rate_hz + _FRAME_TOL).astype(np.int64)
         ck = np.concatenate([self._carry.k, clusters.k])

@@ -24,10 +24,16 @@ from fusion.world import Clutter, place_clutter
 #: Walking speeds are clipped to at least this (m/s); the longest trip at it sets how long
 #: before t = 0 arrivals start, so the scene is in steady state from the start.
 MIN_WALK_SPEED_MPS = 0.5
-#: The two persons of a pair walk this far apart side by side (m), offset along the
-#: sidewalk by a normal of this standard deviation (m).
-PAIR_SPACING_M = 0.7
+#: Group members walk side by side, offset along the sidewalk from the first member by a
+#: normal of this standard deviation (m) (our choice). Their lateral spacing is
+#: ``SceneConfig.group_spacing_m``.
 PAIR_ALONG_SD_M = 0.2
+#: Slowest cyclist speed a scene accepts (m/s); it sets how long before t = 0 cyclist
+#: arrivals start.
+MIN_RIDE_SPEED_MPS = 1.0
+#: Agent kinds in ``Scene.person_kind``.
+KIND_PEDESTRIAN = 0
+KIND_CYCLIST = 1
 #: Clutter stands at this lateral distance range from a sidewalk centre line (m), and never
 #: within ROAD_CLEARANCE_M of the road centre line.
 CLUTTER_OFFSET_M = (1.3, 3.0)
@@ -71,7 +77,22 @@ class SceneConfig:
     walk_speed_sd_mps: float = 0.4
     """Walking speed standard deviation (m/s); speeds are clipped to >= MIN_WALK_SPEED_MPS."""
     group_prob: float = 0.0
-    """Probability that an arrival is a pair walking side by side (PAIR_SPACING_M apart)."""
+    """Probability that an arrival is a pair walking side by side (``group_spacing_m``
+    apart)."""
+    triple_prob: float = 0.0
+    """Probability that an arrival is a group of three walking abreast."""
+    group_spacing_m: tuple[float, float] = (0.7, 0.7)
+    """Range of the lateral centre-to-centre spacing of group members (m), uniform per group.
+    Our choice from crowd observations: people walking together keep 0.5-1.0 m apart side by
+    side (Moussaid et al. 2010, PLoS ONE 5(4) e10047, walking groups)."""
+    cyclists_per_min: float = 0.0
+    """Poisson arrival rate of cyclists on each sidewalk (1/min): moving non-pedestrians the
+    LIDAR sees like a person and the camera's person detector should reject."""
+    cyclist_speed_mps: tuple[float, float] = (4.0, 6.0)
+    """Range of cyclist speeds (m/s), uniform (typical urban cycling, 15-22 km/h; our
+    choice)."""
+    cyclist_trip_m: tuple[float, float] = (100.0, 400.0)
+    """Range of riding distance of one cyclist (m)."""
     trip_m: tuple[float, float] = (60.0, 250.0)
     """Range of walking distance of one pedestrian (m)."""
     building_setback_m: float = 10.0
@@ -96,6 +117,22 @@ class SceneConfig:
         if not 0 <= self.group_prob <= 1:
             raise FusionConfigError(f"scene config: group_prob must be in [0, 1], got "
                                     f"{self.group_prob}", field="group_prob")
+        if not (0 <= self.triple_prob <= 1 and self.group_prob + self.triple_prob <= 1):
+            raise FusionConfigError("scene config: triple_prob must be in [0, 1 - group_prob], "
+                                    f"got {self.triple_prob}", field="triple_prob")
+        lo, hi = self.group_spacing_m
+        if not 0 < lo <= hi:
+            raise FusionConfigError("scene config: group_spacing_m must be (lo, hi) with "
+                                    f"0 < lo <= hi, got {self.group_spacing_m}",
+                                    field="group_spacing_m")
+        if self.cyclists_per_min < 0:
+            raise FusionConfigError("scene config: cyclists_per_min must be >= 0, got "
+                                    f"{self.cyclists_per_min}", field="cyclists_per_min")
+        lo, hi = self.cyclist_speed_mps
+        if not MIN_RIDE_SPEED_MPS <= lo <= hi:
+            raise FusionConfigError("scene config: cyclist_speed_mps must be (lo, hi) with "
+                                    f"{MIN_RIDE_SPEED_MPS} <= lo <= hi, got "
+                                    f"{self.cyclist_speed_mps}", field="cyclist_speed_mps")
         if 2 * self.corner_radius_m >= min(self.loop_length_m, self.loop_width_m):
             raise FusionConfigError("scene config: corner_radius_m must be < half the loop size",
                                     field="corner_radius_m")
@@ -123,6 +160,11 @@ class Scene:
         The shuttle's loop.
     n_pedestrians : int
         Pedestrians generated (all of them, seen or not).
+    person_kind : list of length s
+        Per snapshot, (n,) int8 array: :data:`KIND_PEDESTRIAN` or :data:`KIND_CYCLIST` of each
+        candidate (cyclists are in the candidate lists too, with ids ``cyc<k>``).
+    n_cyclists : int
+        Cyclists generated.
     """
 
     times_s: np.ndarray
@@ -134,16 +176,26 @@ class Scene:
     clutter: Clutter
     route: LineString
     n_pedestrians: int
+    person_kind: list | None = None
+    n_cyclists: int = 0
+
+    def kinds(self) -> list:
+        """``person_kind``, or all pedestrians when the scene has no kinds."""
+        if self.person_kind is not None:
+            return self.person_kind
+        return [np.zeros(len(i), np.int8) for i in self.person_ids]
 
     def truth(self) -> pd.DataFrame:
-        """Ground-truth trajectories of the candidates: ``time_s, person_id, x_m, y_m``."""
+        """Ground-truth trajectories of the candidate pedestrians (cyclists left out):
+        ``time_s, person_id, x_m, y_m``."""
         n = [len(i) for i in self.person_ids]
+        ped = (np.concatenate(self.kinds()) == KIND_PEDESTRIAN) if n else np.zeros(0, bool)
         return pd.DataFrame({
             "time_s": np.repeat(self.times_s, n),
             "person_id": np.concatenate(self.person_ids) if n else [],
             "x_m": np.concatenate([a[:, 0] for a in self.person_xy]),
             "y_m": np.concatenate([a[:, 1] for a in self.person_xy]),
-        })
+        })[ped].reset_index(drop=True)
 
 
 class _Polyline:
@@ -252,26 +304,68 @@ def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
     trip = r_p.uniform(*c.trip_m, n)
     lateral = np.clip(r_p.normal(0.0, c.sidewalk_halfwidth_m / 2, n), -c.sidewalk_halfwidth_m,
                       c.sidewalk_halfwidth_m)
-    if c.group_prob > 0:
-        g = np.nonzero(r_p.random(n) < c.group_prob)[0]
+    if c.group_prob > 0 or c.triple_prob > 0:
+        u = r_p.random(n)
+        triple = (u >= c.group_prob) & (u < c.group_prob + c.triple_prob)
+        g = np.nonzero((u < c.group_prob) | triple)[0]
+        g3 = np.nonzero(triple[g])[0]
+        lo, hi = c.group_spacing_m
+        gap = np.full(len(g), lo) if lo == hi else r_p.uniform(lo, hi, len(g))
+        # The second member walks on the side of the first that is nearer the centre line; a
+        # triple's first member walks in the middle, moved toward the centre line so that the
+        # outer two stay within about the sidewalk half-width.
         side = np.where(lateral[g] > 0, -1.0, 1.0)
-        t0 = np.r_[t0, t0[g]]
-        which = np.r_[which, which[g]]
-        s0 = np.r_[s0, s0[g] + r_p.normal(0.0, PAIR_ALONG_SD_M, len(g))]
-        direction = np.r_[direction, direction[g]]
-        speed = np.r_[speed, speed[g]]
-        trip = np.r_[trip, trip[g]]
-        lateral = np.r_[lateral, lateral[g] + PAIR_SPACING_M * side]
+        room = np.maximum(c.sidewalk_halfwidth_m - gap[g3], 0.0)
+        lateral[g[g3]] = np.clip(lateral[g[g3]], -room, room)
+        lat2 = lateral[g] + gap * side
+        s2 = s0[g] + r_p.normal(0.0, PAIR_ALONG_SD_M, len(g))
+        members = [(g, lat2, s2)]
+        if len(g3):
+            members.append((g[g3], lateral[g[g3]] - gap[g3] * side[g3],
+                            s0[g[g3]] + r_p.normal(0.0, PAIR_ALONG_SD_M, len(g3))))
+        for m, lat, sm in members:
+            t0 = np.r_[t0, t0[m]]
+            which = np.r_[which, which[m]]
+            s0 = np.r_[s0, sm]
+            direction = np.r_[direction, direction[m]]
+            speed = np.r_[speed, speed[m]]
+            trip = np.r_[trip, trip[m]]
+            lateral = np.r_[lateral, lat]
         n = len(t0)
-    t1 = t0 + trip / speed
+    kind = np.full(n, KIND_PEDESTRIAN, np.int8)
     ids = np.array([f"ped{k}" for k in range(n)])
+    n_cyc = 0
+    if c.cyclists_per_min > 0:
+        (r_y,) = rng.spawn(1)
+        lead = c.cyclist_trip_m[1] / c.cyclist_speed_mps[0]
+        ct0, cwh = [], []
+        for wi in (0, 1):
+            k = r_y.poisson(c.cyclists_per_min * (c.duration_s + lead) / 60.0)
+            ct0.append(np.sort(r_y.uniform(-lead, c.duration_s, k)))
+            cwh.append(np.full(k, wi))
+        ct0 = np.concatenate(ct0)
+        n_cyc = len(ct0)
+        cwh = np.concatenate(cwh)
+        cs0 = r_y.uniform(0, walk_out.length, n_cyc) * np.where(cwh == 0, 1.0,
+                                                                walk_in.length / walk_out.length)
+        t0 = np.r_[t0, ct0]
+        which = np.r_[which, cwh]
+        s0 = np.r_[s0, cs0]
+        direction = np.r_[direction, r_y.choice([-1.0, 1.0], n_cyc)]
+        speed = np.r_[speed, r_y.uniform(*c.cyclist_speed_mps, n_cyc)]
+        trip = np.r_[trip, r_y.uniform(*c.cyclist_trip_m, n_cyc)]
+        lateral = np.r_[lateral, np.clip(r_y.normal(0.0, c.sidewalk_halfwidth_m / 2, n_cyc),
+                                         -c.sidewalk_halfwidth_m, c.sidewalk_halfwidth_m)]
+        kind = np.r_[kind, np.full(n_cyc, KIND_CYCLIST, np.int8)]
+        ids = np.r_[ids, np.array([f"cyc{k}" for k in range(n_cyc)])]
+    t1 = t0 + trip / speed
     # Shuttle.
     times = np.arange(round(c.duration_s / c.step_s) + 1) * c.step_s
     p, _ = route.at(c.shuttle_speed_mps * times)
     p2, _ = route.at(c.shuttle_speed_mps * times + HEADING_LOOKAHEAD_M)
     yaw = np.arctan2(p2[:, 1] - p[:, 1], p2[:, 0] - p[:, 0])
     poses = np.c_[p, yaw]
-    pid, pxy, pvxy = [], [], []
+    pid, pxy, pvxy, pkind = [], [], [], []
     order = np.argsort(t0)
     t0s, t1s = t0[order], t1[order]
     for k, t in enumerate(times):
@@ -291,4 +385,6 @@ def make_scene(config: SceneConfig, rng: np.random.Generator) -> Scene:
         pid.append(ids[cand[near]])
         pxy.append(xy[near])
         pvxy.append(v[near])
-    return Scene(times, poses, pid, pxy, pvxy, tuple(buildings), clutter, LineString(route.xy), n)
+        pkind.append(kind[cand[near]])
+    return Scene(times, poses, pid, pxy, pvxy, tuple(buildings), clutter, LineString(route.xy), n,
+                 pkind, n_cyc)

@@ -52,6 +52,25 @@ ROC_PERCEPTION = replace(
 )
 ROC_SCENE = replace(SceneConfig(), arrivals_per_min=9.0)
 
+#: The crowded scene: the ROC scene's arrivals, 30 % of them pairs and 10 % triples walking
+#: abreast 0.5-1.0 m apart, and cyclists on the sidewalks (0.5 per minute each way). 10 min.
+CROWD_SCENE = replace(ROC_SCENE, duration_s=600.0, group_prob=0.3, triple_prob=0.1,
+                      group_spacing_m=(0.5, 1.0), cyclists_per_min=0.5)
+
+#: A detector with memory, and clustering sized for groups (all values our assumptions):
+#: an agent enters a miss streak in 1 % of camera frames and stays in it with probability 0.9
+#: (mean 10 frames = 0.33 s; 9 % of frames missed on top of the range model); a lookalike
+#: fires in 3 % of frames as before, in streaks of 15 frames (0.5 s) on average; a cyclist
+#: is taken for a person in 20 % of frames; Dynamic Means lambda = 0.2 m^2 (a point farther
+#: than 0.45 m, about one body width, from every cluster starts a new one), so that walkers
+#: side by side 0.5 m apart get clusters of their own.
+CROWD_PERCEPTION = replace(
+    ROC_PERCEPTION,
+    camera=replace(ROC_PERCEPTION.camera, miss_enter_prob=0.01, miss_stay_prob=0.9,
+                   lookalike_streak_frames=15.0, nonpedestrian_accept_prob=0.2),
+    dynamic_means=replace(ROC_PERCEPTION.dynamic_means, lambda_m2=0.2),
+)
+
 
 def roc_experiment(
     seed: int = 0,
@@ -65,7 +84,8 @@ def roc_experiment(
     sc = make_scene(scene, r_scene)
     t = time.perf_counter()
     p = FusionPerception.from_config(perception, sc.buildings, sc.clutter, r_perc)
-    p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy)
+    p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy,
+              sc.person_kind if sc.n_cyclists else None)
     wall = time.perf_counter() - t
     dur = float(sc.times_s[-1] - sc.times_s[0])
     curves, summary = evaluate_perception(p, dur, rule)

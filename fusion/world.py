@@ -118,6 +118,9 @@ class StaticWorld:
         Number of leading building edges in ``segments``.
     lookalike : (c,) bool array
         Clutter circles that can trigger false camera boxes.
+    circle_id : (c,) int array, optional
+        Index of each circle in the whole world (:meth:`near` keeps them): a stable identity
+        for objects whose detector response has memory. Default ``0..c-1``.
     """
 
     segments: np.ndarray
@@ -125,6 +128,11 @@ class StaticWorld:
     circles: np.ndarray
     n_building_segments: int
     lookalike: np.ndarray
+    circle_id: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.circle_id is None:
+            object.__setattr__(self, "circle_id", np.arange(len(self.circles), dtype=np.int64))
 
     @staticmethod
     def build(buildings: Sequence[Polygon], clutter: Clutter | None = None) -> StaticWorld:
@@ -156,7 +164,7 @@ class StaticWorld:
                                 float(radius_m), self.segments, self.circles)
             nb = int(ks[: self.n_building_segments].sum())
             return StaticWorld(self.segments[ks], self.one_sided[ks], self.circles[kc], nb,
-                               self.lookalike[kc])
+                               self.lookalike[kc], self.circle_id[kc])
         rad = radius_m + float(np.max(np.hypot(*(xy - c).T))) if len(xy) else radius_m
         seg = self.segments
         if len(seg):
@@ -166,7 +174,8 @@ class StaticWorld:
             ks = np.zeros(0, bool)
         kc = np.hypot(*(self.circles[:, :2] - c).T) - self.circles[:, 2] <= rad
         nb = int(ks[: self.n_building_segments].sum())
-        return StaticWorld(seg[ks], self.one_sided[ks], self.circles[kc], nb, self.lookalike[kc])
+        return StaticWorld(seg[ks], self.one_sided[ks], self.circles[kc], nb, self.lookalike[kc],
+                           self.circle_id[kc])
 
 
 def _point_segment_distance(p: np.ndarray, seg: np.ndarray) -> np.ndarray:

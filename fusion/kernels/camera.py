@@ -29,7 +29,8 @@ def _mount(pose, mx, my):
 def targets(true_pose, person_frame, person_xy, lookalike_xy, mount_x_m, mount_y_m,
             max_range_m, min_range_m, lookalike_code):
     """Persons, then every frame's lookalikes, seen from the nominal camera centre within
-    ``(min_range_m, max_range_m]``: frame, xy, kind, centre, offset and range of each."""
+    ``(min_range_m, max_range_m]``: frame, xy, kind, source (person row or lookalike index),
+    centre, offset and range of each."""
     nf, npers, nl = len(true_pose), len(person_frame), len(lookalike_xy)
     cam0 = np.empty((nf, 2))
     for f in range(nf):
@@ -38,17 +39,18 @@ def targets(true_pose, person_frame, person_xy, lookalike_xy, mount_x_m, mount_y
     frame = np.empty(n, np.int64)
     xy = np.empty((n, 2))
     kind = np.empty(n, np.int64)
+    src = np.empty(n, np.int64)
     o = np.empty((n, 2))
     v = np.empty((n, 2))
     rng = np.empty(n)
     k = 0
     for i in range(n):
         if i < npers:
-            f, tx, ty, kd = person_frame[i], person_xy[i, 0], person_xy[i, 1], i
+            f, tx, ty, kd, sc = person_frame[i], person_xy[i, 0], person_xy[i, 1], i, i
         else:
             f = (i - npers) // nl
             j = (i - npers) % nl
-            tx, ty, kd = lookalike_xy[j, 0], lookalike_xy[j, 1], lookalike_code
+            tx, ty, kd, sc = lookalike_xy[j, 0], lookalike_xy[j, 1], lookalike_code, j
         vx = tx - cam0[f, 0]
         vy = ty - cam0[f, 1]
         r = math.hypot(vx, vy)
@@ -58,13 +60,14 @@ def targets(true_pose, person_frame, person_xy, lookalike_xy, mount_x_m, mount_y
         xy[k, 0] = tx
         xy[k, 1] = ty
         kind[k] = kd
+        src[k] = sc
         o[k, 0] = cam0[f, 0]
         o[k, 1] = cam0[f, 1]
         v[k, 0] = vx
         v[k, 1] = vy
         rng[k] = r
         k += 1
-    return frame[:k], xy[:k], kind[:k], o[:k], v[:k], rng[:k]
+    return frame[:k], xy[:k], kind[:k], src[:k], o[:k], v[:k], rng[:k]
 
 
 @numba.njit(**JIT)
@@ -197,10 +200,13 @@ def image_columns(tan, fx, width_px, ok, r, range50_m, range_scale_m):
 
 
 @numba.njit(**JIT)
-def assemble(frame, kind, ok, u, noise, detect_near, exp_z, lookalike_prob, uniform, n_false,
-             false_u, false_range, fx0, halfwidth_m, width_px, n_frames, box_false):
+def assemble(frame, kind, src, ok, u, noise, detect_near, exp_z, person_scale, lookalike_p,
+             uniform, n_false, false_u, false_range, fx0, halfwidth_m, width_px, n_frames,
+             box_false):
     """Boxes camera by camera: the detected targets (``uniform < p_detect`` with noise, true
-    persons without), then the camera's false boxes; columns clipped to the image."""
+    persons without), then the camera's false boxes; columns clipped to the image. A person's
+    ``p_detect`` is the range model times its ``person_scale``; a lookalike's is
+    ``lookalike_p[frame, index]``."""
     nc, n = ok.shape
     m = 0
     det = np.zeros((nc, n), np.bool_)
@@ -208,9 +214,9 @@ def assemble(frame, kind, ok, u, noise, detect_near, exp_z, lookalike_prob, unif
         for i in range(n):
             if noise:
                 if kind[i] >= 0:
-                    p = detect_near / (1 + exp_z[j, i])
+                    p = detect_near / (1 + exp_z[j, i]) * person_scale[src[i]]
                 else:
-                    p = lookalike_prob
+                    p = lookalike_p[frame[i], src[i]]
                 det[j, i] = ok[j, i] and uniform[j, i] < p
             else:
                 det[j, i] = ok[j, i] and kind[i] >= 0
@@ -293,7 +299,7 @@ def back_project_bearing(believed_pose, frame, camera, yaw_rad, b):
 
 
 def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, lookalike_xy,
-           rng, noise, body_radius_m):
+           rng, noise, body_radius_m, person_scale, lookalike_p):
     """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes)."""
     from fusion.camera import (
         BOX_FALSE,
@@ -319,7 +325,7 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     look = np.ascontiguousarray(lookalike_xy, f64).reshape(-1, 2)
     if noise and rng is None:
         raise ValueError("CameraRig.detect: rng is required when noise=True")
-    tgt_frame, tgt_xy, tgt_kind, o, v, rng_m = targets(
+    tgt_frame, tgt_xy, tgt_kind, tgt_src, o, v, rng_m = targets(
         true_pose, pf, pxy, look, float(c.mount_x_m), float(c.mount_y_m), float(c.max_range_m),
         MIN_TARGET_RANGE_M, BOX_LOOKALIKE)
     half = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / rng_m))
@@ -332,7 +338,8 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
                   np.ascontiguousarray(segments, f64).reshape(-1, 4), circles, pf,
                   np.array(VISIBILITY_RAY_FRACTIONS, f64), TARGET_CLEARANCE_M, MIN_VISIBLE_RAYS,
                   nf, _EPS)
-    tgt_frame, tgt_xy, tgt_kind = tgt_frame[vis], tgt_xy[vis], tgt_kind[vis]
+    tgt_frame, tgt_xy, tgt_kind, tgt_src = (tgt_frame[vis], tgt_xy[vis], tgt_kind[vis],
+                                            tgt_src[vis])
     nt = len(tgt_frame)
     # Every visible target in every camera's image: (camera, target) arrays; numpy evaluates
     # the arc tangents, arc sines, tangents and exponentials.
@@ -364,8 +371,9 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     else:
         exp_z = z
     fr, cm, u, tr = assemble(
-        tgt_frame, tgt_kind, ok, u, bool(noise), float(c.detect_prob_near), exp_z,
-        float(c.lookalike_prob), uniform, n_false,
+        tgt_frame, tgt_kind, tgt_src, ok, u, bool(noise), float(c.detect_prob_near), exp_z,
+        np.ascontiguousarray(person_scale, f64), np.ascontiguousarray(lookalike_p, f64),
+        uniform, n_false,
         np.concatenate(false_u) if false_u else np.zeros(0),
         np.concatenate(false_range) if false_range else np.zeros(0), fx0,
         float(c.person_halfwidth_m), float(c.width_px), nf, BOX_FALSE)
