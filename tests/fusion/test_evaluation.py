@@ -9,6 +9,7 @@ import pytest
 from fusion.evaluation import (
     MatchRule,
     clear_mot,
+    evaluate_perception,
     ground_truth_set,
     match_tracks,
     plot_roc,
@@ -86,11 +87,24 @@ def test_scene_is_seeded_and_realistic():
 
 
 @pytest.mark.slow
-def test_roc_experiment_df_beats_mlf_under_calibration_error():
-    from fusion.synthetic_roc import ROC_SCENE, roc_experiment
+def test_roc_scene_df_and_a_wide_gate_mlf_both_find_walkers_under_calibration_error():
+    # The ROC scene (4 min) with every camera about 2 deg off. DF with its default width and
+    # MLF with a gate wider than the error must each find >= 85 % of the walkers at 1.5 false
+    # tracks per minute on the same clusters and boxes; the 0.06 rad gate (narrower than the
+    # error) must lose walkers. Each method has to work for its assertion to hold.
+    from fusion.association import DistributedFusion, MaximumLikelihoodFusion
+    from fusion.perception import FusionPerception
+    from fusion.synthetic_roc import ROC_PERCEPTION, ROC_SCENE
 
-    res = roc_experiment(0, replace(ROC_SCENE, duration_s=240.0))
-    df, mlf = res.summary["df"], res.summary["mlf"]
-    assert res.n_truth > 30
-    assert df["hit_rate"] >= 0.85
-    assert df["hit_rate"] > mlf["hit_rate"]
+    root = np.random.default_rng(0)
+    r_scene, r_perc = root.spawn(2)
+    sc = make_scene(replace(ROC_SCENE, duration_s=240.0), r_scene)
+    assoc = {"df": DistributedFusion(0.01, 0.5), "mlf": MaximumLikelihoodFusion(0.24),
+             "mlf_tight": MaximumLikelihoodFusion(0.06)}
+    p = FusionPerception.from_config(ROC_PERCEPTION, sc.buildings, sc.clutter, r_perc,
+                                     associators=assoc)
+    p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy)
+    _, s = evaluate_perception(p, 240.0, with_mot=False, with_sector=False)
+    assert s["n_truth"] > 30
+    assert s["df"]["hit_rate"] >= 0.85 and s["mlf"]["hit_rate"] >= 0.85, s
+    assert s["mlf_tight"]["hit_rate"] < s["mlf"]["hit_rate"] - 0.1, s

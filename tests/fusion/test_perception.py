@@ -20,6 +20,7 @@ from fusion.errors import FusionConfigError
 from fusion.evaluation import ground_truth_set, match_tracks, roc_curve
 from fusion.lidar import Lidar
 from fusion.localization import LocalizationError
+from fusion.association import DistributedFusion, MaximumLikelihoodFusion
 from fusion.perception import FusionPerception, default_associators
 from fusion.static_map import rasterize
 from fusion.tracker import HitTracker
@@ -98,20 +99,39 @@ def test_noise_free_tracks_follow_pedestrians_exactly():
     pd.testing.assert_frame_equal(hist, run(FusionPerceptionConfig(noise=False), seed=9).history())
 
 
-def _hit_rate(p, method, threshold):
+def _separation(p, method):
+    """Smallest total hits of a walker's best track, largest of a track that follows no one."""
     hist, truth = p.history(), p.truth_table()
-    c = roc_curve(p.final_hits(method), match_tracks(hist, truth), ground_truth_set(truth), 20.0)
-    i = np.searchsorted(c.threshold, threshold)
-    return c.hit_rate[min(i, len(c.hit_rate) - 1)] if i < len(c.threshold) else 0.0
+    m = match_tracks(hist, truth)
+    fh = p.final_hits(method)
+    walkers = {}
+    for tid, pid in m.dropna().items():
+        walkers[pid] = max(walkers.get(pid, 0.0), fh[tid])
+    others = [fh[t] for t, pid in m.items() if pid is None]
+    return min(walkers.values()), max(others, default=0.0), len(walkers)
 
 
-def test_df_beats_mlf_under_calibration_error():
-    exact = run(exact_config())
-    assert _hit_rate(exact, "mlf", 10) == 1.0 and _hit_rate(exact, "df", 10) == 1.0
-    off = run(exact_config(calib_yaw_offset_deg=(2.5, -2.5, 2.5)))
-    assert _hit_rate(off, "df", 10) == 1.0
-    assert _hit_rate(off, "mlf", 10) < 0.5
-    assert off.final_hits("df").max() > 10
+def test_df_and_mlf_each_separate_walkers_from_clutter_under_calibration_error():
+    # Every camera's yaw 2.5 deg off (0.13 rad summed over the three edges), nothing else
+    # random. Each method, with a parameter that admits the error, must give every walker's
+    # track more hits than any track that follows nobody (trees, wall residue), by a margin:
+    # hit-count confirmation then has a threshold with hit rate 1 and no false track.
+    assoc = {"df": DistributedFusion(0.01, 0.5), "mlf": MaximumLikelihoodFusion(0.3),
+             "mlf_tight": MaximumLikelihoodFusion(0.06)}
+    times, poses, ids, xy, vxy, bld, clu = straight_scene()
+    cfg = exact_config(calib_yaw_offset_deg=(2.5, -2.5, 2.5))
+    p = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(0), associators=assoc)
+    p.process(times, poses, ids, xy, vxy)
+    for method in ("df", "mlf"):
+        lo_walker, hi_other, n = _separation(p, method)
+        assert n == 4, method
+        assert lo_walker > 2 * hi_other + 10, (method, lo_walker, hi_other)
+    # MLF gives whole hits, at most one per box.
+    h = p.final_hits("mlf")
+    np.testing.assert_array_equal(h, np.round(h))
+    assert h.sum() <= p.n_camera_frames * len(cfg.camera.yaws_deg) * 4
+    # A gate narrower than the error starves MLF (what made the old comparison one-sided).
+    assert p.final_hits("mlf_tight").sum() < 0.5 * h.sum()
 
 
 def test_config_errors_are_one_line_and_name_the_field():
