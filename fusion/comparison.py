@@ -38,8 +38,8 @@ from fusion.config import FusionPerceptionConfig
 from fusion.evaluation import DEFAULT_RULE, evaluate_perception
 from fusion.perception import FusionPerception
 from fusion.scene import SceneConfig, make_scene
+from fusion.synthetic_roc import CROWD_PERCEPTION, CROWD_SCENE, ROC_PERCEPTION
 from fusion.tracker import HitTracker
-from fusion.synthetic_roc import CROWD_PERCEPTION, CROWD_SCENE
 
 #: Camera yaw calibration errors compared (deg).
 YAW_ERRORS_DEG = (0.0, 1.0, 2.0, 4.0)
@@ -173,16 +173,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--duration", type=float, default=CROWD_SCENE.duration_s,
                     help="scene length (s)")
     ap.add_argument("--yaw", type=float, nargs="*", default=list(YAW_ERRORS_DEG))
+    ap.add_argument("--groups-only", action="store_true",
+                    help="groups without cyclists, and the ROC scene's memoryless detector "
+                         "(only the clustering of CROWD_PERCEPTION)")
     ap.add_argument("--out", type=Path, default=None)
     a = ap.parse_args(argv)
     scene = replace(CROWD_SCENE, duration_s=a.duration)
+    perception = CROWD_PERCEPTION
+    if a.groups_only:
+        scene = replace(scene, cyclists_per_min=0.0)
+        perception = replace(ROC_PERCEPTION, dynamic_means=CROWD_PERCEPTION.dynamic_means)
     t0 = time.perf_counter()
     rows = {"train": [], "test": []}
     for e in a.yaw:
         for split, seeds in (("train", range(a.train)),
                              ("test", range(TEST_SEED_BASE, TEST_SEED_BASE + a.test))):
             for s in seeds:
-                rows[split].append(run_seed(s, e, scene))
+                rows[split].append(run_seed(s, e, scene, perception))
     train, test = pd.concat(rows["train"]), pd.concat(rows["test"])
     table = compare(train, test)
     md = markdown_table(table, a.duration / 60.0)
@@ -196,6 +203,7 @@ def main(argv: list[str] | None = None) -> int:
         (a.out / "comparison.md").write_text(md + "\n")
         (a.out / "config.json").write_text(json.dumps(
             {"train_seeds": a.train, "test_seeds": a.test, "duration_s": a.duration,
+             "groups_only": a.groups_only,
              "yaw_errors_deg": a.yaw, "df_sigmas_rad2": DF_SIGMAS_RAD2,
              "mlf_gates_rad": [str(g) for g in MLF_GATES_RAD]}, indent=2))
     return 0

@@ -167,11 +167,16 @@ class _SnapshotBatch:
         uid = np.array(order, dtype=all_ids.dtype)
         inv = np.array([row[p] for p in ids], dtype=np.int64)
         npers, ns = len(uid), len(t)
+        kind = np.zeros(npers, np.int8)
+        if any(len(s) > 5 and s[5] is not None for s in snaps):
+            kind[inv] = np.concatenate([
+                np.zeros(len(s[2]), np.int8) if len(s) < 6 or s[5] is None
+                else np.asarray(s[5], np.int8).reshape(-1) for s in snaps])
         if compiled:
             xy, vxy, present = fill(npers, np.array([len(s[2]) for s in snaps], np.int64), inv,
                                     np.concatenate([s[3] for s in snaps]),
                                     np.concatenate([s[4] for s in snaps]))
-            return _SnapshotBatch(t, pose, uid, xy, vxy, present)
+            return _SnapshotBatch(t, pose, uid, xy, vxy, present, kind)
         col = np.repeat(np.arange(ns), [len(s[2]) for s in snaps])
         xy = np.zeros((npers, ns, 2))
         vxy = np.zeros((npers, ns, 2))

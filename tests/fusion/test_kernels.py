@@ -195,11 +195,15 @@ def test_compiled_camera_detect_equals_reference():
     cal = Calibration.draw(cfg, np.random.default_rng(2))
     bld = world.segments[: world.n_building_segments]
     look = world.circles[world.lookalike, :2]
-    for noise in (True, False):
+    # Per-row detection factors (miss streaks, non-pedestrians) and per-frame lookalike
+    # probabilities (firing streaks) as the pipeline passes them.
+    scale = rng.choice([0.0, 0.2, 1.0], 60)
+    look_p = rng.choice([0.0, 1.0], (nf, len(look)))
+    for noise, extra in ((True, ()), (False, ()), (True, (scale, look_p))):
         ref = CameraRig(cfg, cal, np.random.default_rng(3))
         new = CameraRig(cfg, cal, np.random.default_rng(3), compiled=True)
-        a = ref.detect(pose, believed, pf, pxy, bld, look, None, noise)
-        b = new.detect(pose, believed, pf, pxy, bld, look, None, noise)
+        a = ref.detect(pose, believed, pf, pxy, bld, look, None, noise, 0.22, *extra)
+        b = new.detect(pose, believed, pf, pxy, bld, look, None, noise, 0.22, *extra)
         for k in ("frame", "camera", "u_px", "origin_xy", "bearing_rad", "truth"):
             _same(getattr(a, k), getattr(b, k))
         assert (a.truth >= 0).sum() > 5

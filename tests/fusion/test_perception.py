@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 from shapely.geometry import box
 
+from fusion.association import DistributedFusion, MaximumLikelihoodFusion
 from fusion.camera import Calibration, CameraRig
 from fusion.config import (
     AssociationConfig,
@@ -17,10 +18,9 @@ from fusion.config import (
 )
 from fusion.dynamic_means import DynamicMeans
 from fusion.errors import FusionConfigError
-from fusion.evaluation import ground_truth_set, match_tracks, roc_curve
+from fusion.evaluation import ground_truth_set, match_tracks
 from fusion.lidar import Lidar
 from fusion.localization import LocalizationError
-from fusion.association import DistributedFusion, MaximumLikelihoodFusion
 from fusion.perception import FusionPerception, default_associators
 from fusion.static_map import rasterize
 from fusion.tracker import HitTracker
