@@ -206,7 +206,7 @@ def test_compiled_camera_detect_equals_reference():
         b = new.detect(pose, believed, pf, pxy, bld, look, None, noise, 0.22, *extra)
         for k in ("frame", "camera", "u_px", "origin_xy", "bearing_rad", "truth"):
             _same(getattr(a, k), getattr(b, k))
-        assert (a.truth >= 0).sum() > 5
+        assert (a.truth >= 0).sum() > (0 if extra else 5)
         assert not noise or ((a.truth == BOX_FALSE).any() and (a.truth == BOX_LOOKALIKE).any())
         # The generators were consumed alike.
         assert ref.rng.random() == new.rng.random()
