@@ -44,7 +44,7 @@ from fusion.tracker import HitTracker
 #: Camera yaw calibration errors compared (deg).
 YAW_ERRORS_DEG = (0.0, 1.0, 2.0, 4.0)
 #: DF kernel widths tried (rad^2); the config default is 0.01.
-DF_SIGMAS_RAD2 = (0.0025, 0.005, 0.01, 0.02, 0.04)
+DF_SIGMAS_RAD2 = (0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16)
 #: MLF gates tried (rad); the config default is 0.06; inf: no gate.
 MLF_GATES_RAD = (0.03, 0.06, 0.12, 0.24, float("inf"))
 #: DF's speed cut-off (rad), as the config default.

@@ -6,9 +6,12 @@ Matching rule (stated once, used everywhere here)
 - A pedestrian is *in the ground-truth set* if it was *sensed* — at least ``min_returns``
   LIDAR beams hit it within ``eval_range_m`` of the LIDAR — during at least ``min_sensed_s``
   (the pedestrians a human labeller would mark as passing the shuttle).
-- A cluster track *follows* pedestrian p if, at the step times where both exist, it is within
-  ``match_radius_m`` of p on at least ``min_fraction`` of the track's own life and for at least
-  ``min_follow_s``; a track follows at most one pedestrian (the one it is close to longest).
+- At each step, tracks and pedestrians within ``match_radius_m`` of each other are paired one
+  to one, nearest pairs first (:func:`assign_one_to_one`; with walkers side by side closer
+  than the radius, one track cannot stand for two of them).
+- A cluster track *follows* pedestrian p if it is paired with p on at least ``min_fraction``
+  of the track's own life and for at least ``min_follow_s``; a track follows at most one
+  pedestrian (the one it is paired with longest).
 - At a hit threshold: a GT pedestrian is *detected* if some confirmed track follows it; a
   *false track* is a confirmed track that follows no pedestrian. Tracks that follow a
   pedestrian outside the GT set count as neither. Hit rate = detected / |GT|; false tracks
@@ -87,6 +90,47 @@ def ground_truth_set(truth: pd.DataFrame, rule: MatchRule = DEFAULT_RULE) -> np.
     return np.asarray(n.index[n.to_numpy() * dt >= rule.min_sensed_s - 1e-9], dtype=str)
 
 
+def assign_one_to_one(step: np.ndarray, a: np.ndarray, b: np.ndarray,
+                      dist: np.ndarray) -> np.ndarray:
+    """Greedy one-to-one pairing per step, nearest first.
+
+    Parameters
+    ----------
+    step : (p,) int array
+        Step of each candidate pair.
+    a, b : (p,) int arrays
+        The two sides of each pair (e.g. track id and pedestrian code).
+    dist : (p,) float array
+        Pair distance; ties are broken by input order.
+
+    Returns
+    -------
+    (p,) bool array
+        Kept pairs: in each step no ``a`` and no ``b`` is kept twice, and a pair is dropped
+        only for a nearer (or equally near, earlier) pair that shares one of its sides.
+    """
+    n = len(step)
+    keep = np.zeros(n, bool)
+    if n == 0:
+        return keep
+    order = np.lexsort((np.arange(n), dist, step))
+    s, x, y = step[order].tolist(), a[order].tolist(), b[order].tolist()
+    used_a: set = set()
+    used_b: set = set()
+    cur = None
+    for i in range(n):
+        if s[i] != cur:
+            cur = s[i]
+            used_a.clear()
+            used_b.clear()
+        if x[i] in used_a or y[i] in used_b:
+            continue
+        used_a.add(x[i])
+        used_b.add(y[i])
+        keep[order[i]] = True
+    return keep
+
+
 def match_tracks(history: pd.DataFrame, truth: pd.DataFrame,
                  rule: MatchRule = DEFAULT_RULE) -> pd.Series:
     """The pedestrian each cluster track follows.
@@ -117,8 +161,12 @@ def match_tracks(history: pd.DataFrame, truth: pd.DataFrame,
                       "gx": truth["x_m"].to_numpy(), "gy": truth["y_m"].to_numpy()})
     life = h.groupby("tid").size()
     m = h.merge(g, on="k")
-    close = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]) <= rule.match_radius_m
-    c = m[close.to_numpy()].groupby(["tid", "pid"]).size().rename("n").reset_index()
+    d = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]).to_numpy()
+    close = d <= rule.match_radius_m
+    m = m[close]
+    pcode = pd.factorize(m["pid"])[0]
+    paired = assign_one_to_one(m["k"].to_numpy(), m["tid"].to_numpy(), pcode, d[close])
+    c = m[paired].groupby(["tid", "pid"]).size().rename("n").reset_index()
     if len(c) == 0:
         return out
     c = c.sort_values(["tid", "n"], ascending=[True, False]).drop_duplicates("tid")
@@ -355,8 +403,8 @@ def sector_counts(
     dict
         ``true_person_steps``, ``track_steps``, ``tracks_per_person`` (track steps / true
         person steps: the estimator's count ratio, duplicates and false tracks included) and
-        ``coverage`` (fraction of true person steps with a confirmed track within
-        ``match_radius_m``).
+        ``coverage`` (fraction of true person steps paired one to one with a confirmed track
+        within ``match_radius_m``, :func:`assign_one_to_one`).
     """
     dt = _step_s(sensor["time_s"].to_numpy()) if len(sensor) else 1.0
     stride = max(1, round(every_s / dt))
@@ -383,15 +431,17 @@ def sector_counts(
     n_true, n_trk = int(g_in.sum()), int(h_in.sum())
     covered = 0
     if n_true and n_trk:
-        gxy = truth[["x_m", "y_m"]].to_numpy()[g_in]
-        hxy = tracks[["x_m", "y_m"]].to_numpy()[h_in]
-        gk, hk = gk[g_in], hk[h_in]
-        o = np.argsort(hk, kind="stable")
-        hk, hxy = hk[o], hxy[o]
-        lo, hi = np.searchsorted(hk, gk, "left"), np.searchsorted(hk, gk, "right")
-        for i in np.nonzero(hi > lo)[0]:
-            d = np.hypot(*(hxy[lo[i]:hi[i]] - gxy[i]).T)
-            covered += bool((d <= match_radius_m).any())
+        g = truth[g_in]
+        h = tracks[h_in]
+        m = (pd.DataFrame({"k": gk[g_in], "pid": pd.factorize(g["person_id"])[0],
+                           "gx": g["x_m"].to_numpy(), "gy": g["y_m"].to_numpy()})
+             .merge(pd.DataFrame({"k": hk[h_in], "tid": h["track_id"].to_numpy(),
+                                  "hx": h["x_m"].to_numpy(), "hy": h["y_m"].to_numpy()}),
+                    on="k"))
+        d = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]).to_numpy()
+        ok = d <= match_radius_m
+        covered = int(assign_one_to_one(m["k"].to_numpy()[ok], m["tid"].to_numpy()[ok],
+                                        m["pid"].to_numpy()[ok], d[ok]).sum())
     return {"true_person_steps": n_true, "track_steps": n_trk,
             "tracks_per_person": n_trk / n_true if n_true else float("nan"),
             "coverage": covered / n_true if n_true else float("nan")}
