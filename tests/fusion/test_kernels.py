@@ -351,3 +351,23 @@ def test_compiled_pipeline_equals_reference_with_noise():
     pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
     pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
+
+
+def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
+    from fusion.synthetic_roc import CROWD_PERCEPTION
+
+    times, poses, ids, xy, vxy, bld, clu = _straight_scene()
+    kinds = [np.arange(len(i)) % 2 for i in ids]
+    runs = []
+    for compiled in (False, True):
+        p = FusionPerception.from_config(CROWD_PERCEPTION, bld, clu, np.random.default_rng(4),
+                                         compiled=compiled)
+        p.process(times[:15], poses[:15], ids[:15], xy[:15], vxy[:15], kinds[:15])
+        for i in range(15, 25):
+            p.step(times[i], poses[i], ids[i], xy[i], vxy[i], kinds[i])
+        p.process(times[25:], poses[25:], ids[25:], xy[25:], vxy[25:], kinds[25:])
+        runs.append(p)
+    a, b = runs
+    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
+    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    assert a.final_hits("df").max() > 0
