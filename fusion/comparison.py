@@ -150,15 +150,16 @@ def compare(train: pd.DataFrame, test: pd.DataFrame) -> pd.DataFrame:
 def markdown_table(table: pd.DataFrame, duration_min: float) -> str:
     """The comparison as a markdown table."""
     lines = ["| camera yaw error | method | tuned parameter | held-out hit rate at 1.5 false/min "
-             "(95% CI) | DF - MLF (95% CI) | tracks / true persons in 20 m sector |",
-             "|---|---|---|---|---|---|"]
+             "(95% CI) | DF - MLF (95% CI) | tracks / true walkers in 20 m sector | "
+             "walkers tracked (one to one) in 20 m sector |",
+             "|---|---|---|---|---|---|---|"]
     for _, r in table.iterrows():
         unit = "sigma = {:g} rad^2" if r["method"] == "DF" else "gate = {:g} rad"
         lines.append(
             f"| {r['yaw_err_deg']:g} deg | {r['method']} | {unit.format(r['tuned_param'])} | "
             f"{r['hit_rate']:.3f} ({r['ci_lo']:.3f}-{r['ci_hi']:.3f}) | "
             f"{r['df_minus_mlf']:+.3f} ({r['diff_ci_lo']:+.3f} to {r['diff_ci_hi']:+.3f}) | "
-            f"{r['tracks_per_person']:.3f} |")
+            f"{r['tracks_per_person']:.3f} | {r['coverage']:.3f} |")
     lines.append("")
     lines.append(f"Held-out seeds: {int(table['test_seeds'].iloc[0])} scenes of "
                  f"{duration_min:g} min each per yaw error.")
@@ -176,13 +177,26 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--groups-only", action="store_true",
                     help="groups without cyclists, and the ROC scene's memoryless detector "
                          "(only the clustering of CROWD_PERCEPTION)")
+    ap.add_argument("--lambda-m2", type=float, default=None,
+                    help="Dynamic Means lambda instead of CROWD_PERCEPTION's (m^2)")
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--table-from", type=Path, default=None,
+                    help="only rebuild the table from the train.csv and test.csv of an "
+                         "earlier --out DIR")
     a = ap.parse_args(argv)
+    if a.table_from:
+        train = pd.read_csv(a.table_from / "train.csv")
+        test = pd.read_csv(a.table_from / "test.csv")
+        print(markdown_table(compare(train, test), float(test["duration_min"].iloc[0])))
+        return 0
     scene = replace(CROWD_SCENE, duration_s=a.duration)
     perception = CROWD_PERCEPTION
     if a.groups_only:
         scene = replace(scene, cyclists_per_min=0.0)
         perception = replace(ROC_PERCEPTION, dynamic_means=CROWD_PERCEPTION.dynamic_means)
+    if a.lambda_m2 is not None:
+        perception = replace(perception, dynamic_means=replace(perception.dynamic_means,
+                                                               lambda_m2=a.lambda_m2))
     t0 = time.perf_counter()
     rows = {"train": [], "test": []}
     for e in a.yaw:
@@ -204,6 +218,7 @@ def main(argv: list[str] | None = None) -> int:
         (a.out / "config.json").write_text(json.dumps(
             {"train_seeds": a.train, "test_seeds": a.test, "duration_s": a.duration,
              "groups_only": a.groups_only,
+             "lambda_m2": perception.dynamic_means.lambda_m2,
              "yaw_errors_deg": a.yaw, "df_sigmas_rad2": DF_SIGMAS_RAD2,
              "mlf_gates_rad": [str(g) for g in MLF_GATES_RAD]}, indent=2))
     return 0

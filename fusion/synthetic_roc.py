@@ -13,6 +13,9 @@ tracks per minute: DF 0.954 (226/237), MLF 0.321 (76/237), both 33 false tracks.
 calibration error: DF 0.970, MLF 0.983. MLF loses because its alignment gate
 (``fusion.mlf_gate_rad`` = 0.06 rad, summed over the three edges) is tighter than a 2 deg
 error; widened to 0.12 rad it recovers (0.970) in this scene, while DF needs no retuning.
+That comparison is one-sided (one method's parameter tuned, the other's not); the tuned,
+held-out comparison on crowded scenes with a detector that has memory is
+:mod:`fusion.comparison` (:data:`CROWD_SCENE`, :data:`CROWD_PERCEPTION`).
 """
 
 from __future__ import annotations
@@ -103,14 +106,24 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calib-deg", type=float, default=None,
                     help="fixed extrinsic yaw error of every camera (deg, alternating sign); "
                          "default: the ROC_PERCEPTION one (2 deg)")
+    ap.add_argument("--crowd", choices=("groups", "realistic"), default=None,
+                    help="groups: CROWD_SCENE without cyclists, ROC_PERCEPTION with "
+                         "CROWD_PERCEPTION's clustering; realistic: CROWD_SCENE and "
+                         "CROWD_PERCEPTION (both for --duration, default 22 min)")
     ap.add_argument("--out", type=Path, default=None)
     a = ap.parse_args(argv)
     perc = ROC_PERCEPTION
+    scene = ROC_SCENE
+    if a.crowd == "groups":
+        scene = replace(CROWD_SCENE, cyclists_per_min=0.0, duration_s=ROC_SCENE.duration_s)
+        perc = replace(ROC_PERCEPTION, dynamic_means=CROWD_PERCEPTION.dynamic_means)
+    elif a.crowd == "realistic":
+        scene, perc = replace(CROWD_SCENE, duration_s=ROC_SCENE.duration_s), CROWD_PERCEPTION
     if a.calib_deg is not None:
         n = len(perc.camera.yaws_deg)
         off = tuple(a.calib_deg * (-1) ** i for i in range(n))
         perc = replace(perc, camera=replace(perc.camera, calib_yaw_offset_deg=off))
-    res = roc_experiment(a.seed, replace(ROC_SCENE, duration_s=a.duration), perc)
+    res = roc_experiment(a.seed, replace(scene, duration_s=a.duration), perc)
     s = res.summary
     print(f"scene: {res.duration_s / 60:.1f} min, {res.n_truth} pedestrians in the GT set "
           f"({res.n_pedestrians_generated} generated), perception {res.wall_s:.1f} s "
@@ -121,7 +134,9 @@ def main(argv: list[str] | None = None) -> int:
               f"at {m['false_tracks']} false tracks "
               f"({m['false_tracks'] / (res.duration_s / 60):.2f}/min), "
               f"threshold {m['threshold']:.2f}; MOTA {m.get('mota', float('nan')):.3f} "
-              f"IDF1 {m.get('idf1', float('nan')):.3f}")
+              f"IDF1 {m.get('idf1', float('nan')):.3f}; in the 20 m sector "
+              f"{m['sector_tracks_per_person']:.3f} tracks per true walker, "
+              f"{m['sector_coverage']:.3f} of walkers paired with a track")
     if a.out:
         a.out.mkdir(parents=True, exist_ok=True)
         plot_roc(res.curves, a.out / "roc.png", "MLF vs DF (synthetic scene)")
