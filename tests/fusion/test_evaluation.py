@@ -108,3 +108,57 @@ def test_roc_scene_df_and_a_wide_gate_mlf_both_find_walkers_under_calibration_er
     assert s["n_truth"] > 30
     assert s["df"]["hit_rate"] >= 0.85 and s["mlf"]["hit_rate"] >= 0.85, s
     assert s["mlf_tight"]["hit_rate"] < s["mlf"]["hit_rate"] - 0.1, s
+
+
+def test_one_to_one_pairing_keeps_two_tracks_on_two_walkers_side_by_side():
+    from fusion.evaluation import assign_one_to_one
+
+    # Per step: nearest pair first, each side used once.
+    keep = assign_one_to_one(np.array([0, 0, 0, 0, 1]), np.array([1, 1, 2, 2, 1]),
+                             np.array([7, 8, 7, 8, 7]), np.array([0.1, 0.6, 0.5, 0.2, 0.9]))
+    np.testing.assert_array_equal(keep, [True, False, False, True, True])
+    # Two walkers 0.7 m apart, a track on each (0.1 m off): both tracks are within 1 m of
+    # both walkers; each must follow its own walker, so both walkers are detected.
+    t = np.round(np.arange(0, 5.01, 0.1), 6)
+    truth = pd.DataFrame({"time_s": np.r_[t, t], "person_id": ["a"] * len(t) + ["b"] * len(t),
+                          "x_m": np.r_[t, t], "y_m": np.r_[0 * t, 0 * t + 0.7],
+                          "lidar_returns": 10, "range_m": 5.0})
+    hist = pd.DataFrame({"time_s": np.r_[t, t], "track_id": np.repeat([0, 1], len(t)),
+                         "x_m": np.r_[t, t], "y_m": np.r_[0 * t + 0.6, 0 * t + 0.1]})
+    m = match_tracks(hist, truth)
+    assert m.loc[0] == "b" and m.loc[1] == "a"
+    c = roc_curve(np.array([10.0, 10.0]), m, ground_truth_set(truth), 5.0)
+    assert c.at_false_rate(0.0)[:3] == (1.0, 2, 0)
+
+
+def test_comparison_tunes_on_training_seeds_and_scores_held_out_ones():
+    from fusion.comparison import compare
+
+    def rows(seeds, df_scores, mlf_scores):
+        out = []
+        for s in seeds:
+            for method, scores in (("DF", df_scores), ("MLF", mlf_scores)):
+                for param, v in scores.items():
+                    out.append({"seed": s, "yaw_err_deg": 2.0, "method": method,
+                                "param": param, "hit_rate": v(s), "false_tracks": 3,
+                                "duration_min": 10.0, "tracks_per_person": 1.0,
+                                "coverage": 0.9})
+        return pd.DataFrame(out)
+
+    # Training prefers DF sigma 0.02 and MLF gate 0.24; held out, those score seed / 10 and
+    # seed / 20.
+    train = rows([0, 1], {0.01: lambda s: 0.5, 0.02: lambda s: 0.8},
+                 {0.06: lambda s: 0.3, 0.24: lambda s: 0.7})
+    test = rows([1, 2, 3], {0.01: lambda s: 0.99, 0.02: lambda s: s / 10},
+                {0.06: lambda s: 0.99, 0.24: lambda s: s / 20})
+    t = compare(train, test).set_index("method")
+    assert t.loc["DF", "tuned_param"] == 0.02 and t.loc["MLF", "tuned_param"] == 0.24
+    assert t.loc["DF", "hit_rate"] == pytest.approx(0.2)
+    assert t.loc["MLF", "hit_rate"] == pytest.approx(0.1)
+    # Paired difference seed / 20 over seeds 1-3: mean 0.1, sd 0.05, t(2) interval.
+    from scipy import stats
+
+    h = stats.t.ppf(0.975, 2) * 0.05 / np.sqrt(3)
+    assert t.loc["DF", "df_minus_mlf"] == pytest.approx(0.1)
+    assert t.loc["DF", "diff_ci_lo"] == pytest.approx(0.1 - h)
+    assert t.loc["DF", "false_per_min"] == pytest.approx(0.3)
