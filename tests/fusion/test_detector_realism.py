@@ -134,3 +134,23 @@ def test_group_scene_has_pairs_triples_and_cyclists():
                       np.random.default_rng(4))
     assert a.n_pedestrians == pytest.approx(1.5 * solo.n_pedestrians, rel=0.2)
     assert "cyc" not in "".join(a.truth()["person_id"].tolist())
+
+
+def test_camera_does_not_see_an_agent_behind_another_of_any_kind():
+    # Camera at the origin looking along +x (vehicle at x = 1, camera mount 1 m behind).
+    # A walker at 6 m hidden behind an agent at 3 m on the same ray; a third one in the clear.
+    from fusion.camera import Calibration, CameraRig
+
+    cfg = exact_config().camera
+    rig = CameraRig(cfg, Calibration.exact(len(cfg.yaws_deg)))
+    pose = np.array([[1.0, 0.0, 0.0]])
+    xy = np.array([[3.0, 0.0], [6.0, 0.0], [6.0, 3.0]])
+    boxes = rig.detect(pose, pose, np.zeros(3, np.int64), xy, np.zeros((0, 4)),
+                       np.zeros((0, 2)), None, False)
+    assert set(boxes.truth.tolist()) == {0, 2}
+    # The hiding agent is a cyclist the detector rejects: the walker stays hidden.
+    noisy = replace(cfg, pixel_sigma_px=0.0)
+    rig = CameraRig(noisy, Calibration.exact(len(cfg.yaws_deg)), np.random.default_rng(0))
+    boxes = rig.detect(pose, pose, np.zeros(3, np.int64), xy, np.zeros((0, 4)),
+                       np.zeros((0, 2)), None, True, 0.22, np.array([0.0, 1.0, 1.0]))
+    assert set(boxes.truth.tolist()) == {2}
