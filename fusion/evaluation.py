@@ -6,9 +6,12 @@ Matching rule (stated once, used everywhere here)
 - A pedestrian is *in the ground-truth set* if it was *sensed* — at least ``min_returns``
   LIDAR beams hit it within ``eval_range_m`` of the LIDAR — during at least ``min_sensed_s``
   (the pedestrians a human labeller would mark as passing the shuttle).
-- A cluster track *follows* pedestrian p if, at the step times where both exist, it is within
-  ``match_radius_m`` of p on at least ``min_fraction`` of the track's own life and for at least
-  ``min_follow_s``; a track follows at most one pedestrian (the one it is close to longest).
+- At each step, tracks and pedestrians within ``match_radius_m`` of each other are paired one
+  to one, nearest pairs first (:func:`assign_one_to_one`; with walkers side by side closer
+  than the radius, one track cannot stand for two of them).
+- A cluster track *follows* pedestrian p if it is paired with p on at least ``min_fraction``
+  of the track's own life and for at least ``min_follow_s``; a track follows at most one
+  pedestrian (the one it is paired with longest).
 - At a hit threshold: a GT pedestrian is *detected* if some confirmed track follows it; a
   *false track* is a confirmed track that follows no pedestrian. Tracks that follow a
   pedestrian outside the GT set count as neither. Hit rate = detected / |GT|; false tracks
@@ -87,6 +90,47 @@ def ground_truth_set(truth: pd.DataFrame, rule: MatchRule = DEFAULT_RULE) -> np.
     return np.asarray(n.index[n.to_numpy() * dt >= rule.min_sensed_s - 1e-9], dtype=str)
 
 
+def assign_one_to_one(step: np.ndarray, a: np.ndarray, b: np.ndarray,
+                      dist: np.ndarray) -> np.ndarray:
+    """Greedy one-to-one pairing per step, nearest first.
+
+    Parameters
+    ----------
+    step : (p,) int array
+        Step of each candidate pair.
+    a, b : (p,) int arrays
+        The two sides of each pair (e.g. track id and pedestrian code).
+    dist : (p,) float array
+        Pair distance; ties are broken by input order.
+
+    Returns
+    -------
+    (p,) bool array
+        Kept pairs: in each step no ``a`` and no ``b`` is kept twice, and a pair is dropped
+        only for a nearer (or equally near, earlier) pair that shares one of its sides.
+    """
+    n = len(step)
+    keep = np.zeros(n, bool)
+    if n == 0:
+        return keep
+    order = np.lexsort((np.arange(n), dist, step))
+    s, x, y = step[order].tolist(), a[order].tolist(), b[order].tolist()
+    used_a: set = set()
+    used_b: set = set()
+    cur = None
+    for i in range(n):
+        if s[i] != cur:
+            cur = s[i]
+            used_a.clear()
+            used_b.clear()
+        if x[i] in used_a or y[i] in used_b:
+            continue
+        used_a.add(x[i])
+        used_b.add(y[i])
+        keep[order[i]] = True
+    return keep
+
+
 def match_tracks(history: pd.DataFrame, truth: pd.DataFrame,
                  rule: MatchRule = DEFAULT_RULE) -> pd.Series:
     """The pedestrian each cluster track follows.
@@ -117,8 +161,12 @@ def match_tracks(history: pd.DataFrame, truth: pd.DataFrame,
                       "gx": truth["x_m"].to_numpy(), "gy": truth["y_m"].to_numpy()})
     life = h.groupby("tid").size()
     m = h.merge(g, on="k")
-    close = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]) <= rule.match_radius_m
-    c = m[close.to_numpy()].groupby(["tid", "pid"]).size().rename("n").reset_index()
+    d = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]).to_numpy()
+    close = d <= rule.match_radius_m
+    m = m[close]
+    pcode = pd.factorize(m["pid"])[0]
+    paired = assign_one_to_one(m["k"].to_numpy(), m["tid"].to_numpy(), pcode, d[close])
+    c = m[paired].groupby(["tid", "pid"]).size().rename("n").reset_index()
     if len(c) == 0:
         return out
     c = c.sort_values(["tid", "n"], ascending=[True, False]).drop_duplicates("tid")
@@ -319,11 +367,93 @@ def clear_mot(
             "num_misses": int(r["num_misses"]), "num_objects": int(r["num_objects"])}
 
 
+def sector_counts(
+    tracks: pd.DataFrame,
+    truth: pd.DataFrame,
+    sensor: pd.DataFrame,
+    range_m: float = 20.0,
+    fov_deg: float = 160.0,
+    match_radius_m: float = 1.0,
+    every_s: float = 0.5,
+) -> dict[str, float]:
+    """What the rate estimator sees: confirmed tracks against true walkers in the sector.
+
+    The sensing sector is the estimator's (radius ``range_m``, field of view ``fov_deg``
+    centred on the LIDAR heading, at the LIDAR). At one step every ``every_s``, every true
+    pedestrian inside the sector (sensed or occluded) and every confirmed track inside it are
+    counted.
+
+    Parameters
+    ----------
+    tracks : DataFrame
+        Confirmed tracks ``time_s, track_id, x_m, y_m`` (e.g. :func:`confirmed_rows`).
+    truth : DataFrame
+        ``FusionPerception.truth_table()`` (pedestrians only).
+    sensor : DataFrame
+        ``FusionPerception.sensor_table()``: LIDAR pose per step.
+    range_m, fov_deg : float
+        Sector radius (m) and field of view (deg).
+    match_radius_m : float
+        A true pedestrian is *covered* when a confirmed track is within this distance (m).
+    every_s : float
+        Evaluated step spacing (s).
+
+    Returns
+    -------
+    dict
+        ``true_person_steps``, ``track_steps``, ``tracks_per_person`` (track steps / true
+        person steps: the estimator's count ratio, duplicates and false tracks included) and
+        ``coverage`` (fraction of true person steps paired one to one with a confirmed track
+        within ``match_radius_m``, :func:`assign_one_to_one`).
+    """
+    dt = _step_s(sensor["time_s"].to_numpy()) if len(sensor) else 1.0
+    stride = max(1, round(every_s / dt))
+    sk = np.round(sensor["time_s"].to_numpy() / dt).astype(np.int64)
+    keep = sk % stride == 0
+    sk, pose = sk[keep], sensor[["x_m", "y_m", "yaw_rad"]].to_numpy()[keep]
+    half = np.radians(fov_deg) / 2
+
+    def inside(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+        k = np.round(df["time_s"].to_numpy() / dt).astype(np.int64)
+        j = np.searchsorted(sk, k)
+        ok = (j < len(sk)) & (sk[np.minimum(j, len(sk) - 1)] == k) if len(sk) else k < 0
+        j = np.minimum(j, max(len(sk) - 1, 0))
+        xy = df[["x_m", "y_m"]].to_numpy()
+        v = xy - pose[j, :2] if len(sk) else xy
+        r = np.hypot(v[:, 0], v[:, 1])
+        a = np.abs(np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0]) - pose[j, 2])))) if len(
+            sk) else r
+        ok &= (r <= range_m) & (a <= half)
+        return ok, k
+
+    g_in, gk = inside(truth)
+    h_in, hk = inside(tracks)
+    n_true, n_trk = int(g_in.sum()), int(h_in.sum())
+    covered = 0
+    if n_true and n_trk:
+        g = truth[g_in]
+        h = tracks[h_in]
+        m = (pd.DataFrame({"k": gk[g_in], "pid": pd.factorize(g["person_id"])[0],
+                           "gx": g["x_m"].to_numpy(), "gy": g["y_m"].to_numpy()})
+             .merge(pd.DataFrame({"k": hk[h_in], "tid": h["track_id"].to_numpy(),
+                                  "hx": h["x_m"].to_numpy(), "hy": h["y_m"].to_numpy()}),
+                    on="k"))
+        d = np.hypot(m["hx"] - m["gx"], m["hy"] - m["gy"]).to_numpy()
+        ok = d <= match_radius_m
+        covered = int(assign_one_to_one(m["k"].to_numpy()[ok], m["tid"].to_numpy()[ok],
+                                        m["pid"].to_numpy()[ok], d[ok]).sum())
+    return {"true_person_steps": n_true, "track_steps": n_trk,
+            "tracks_per_person": n_trk / n_true if n_true else float("nan"),
+            "coverage": covered / n_true if n_true else float("nan")}
+
+
 def evaluate_perception(
     perception: FusionPerception,
     duration_s: float,
     rule: MatchRule = DEFAULT_RULE,
     at_false_per_min: float = 1.5,
+    with_mot: bool = True,
+    with_sector: bool = True,
 ) -> tuple[dict[str, RocCurve], dict]:
     """ROC curves of every associator of a perception that has run, and a summary.
 
@@ -337,6 +467,9 @@ def evaluate_perception(
         Ground-truth set and matching rule.
     at_false_per_min : float
         Operating point of the summary (false tracks per minute).
+    with_mot, with_sector : bool
+        Add the CLEAR-MOT/IDF1 metrics and :func:`sector_counts` at the operating point (for
+        sweeps over many associators, leave out what is not needed).
 
     Returns
     -------
@@ -344,7 +477,8 @@ def evaluate_perception(
         One curve per associator.
     summary : dict
         ``n_truth``, ``duration_min`` and, per associator, the hit rate, detected count, false
-        tracks and threshold at the operating point with the CLEAR-MOT/IDF1 metrics there.
+        tracks and threshold at the operating point with the CLEAR-MOT/IDF1 metrics there and
+        the :func:`sector_counts` (keys prefixed ``sector_``).
     """
     hist = perception.history()
     truth = perception.truth_table()
@@ -357,7 +491,9 @@ def evaluate_perception(
         hr, nd, nf, th = c.at_false_rate(at_false_per_min)
         rows = confirmed_rows(hist, perception.final_hits(name), th, name, True)
         mot = (clear_mot(rows, truth, gt, rule, sensor=perception.sensor_table())
-               if np.isfinite(th) else {})
+               if np.isfinite(th) and with_mot else {})
+        sec = (sector_counts(rows, truth, perception.sensor_table(),
+                             match_radius_m=rule.match_radius_m) if with_sector else {})
         summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
-                         **mot}
+                         **mot, **{f"sector_{k}": v for k, v in sec.items()}}
     return curves, summary

@@ -195,14 +195,18 @@ def test_compiled_camera_detect_equals_reference():
     cal = Calibration.draw(cfg, np.random.default_rng(2))
     bld = world.segments[: world.n_building_segments]
     look = world.circles[world.lookalike, :2]
-    for noise in (True, False):
+    # Per-row detection factors (miss streaks, non-pedestrians) and per-frame lookalike
+    # probabilities (firing streaks) as the pipeline passes them.
+    scale = rng.choice([0.0, 0.2, 1.0], 60)
+    look_p = rng.choice([0.0, 1.0], (nf, len(look)))
+    for noise, extra in ((True, ()), (False, ()), (True, (scale, look_p))):
         ref = CameraRig(cfg, cal, np.random.default_rng(3))
         new = CameraRig(cfg, cal, np.random.default_rng(3), compiled=True)
-        a = ref.detect(pose, believed, pf, pxy, bld, look, None, noise)
-        b = new.detect(pose, believed, pf, pxy, bld, look, None, noise)
+        a = ref.detect(pose, believed, pf, pxy, bld, look, None, noise, 0.22, *extra)
+        b = new.detect(pose, believed, pf, pxy, bld, look, None, noise, 0.22, *extra)
         for k in ("frame", "camera", "u_px", "origin_xy", "bearing_rad", "truth"):
             _same(getattr(a, k), getattr(b, k))
-        assert (a.truth >= 0).sum() > 5
+        assert (a.truth >= 0).sum() > (0 if extra else 5)
         assert not noise or ((a.truth == BOX_FALSE).any() and (a.truth == BOX_LOOKALIKE).any())
         # The generators were consumed alike.
         assert ref.rng.random() == new.rng.random()
@@ -347,3 +351,23 @@ def test_compiled_pipeline_equals_reference_with_noise():
     pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
     pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
+
+
+def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
+    from fusion.synthetic_roc import CROWD_PERCEPTION
+
+    times, poses, ids, xy, vxy, bld, clu = _straight_scene()
+    kinds = [np.arange(len(i)) % 2 for i in ids]
+    runs = []
+    for compiled in (False, True):
+        p = FusionPerception.from_config(CROWD_PERCEPTION, bld, clu, np.random.default_rng(4),
+                                         compiled=compiled)
+        p.process(times[:15], poses[:15], ids[:15], xy[:15], vxy[:15], kinds[:15])
+        for i in range(15, 25):
+            p.step(times[i], poses[i], ids[i], xy[i], vxy[i], kinds[i])
+        p.process(times[25:], poses[25:], ids[25:], xy[25:], vxy[25:], kinds[25:])
+        runs.append(p)
+    a, b = runs
+    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
+    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    assert a.final_hits("df").max() > 0
