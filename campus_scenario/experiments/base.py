@@ -15,8 +15,9 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.outputs import atomic_write, estimate_stats
-from campus_scenario.pipeline import run_pipeline
+from campus_scenario.pipeline import estimator_config, run_pipeline
 from campus_scenario.runner import Task
+from observer.rows import UNCORRECTED_COLUMNS
 
 #: The moving observer's exposure rules every rate study reports side by side: each link's own
 #: speed (the default), one pooled speed, and the paper's harmonic mean of each window.
@@ -77,10 +78,10 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     ``observation_time_profile`` adds the ``"link"`` rule's profile binned by observation
     time (speed_average ``"link, observation time"``), the rule before arrival binning.
     """
-    configs = {avg: dataclasses.replace(cfg.observer, speed_average=avg)
-               for avg in SPEED_AVERAGES}
+    ocfg = estimator_config(cfg)  # with the scenario's detection calibration, if any
+    configs = {avg: dataclasses.replace(ocfg, speed_average=avg) for avg in SPEED_AVERAGES}
     if observation_time_profile:
-        configs[OBSERVATION_TIME] = dataclasses.replace(cfg.observer, speed_average="link",
+        configs[OBSERVATION_TIME] = dataclasses.replace(ocfg, speed_average="link",
                                                         profile_time="observation")
     with tempfile.TemporaryDirectory(prefix="campus-mod-") as tmp:
         run = run_pipeline(cfg, Path(tmp) / "sumo", observer_configs=configs)
@@ -90,8 +91,15 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
         res = run.observers[avg]
         obs = res.observations
         seen = (obs["x1_m"] - obs["x2_m"]).groupby(obs["link"]).sum()
-        frames.append(res.estimates.assign(
-            speed_average=avg, observed_m=res.estimates["link"].map(seen).fillna(0.0)))
+        est = res.estimates.assign(speed_average=avg,
+                                   observed_m=res.estimates["link"].map(seen).fillna(0.0))
+        if UNCORRECTED_COLUMNS[0] in est and avg == "link":
+            # a detection calibration corrected the rates: the uncorrected ones beside them
+            raw = est.assign(**{c: est[u] for c, u in zip(
+                ("rate_per_min", "lower_per_min", "upper_per_min"), UNCORRECTED_COLUMNS,
+                strict=True)}, speed_average=f"{avg}, uncorrected")
+            est = pd.concat([est, raw], ignore_index=True)
+        frames.append(est.drop(columns=[c for c in UNCORRECTED_COLUMNS if c in est]))
     frames.append(run.reference.assign(speed_average=""))
     df = pd.concat(frames, ignore_index=True)
     truth = dict(zip(sim.net.link_ids, sim.link_rate_per_s * 60.0, strict=True))
