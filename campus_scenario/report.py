@@ -14,7 +14,8 @@ import re
 import shutil
 from pathlib import Path
 
-ORDER = ("network", "network-realistic", "visits", "rates", "roc", "profile", "policy")
+ORDER = ("network", "network-realistic", "network-realistic-fusion", "visits", "rates", "roc",
+         "comparison", "profile", "profile-realistic", "policy")
 
 INTRO = """# Results
 

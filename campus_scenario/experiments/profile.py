@@ -210,12 +210,14 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
              f"{cfg0.duration_s / 60:g} min" if counts else
              f"noon peak: factors {', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min "
              "per 10-minute piece (1.5 h)")
+    heading = (f"profile-{cfg0.name.removesuffix('-counts')} (Fig. 5 on real counts)"
+               if counts and cfg0 is not None else "profile (Fig. 5)")
     fig.suptitle(f"{'count' if counts else 'noon-peak'} profile, {runs} run(s) pooled: "
                  "10-min sliding window, 90% CI shaded", fontsize=9)
     save_figure(fig, out / "profile.png")
     plt.close(fig)
     return "\n\n".join([
-        f"## profile (Fig. 5)\n\n{world[0].upper() + world[1:]}; {runs} run(s) (\"days\") "
+        f"## {heading}\n\n{world[0].upper() + world[1:]}; {runs} run(s) (\"days\") "
         "pooled: per window time, summed counts over summed exposures. `corr_*` is the "
         "correlation with the truth profile, `lag_*_s` the shift of the truth that "
         "correlates best (positive: the estimate is late); `moving` bins each window by its "
