@@ -120,7 +120,7 @@ class Solution:
 #: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
 SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
                 "ci_overdispersion", "dispersion_scope", "dispersion_prior_hits", "ci_speed",
-                "confidence", "profile_window_s", "profile_step_s", "profile_time")
+                "confidence", "profile_window_s", "profile_step_s", "profile_time", "detection")
 
 
 def _stage1(cfg: ObserverConfig) -> ObserverConfig:
