@@ -280,21 +280,21 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
     return problems
 
 
-def _figure_child(net: PedestrianNetwork, conn: Any, only: tuple[str, ...],
-                  parent_ends: list[Any], parent_pid: int) -> None:
-    """A forked drawing process: import matplotlib at once (while the parent simulates),
-    then draw its figures (``only``) of the one job it is sent and send back the problems.
+def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid: int) -> None:
+    """The forked drawing process: import matplotlib at once (while the parent simulates),
+    then, for the one job it is sent, draw the first figure itself and every other one in a
+    fork of itself (matplotlib already imported), side by side, and send back the problems.
 
-    ``parent_ends`` are the parent's ends of every figure pipe so far, inherited by the fork:
-    closed at once, so that the parent's death reaches this child as the end of its pipe
-    (and, on Linux, as SIGKILL too).
+    ``parent_end`` is the parent's end of the pipe, inherited by the fork: closed at once, so
+    that the parent's death reaches this child as the end of its pipe (and, on Linux, as
+    SIGKILL too).
     """
+    import json
     import signal
 
     from campus_scenario.runner import _die_with_parent
 
-    for end in parent_ends:
-        end.close()
+    parent_end.close()
     _die_with_parent(parent_pid)  # also ignores SIGINT: Ctrl-C is the parent's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     with contextlib.suppress(Exception):  # a failing import shows up when drawing
@@ -303,27 +303,50 @@ def _figure_child(net: PedestrianNetwork, conn: Any, only: tuple[str, ...],
         est, out, title, poses = conn.recv()
     except (EOFError, OSError):  # the parent went away or needs no figures
         return
-    problems = write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None,
-                                 only=only)
+
+    def draw(name: str) -> list[str]:
+        return write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None,
+                                 only=(name,))
+
+    first, *rest = RUN_FIGURES
+    forks = []
+    for name in rest:
+        r, w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # a grandchild: draws one figure, writes its problems, leaves at once
+            try:
+                os.close(r)
+                _die_with_parent(os.getppid())
+                os.write(w, json.dumps(draw(name)).encode())
+            finally:
+                os._exit(0)
+        os.close(w)
+        forks.append((name, pid, r))
+    problems = {first: draw(first)}
+    for name, pid, r in forks:
+        with os.fdopen(r, "rb") as f:
+            data = f.read()
+        os.waitpid(pid, 0)
+        problems[name] = (json.loads(data) if data else
+                          [f"{name} not written: its drawing process ended without a result"])
     with contextlib.suppress(OSError):
-        conn.send(problems)
+        conn.send([m for name in RUN_FIGURES for m in problems[name]])
 
 
 class FigureProcess:
-    """:func:`write_run_figures` in child processes forked before the simulation, one per
-    figure.
+    """:func:`write_run_figures` in a child process forked before the simulation.
 
-    The children import matplotlib while SUMO runs in the parent (matplotlib costs about half
-    a second to import), and draw the figures side by side while the parent writes its
-    tables: the figures leave the run's critical path but for the slower one's drawing. They
-    are forked before libsumo starts (they never touch SUMO) and end when the parent closes
-    them or goes away. Where ``fork`` is unavailable, or a child fails, its figure is drawn in
-    this process: the files and problems are the same.
+    The child imports matplotlib while SUMO runs in the parent (matplotlib costs about half a
+    second to import), and draws the figures side by side (one in a fork of itself) while the
+    parent writes its tables: the figures leave the run's critical path but for the slower
+    one's drawing. It is forked before libsumo starts (it never touches SUMO) and ends when
+    the parent closes it or goes away. Where ``fork`` is unavailable, or the child fails, the
+    figures are drawn in this process: the files and problems are the same.
 
     Parameters
     ----------
     net : PedestrianNetwork
-        The run's network (the children inherit it).
+        The run's network (the child inherits it).
 
     Examples
     --------
@@ -336,32 +359,27 @@ class FigureProcess:
 
     def __init__(self, net: PedestrianNetwork) -> None:
         self.net = net
-        #: per figure: (pipe to its child, the child) or None (drawn here)
-        self._children: dict[str, tuple[Any, Any] | None] = {}
-        self._sent: dict[str, bool] = {}
+        self._conn: Any = None
+        self._proc: Any = None
+        self._sent = False
         self._job: tuple[pd.DataFrame, Path, str, pd.DataFrame | None] | None = None
 
     @property
     def _procs(self) -> list[Any]:
-        return [c[1] for c in self._children.values() if c is not None]
+        return [self._proc] if self._proc is not None else []
 
     def __enter__(self) -> FigureProcess:
         import multiprocessing as mp
 
-        fork = "fork" in mp.get_all_start_methods()
-        ends: list[Any] = []
-        for name in RUN_FIGURES:
-            self._children[name] = None
-            if fork:
-                ctx = mp.get_context("fork")
-                parent, child = ctx.Pipe()
-                ends.append(parent)
-                proc = ctx.Process(target=_figure_child,
-                                   args=(self.net, child, (name,), list(ends), os.getpid()),
-                                   name=f"campus-mod-{name}", daemon=True)
-                proc.start()
-                child.close()
-                self._children[name] = (parent, proc)
+        if "fork" in mp.get_all_start_methods():
+            ctx = mp.get_context("fork")
+            parent, child = ctx.Pipe()
+            self._proc = ctx.Process(target=_figure_child,
+                                     args=(self.net, child, parent, os.getpid()),
+                                     name="campus-mod-figures", daemon=True)
+            self._proc.start()
+            child.close()
+            self._conn = parent
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -369,49 +387,43 @@ class FigureProcess:
 
     def submit(self, est: pd.DataFrame, out: Path, title: str = "",
                poses: pd.DataFrame | None = None) -> None:
-        """Hand the children the run's estimates (they start drawing at once)."""
+        """Hand the child the run's estimates (it starts drawing at once)."""
         self._job = (est, out, title, poses)
-        for name, c in self._children.items():
-            self._sent[name] = False
-            if c is not None:
-                try:
-                    c[0].send(self._job)
-                    self._sent[name] = True
-                except (OSError, ValueError):  # the child is gone: drawn here
-                    pass
+        self._sent = False
+        if self._conn is not None:
+            try:
+                self._conn.send(self._job)
+                self._sent = True
+            except (OSError, ValueError):  # the child is gone: drawn here
+                pass
 
     def result(self, warn: Callable[[str], None] | None = None) -> list[str]:
         """Wait for the figures; the problems (in :data:`RUN_FIGURES` order), each also passed
         to ``warn``."""
         if self._job is None:
             raise RuntimeError("FigureProcess.result() before submit()")
-        est, out, title, poses = self._job
-        warn = warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3))
-        problems: list[str] = []
-        for name, c in self._children.items():
-            got: list[str] | None = None
-            if c is not None and self._sent.get(name):
-                try:
-                    got = c[0].recv()
-                except (EOFError, OSError):  # the child died: drawn here
-                    got = None
-            if got is None:
-                got = write_run_figures(self.net, est, out, title=title, poses=poses,
-                                        warn=lambda m: None, only=(name,))
-            for m in got:
-                warn(m)
-            problems += got
+        problems: list[str] | None = None
+        if self._sent:
+            try:
+                problems = self._conn.recv()
+            except (EOFError, OSError):  # the child died: drawn here
+                problems = None
+        if problems is None:
+            est, out, title, poses = self._job
+            problems = write_run_figures(self.net, est, out, title=title, poses=poses,
+                                         warn=lambda m: None)
+        for m in problems:
+            (warn or (lambda m: warnings.warn(m, RuntimeWarning, stacklevel=3)))(m)
         return problems
 
     def close(self) -> None:
-        """End the children (idempotent)."""
-        for name, c in list(self._children.items()):
-            if c is None:
-                continue
-            conn, proc = c
-            conn.close()
-            proc.join(timeout=1.0)
-            if proc.is_alive():
-                proc.kill()
-                proc.join()
-            self._children[name] = None
+        """End the child (idempotent)."""
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+        if self._proc is not None:
+            self._proc.join(timeout=1.0)
+            if self._proc.is_alive():
+                self._proc.kill()
+                self._proc.join()
+            self._proc = None

@@ -107,7 +107,7 @@ def test_figure_process_draws_what_the_run_would_draw_in_process(tmp_path):
     net = _net(3)
     est = _est(net)
     with figures.FigureProcess(net) as figs:
-        assert len(figs._procs) == 2  # a child per figure
+        assert len(figs._procs) == 1  # a child (drawing the second figure in a fork)
         figs.submit(est, tmp_path, title="t")
         assert figs.result() == []
     assert figs._procs == []  # closed with the block
@@ -164,7 +164,7 @@ def test_figure_children_end_when_the_run_is_killed(tmp_path):
     run = subprocess.Popen([sys.executable, "-c", code], cwd=root, stdout=subprocess.PIPE,
                            text=True)
     pids = [int(x) for x in run.stdout.readline().split()]
-    assert len(pids) == 2
+    assert len(pids) == 1
     run.send_signal(signal.SIGKILL)
     run.wait()
     deadline = time.monotonic() + 10.0
