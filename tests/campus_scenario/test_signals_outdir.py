@@ -104,7 +104,14 @@ def test_a_second_writer_of_the_same_folder_refuses(tmp_path: Path) -> None:
 def test_two_concurrent_runs_one_runs_one_refuses(tmp_path: Path) -> None:
     out = tmp_path / "o"
     first = _start_run(out, "300")
-    time.sleep(1.5)  # holds the lock by now (it is taken before the network is loaded)
+    # the lock file exists only while a run holds (or is taking) the lock; start-up on a cold
+    # machine can take seconds, so wait for it rather than for a fixed time
+    lock = out.parent / f".{out.name}.lock"
+    deadline = time.monotonic() + 60.0
+    while not lock.exists() and first.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert lock.exists(), "the first run never took its lock"
+    time.sleep(0.2)  # from creating the file to holding the lock
     r = subprocess.run([sys.executable, "-m", "campus_scenario.cli", "run", "--duration", "60",
                         "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True,
                        text=True, check=False)
