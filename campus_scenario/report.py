@@ -27,9 +27,11 @@ runs it has and when they ran. Methods: the moving observer with each link's own
 speed (`link`, the default), one pooled speed (`pooled`) and the paper's harmonic-mean rule
 (`paper`), the stationary counter (SUMO E1 loops) and ground truth. Coverage is the fraction
 of link-runs whose 90% interval holds the true rate; `pooled_ratio` is the exposure-weighted
-estimate / truth (sum of counts over sum of truth x exposure).
+estimate / truth (sum of counts over sum of truth x exposure), `length_ratio` the estimate /
+truth weighted by each link-run's observed length (a weight the estimated speed does not set;
+the exposure weights of unseen links come from the pooled speed and pull `pooled_ratio` low).
 
-The `visits`, `rates`, `roc` and `profile` sections are from an earlier commit (the
+The `visits`, `rates`, `roc` and `profile` (noon peak) sections are from an earlier commit (the
 estimator's defaults then: pooled exposure speed, Garwood intervals); rerun them to refresh.
 """
 
