@@ -83,6 +83,10 @@ def worker_network(cfg: ScenarioConfig) -> PedestrianNetwork:
     return _NETWORKS[key]
 
 
+#: speed_average label of the profile binned by observation time (:func:`simulate_and_estimate`)
+OBSERVATION_TIME = "link, observation time"
+
+
 def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
                           extra: dict[str, Any] | None = None,
                           keep_profile: bool = False,
@@ -150,10 +154,6 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     profiles = [run.observers[avg].profile.assign(speed_average=avg) for avg in configs]
     return {"estimates": df, "profile": pd.concat(profiles, ignore_index=True),
             "counters": per}
-
-
-#: speed_average label of the profile binned by observation time (:func:`simulate_and_estimate`)
-OBSERVATION_TIME = "link, observation time"
 
 
 def world_text(cfg: ScenarioConfig) -> str:

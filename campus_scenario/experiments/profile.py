@@ -34,6 +34,9 @@ from campus_scenario.runner import Task
 NOON_PEAK = (0.6, 0.8, 1.0, 1.6, 2.4, 1.6, 1.0, 0.8, 0.6)
 #: Links whose profiles are reported: the paper's 20->22 and 22->20, and four more.
 PROFILE_LINKS = ("20->22", "22->20", "5->11", "11->5", "14->15", "15->14")
+#: Suffix of a task's scenario name when its demand is a count table's day (the table is
+#: turned into a plain profile, so the name is what the report knows it by).
+COUNTS_SUFFIX = "-counts"
 
 
 def profile_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
@@ -49,7 +52,7 @@ def profile_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
             d = replace(d, count_hour_s=d.count_hour_s / 5)
         dur = cfg0.duration_s / 5 if quick else cfg0.duration_s
         demand = replace(d, profile=count_profile(d, dur), count_table="")
-        name = f"{cfg0.name}-counts"
+        name = cfg0.name + COUNTS_SUFFIX
     else:
         piece_s = 120.0 if quick else 600.0
         prof = tuple(ProfilePiece(start_s=k * piece_s, factor=f)
@@ -205,13 +208,13 @@ def report_profile(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) 
     for ax in axes[:, 0]:
         ax.set_ylabel("ped/min")
     cfg0 = tasks[0]["config"] if tasks else None
-    counts = cfg0 is not None and cfg0.name.endswith("-counts")
+    counts = cfg0 is not None and cfg0.name.endswith(COUNTS_SUFFIX)
     world = (f"`{cfg0.name}`: the hourly count profile of the scenario's table, "
              f"{cfg0.duration_s / 60:g} min" if counts else
              f"noon peak: factors {', '.join(f'{f:g}' for f in NOON_PEAK)} on 1.62 ped/min "
              "per 10-minute piece (1.5 h)")
-    heading = (f"profile-{cfg0.name.removesuffix('-counts')} (Fig. 5 on real counts)"
-               if counts and cfg0 is not None else "profile (Fig. 5)")
+    heading = (f"profile-{cfg0.name.removesuffix(COUNTS_SUFFIX)} (Fig. 5 on real counts)"
+               if counts else "profile (Fig. 5)")
     fig.suptitle(f"{'count' if counts else 'noon-peak'} profile, {runs} run(s) pooled: "
                  "10-min sliding window, 90% CI shaded", fontsize=9)
     save_figure(fig, out / "profile.png")
