@@ -295,11 +295,13 @@ class PerceptionConfig:
         ``.association``) and ``noise``, ``batch_s``.
     detection : observer.detection.Detection or None
         Fusion: detection calibration of this perception, ``"HITS/TOTAL"`` (e.g. ``"196/217"``,
-        what a fusion run writes to ``detection.txt``), ``[HITS, TOTAL]`` or
-        ``{hits = .., total = ..}``. The moving observer's rates are divided by HITS/TOTAL and
-        their intervals widened for its uncertainty (:mod:`observer.detection`); estimates.csv
-        keeps the uncorrected ones beside them. Not applied under oracle perception. Default
-        None: no correction.
+        what a fusion run writes to ``detection.txt``), ``[HITS, TOTAL]``,
+        ``{hits = .., total = ..}``, or binned by stretch length as the inline table
+        ``{min_length_m = [..], hits = [..], total = [..]}`` (the columns of a fusion run's
+        ``detection.csv``). The moving observer's rates are divided by the detection
+        probability and their intervals widened for its uncertainty (:mod:`observer.detection`);
+        estimates.csv keeps the uncorrected ones beside them. Not applied under oracle
+        perception. Default None: no correction.
     """
 
     mode: Literal["oracle", "fusion"] = "oracle"
@@ -314,7 +316,7 @@ class PerceptionConfig:
     def __post_init__(self) -> None:
         if self.detection is not None:
             try:
-                det = Detection.parse(self.detection, "perception.detection")
+                det = Detection.parse(self.detection, "perception.detection", files=False)
             except ObserverInputError as exc:
                 raise InputError(str(exc)) from None
             object.__setattr__(self, "detection", det)

@@ -14,7 +14,10 @@ Outputs in ``--out DIR``:
 - ``detection.txt`` (fusion perception only): ``HITS/TOTAL`` of this run's tracks measured
   against its true walkers by the observer's own windows
   (:func:`observer.detection.calibrate_detection`), the value for ``--detection`` or
-  ``perception.detection`` of runs and logs of the same perception;
+  ``perception.detection`` of runs and logs of the same perception; ``detection.csv`` the
+  same binned by the windows' stretch length (``min_length_m, hits, total``; the tables of
+  several runs add up bin by bin), for ``--detection FILE`` or the inline table of
+  ``perception.detection``;
 - ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``, and
   ``detection`` (the calibration applied, if any, and the one measured);
 - ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` for sumo-gui / ``sumo -c``.
@@ -169,6 +172,8 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None,
     if calibration is not None:
         (out / "detection.txt").write_text(f"{calibration.hits}/{calibration.total}\n",
                                            encoding="utf-8")
+        if calibration.hits >= 1:
+            (out / "detection.csv").write_text(calibration.table_text(), encoding="utf-8")
     est = run.estimates()
     if figs is not None:
         figs.submit(est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
@@ -220,8 +225,7 @@ def detection_summary(cfg: ScenarioConfig, est: pd.DataFrame, sim: SimulationRes
         raw = est.copy()
         for col in ("rate_per_min", "lower_per_min", "upper_per_min"):
             raw.loc[mo, col] = raw.loc[mo, f"uncorrected_{col}"]
-        out["applied"] = {"hits": det.hits, "total": det.total, "p": det.p,
-                          "posterior_sd": det.posterior_sd(),
+        out["applied"] = {**det.as_dict(), "posterior_sd": det.posterior_sd(),
                           "uncorrected_metrics": headline(
                               raw, sim.link_rate_per_s * 60.0, cfg.observer.confidence,
                               methods=("moving_observer",))["moving_observer"]}
@@ -410,13 +414,15 @@ def format_table(summary: dict[str, Any]) -> str:
     det = summary.get("detection") or {}
     if det.get("applied"):
         a = det["applied"]
+        binned = f", in {len(a['bins'])} stretch-length bins" if a.get("bins") else ""
         lines.append(f"moving observer corrected for detection {a['hits']}/{a['total']} "
-                     f"(p = {a['p']:.3f}); uncorrected estimate / truth (pooled) "
+                     f"(p = {a['p']:.3f}{binned}); uncorrected estimate / truth (pooled) "
                      f"{a['uncorrected_metrics']['pooled_ratio_to_truth']:.3f}")
     if det.get("measured"):
         m = det["measured"]
         lines.append(f"detection measured on this run: {m['text']} (p = {m['p']:.3f}; "
-                     "detection.txt, for --detection / perception.detection)")
+                     "detection.txt; binned: detection.csv; for --detection / "
+                     "perception.detection)")
     state = "complete" if summary["completed"] else "INCOMPLETE (stopped early)"
     lines.append(f"simulated {summary['simulated_s']:.0f} s ({state}); "
                  f"{summary['walkers_entered']} link entries; "

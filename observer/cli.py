@@ -23,10 +23,11 @@ def add_estimator_arguments(parser: argparse.ArgumentParser) -> None:
                         "paper (harmonic mean of the window's speeds)")
     parser.add_argument("--interval", choices=list(INTERVAL_METHODS), default=None,
                         help="confidence interval (default jeffreys; garwood = the paper's)")
-    parser.add_argument("--detection", metavar="HITS/TOTAL", default=None,
-                        help="detection calibration of the tracks' perception (e.g. 214/237): "
-                        "rates divided by HITS/TOTAL, intervals widened for its uncertainty; "
-                        "estimates.csv also keeps the uncorrected columns")
+    parser.add_argument("--detection", metavar="HITS/TOTAL|FILE.csv", default=None,
+                        help="detection calibration of the tracks' perception (e.g. 214/237, "
+                        "or a fusion run's detection.csv, binned by stretch length): rates "
+                        "divided by the detection probability, intervals widened for its "
+                        "uncertainty; estimates.csv also keeps the uncorrected columns")
     parser.add_argument("--legacy", action="store_true",
                         help="the estimator's rules before per-link speeds, groups and "
                         "per-link bands (pooled, garwood, no groups, network band)")
@@ -101,7 +102,7 @@ def _run(args: argparse.Namespace) -> int:
         print(f"estimated {seen}/{len(e)} links from {len(res.observations)} independent "
               f"windows ({res.candidates} candidates), pooled walking speed "
               f"{res.pooled_speed_mps:.2f} m/s, in {time.perf_counter() - t0:.1f} s; "
-              + (f"rates corrected for detection {cfg.detection.text} "
-                 f"(p = {cfg.detection.p:.3f}); " if cfg.detection is not None else "") +
+              + (f"rates corrected for detection {cfg.detection.describe()}; "
+                 if cfg.detection is not None else "") +
               f"wrote {out}/estimates.csv, observations.csv, profile.csv")
     return 0

@@ -139,8 +139,9 @@ class ObserverConfig:
         Detection calibration HITS/TOTAL of the perception that made the tracks: rates are
         divided by p = HITS/TOTAL and the intervals widened for its uncertainty
         (:mod:`observer.detection`); estimates.csv then also carries the uncorrected rate and
-        bounds. Given as a Detection, ``"HITS/TOTAL"``, ``[HITS, TOTAL]`` or
-        ``{hits, total}``. Default None: tracks are taken to miss no walker.
+        bounds. Given as a Detection, ``"HITS/TOTAL"``, ``[HITS, TOTAL]``, ``{hits, total}`` or
+        a table binned by stretch length (:meth:`observer.detection.Detection.parse`). Default
+        None: tracks are taken to miss no walker.
     """
 
     range_m: float = 20.0

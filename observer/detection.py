@@ -51,6 +51,26 @@ Interval
     known-``p`` ones. Since ``p <= 1``, ``H(x) <= C(x)``, so ``x_L >= mu_L`` and
     ``x_U >= mu_U``: the corrected bounds never fall below the uncorrected ones.
 
+Detection that depends on the window
+    A walker seen only briefly is tracked less often: a window whose stretch is cut short by
+    the sector's edge or by an occluder holds walkers the perception has seen for a fraction
+    of a second, and a track needs hits before it is confirmed. (On 1 h fusion runs of the
+    realistic world, stretches shorter than 2.5 m saw 0.36 of their walkers tracked, full
+    17.6 m stretches 0.97.) A calibration can therefore be *binned by stretch length*:
+    ``p_b`` for windows whose stretch ``d = x1 - x2`` is in ``[e_b, e_{b+1})``, each with its
+    own ``h_b`` of ``n_b`` and Jeffreys posterior. A link's count is then Poisson with mean
+    ``lambda sum_i p_{b(i)} tau_i`` over its windows, so with ``T_b`` the link's exposure in
+    bin ``b`` and ``w_b = T_b / T`` its share,
+
+    .. math:: \bar p = \sum_b w_b\, p_b, \qquad \hat\lambda = N / (T \hat{\bar p}),
+
+    ``hat p_b = h_b / n_b`` (the MLE again). The bins' posteriors are independent, so
+    ``E[bar p] = sum w_b E[p_b]`` and ``Var[bar p] = sum w_b^2 Var[p_b]``; the interval uses the
+    Beta with these two moments in place of the single posterior (moment matching: exact for
+    one bin, and ``Var < E (1 - E)`` always holds for such a mixture, so the Beta exists).
+    Assumption: ``p`` depends on the window through its stretch length alone (not the walker's
+    pace or the link); a calibration of one bin is the pooled model above.
+
 Numerics
     ``H(x) = E_z[C(x B^{-1}(Phi(z)))]`` with ``B^{-1}`` the Beta quantile function and ``z``
     standard normal, by Gauss-Hermite quadrature in ``z`` (:data:`NODES` nodes;
@@ -62,9 +82,12 @@ Numerics
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -78,6 +101,15 @@ NODES = 64
 #: Bisection steps on log x (the bracket's log-width halves each step).
 ITERATIONS = 64
 
+#: Lower edges (m) of the stretch-length bins a calibration counts in: a window's stretch
+#: is in bin b when ``LENGTH_EDGES_M[b] <= x1 - x2 < LENGTH_EDGES_M[b + 1]``. Assumption:
+#: quarter-steps of the observer's 20 m range up to half of it resolve where detection
+#: changes (a stretch cut short by the sector's edge or an occluder); longer stretches are
+#: one bin. Bins a calibration leaves without a hit are merged into their neighbour.
+LENGTH_EDGES_M = (0.0, 2.5, 5.0, 7.5, 10.0)
+#: Columns of a binned calibration's CSV (``detection.csv`` of a fusion run).
+TABLE_COLUMNS = ("min_length_m", "hits", "total")
+
 _FORM = re.compile(r"^\s*(-?\d+)\s*/\s*(-?\d+)\s*$")
 
 
@@ -85,16 +117,27 @@ _FORM = re.compile(r"^\s*(-?\d+)\s*/\s*(-?\d+)\s*$")
 class Detection:
     """A detection calibration: the perception tracked ``hits`` of ``total`` true walkers.
 
+    Optionally binned by the window's stretch length (module docstring, "Detection that
+    depends on the window"): :meth:`by_length`.
+
     Attributes
     ----------
     hits : int
-        True walkers the perception tracked (HITS, ``1 <= hits <= total``).
+        True walkers the perception tracked (HITS, ``1 <= hits <= total``; the sum over the
+        bins when binned).
     total : int
         True walkers the calibration saw (TOTAL, >= 1).
+    edges_m : tuple of float
+        Lower edges of the stretch-length bins (m), from 0, increasing; empty: not binned.
+    bin_hits, bin_total : tuple of int
+        HITS and TOTAL of each bin (``1 <= hit <= total`` in every bin).
     """
 
     hits: int
     total: int
+    edges_m: tuple[float, ...] = ()
+    bin_hits: tuple[int, ...] = ()
+    bin_total: tuple[int, ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("hits", "total"):
@@ -107,10 +150,127 @@ class Detection:
                 f"{self.hits}/{self.total}")
         object.__setattr__(self, "hits", int(self.hits))
         object.__setattr__(self, "total", int(self.total))
+        if not (self.edges_m or self.bin_hits or self.bin_total):
+            return
+        e, h, n = self.edges_m, self.bin_hits, self.bin_total
+        if not (len(e) == len(h) == len(n) >= 1):
+            raise ObserverInputError("detection: expected one min_length_m, hits and total per "
+                                     f"bin, got {len(e)}, {len(h)} and {len(n)}")
+        if float(e[0]) != 0.0 or any(not float(b) > float(a) for a, b in itertools.pairwise(e)):
+            raise ObserverInputError("detection: expected min_length_m from 0 m, increasing, "
+                                     f"got {list(e)}")
+        for hb, nb in zip(h, n, strict=True):
+            if any(isinstance(v, bool) or not isinstance(v, int | np.integer) for v in (hb, nb)
+                   ) or not 1 <= hb <= nb:
+                raise ObserverInputError("detection: expected 1 <= hits <= total in every "
+                                         f"stretch-length bin, got {hb!r}/{nb!r}")
+        if sum(h) != self.hits or sum(n) != self.total:
+            raise ObserverInputError(f"detection: the bins sum to {sum(h)}/{sum(n)}, not "
+                                     f"{self.hits}/{self.total}")
+        object.__setattr__(self, "edges_m", tuple(float(v) for v in e))
+        object.__setattr__(self, "bin_hits", tuple(int(v) for v in h))
+        object.__setattr__(self, "bin_total", tuple(int(v) for v in n))
 
     @classmethod
-    def parse(cls, value: Any, where: str = "detection") -> Detection:
-        """A calibration from ``"HITS/TOTAL"``, ``[HITS, TOTAL]``, ``{hits, total}`` or itself.
+    def by_length(cls, edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
+                  ) -> Detection:
+        """A calibration binned by stretch length: bin b holds stretches from ``edges_m[b]``
+        (m) to the next edge; ``hits[b]`` of ``total[b]`` walkers tracked there. Bins without
+        a hit are merged into their neighbour (:func:`merge_bins`), so tables of several
+        calibration runs with the same edges can be summed bin by bin."""
+        if not (len(edges_m) == len(hits) == len(total) >= 1):
+            raise ObserverInputError("detection: expected one min_length_m, hits and total per "
+                                     f"bin, got {len(edges_m)}, {len(hits)} and {len(total)}")
+        vals = list(hits) + list(total)
+        if any(isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 0
+               for v in vals):
+            raise ObserverInputError(f"detection: expected integer hits and totals >= 0, got "
+                                     f"{list(hits)} and {list(total)}")
+        if any(not isinstance(v, int | float | np.integer | np.floating) or isinstance(v, bool)
+               for v in edges_m) or float(edges_m[0]) != 0.0 or any(
+                not float(b) > float(a) for a, b in itertools.pairwise(edges_m)):
+            raise ObserverInputError("detection: expected min_length_m from 0 m, increasing, "
+                                     f"got {list(edges_m)}")
+        if any(h > n for h, n in zip(hits, total, strict=True)):
+            raise ObserverInputError("detection: expected hits <= total in every "
+                                     f"stretch-length bin, got {list(hits)} of {list(total)}")
+        e, h, n = merge_bins([float(v) for v in edges_m], [int(v) for v in hits],
+                             [int(v) for v in total])
+        return cls(sum(h), sum(n), tuple(e), tuple(h), tuple(n))
+
+    @property
+    def binned(self) -> bool:
+        """True when p depends on the stretch length (more than one bin)."""
+        return len(self.edges_m) > 1
+
+    def bin_of(self, length_m: np.ndarray) -> np.ndarray:
+        """Bin index of each stretch length (m); 0 for every length when not binned."""
+        length_m = np.asarray(length_m, float)
+        if not self.binned:
+            return np.zeros(length_m.shape, np.int64)
+        return np.maximum(np.searchsorted(np.asarray(self.edges_m), length_m, side="right") - 1,
+                          0)
+
+    def link_posterior(self, exposure_by_bin: np.ndarray) -> RowDetection:
+        """Each row's detection: ``bar p`` and its moment-matched Beta (module docstring).
+
+        Parameters
+        ----------
+        exposure_by_bin : ndarray, shape (R, B)
+            A row's (link's) exposure in each bin (s); rows without exposure get the pooled
+            calibration (their rate is undefined anyway).
+
+        Returns
+        -------
+        RowDetection
+        """
+        eb = np.asarray(exposure_by_bin, float)
+        r = eb.shape[0]
+        a0, b0 = self.posterior
+        if not self.binned:
+            return RowDetection(np.full(r, self.p), np.full(r, a0), np.full(r, b0))
+        h = np.asarray(self.bin_hits, float)
+        n = np.asarray(self.bin_total, float)
+        a, b = h + 0.5, n - h + 0.5
+        mean_b = a / (a + b)
+        var_b = a * b / ((a + b) ** 2 * (a + b + 1.0))
+        tot = eb.sum(axis=1)
+        seen = tot > 0
+        w = eb[seen] / tot[seen, None]
+        p_hat = np.full(r, self.p)
+        ra, rb = np.full(r, a0), np.full(r, b0)
+        p_hat[seen] = w @ (h / n)
+        m = w @ mean_b
+        v = (w ** 2) @ var_b
+        k = m * (1.0 - m) / v - 1.0
+        ra[seen], rb[seen] = m * k, (1.0 - m) * k
+        return RowDetection(p_hat, ra, rb)
+
+    def table_text(self) -> str:
+        """The bins as CSV (:data:`TABLE_COLUMNS`; one bin from 0 m when not binned)."""
+        edges = self.edges_m or (0.0,)
+        hits = self.bin_hits or (self.hits,)
+        total = self.bin_total or (self.total,)
+        rows = [",".join(TABLE_COLUMNS)]
+        rows += [f"{e:g},{h},{n}" for e, h, n in zip(edges, hits, total, strict=True)]
+        return "\n".join(rows) + "\n"
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain data (summary.json): hits, total, p, text and the bins (if binned)."""
+        out: dict[str, Any] = {"hits": self.hits, "total": self.total, "p": self.p,
+                               "text": self.text}
+        if self.binned:
+            out["bins"] = [{"min_length_m": e, "hits": h, "total": n, "p": h / n}
+                           for e, h, n in zip(self.edges_m, self.bin_hits, self.bin_total,
+                                              strict=True)]
+        return out
+
+    @classmethod
+    def parse(cls, value: Any, where: str = "detection", files: bool = True) -> Detection:
+        """A calibration from ``"HITS/TOTAL"``, ``[HITS, TOTAL]``, ``{hits, total}``, a binned
+        table ``{min_length_m: [...], hits: [...], total: [...]}``, the path of a CSV with
+        those columns (:data:`TABLE_COLUMNS`, a fusion run's ``detection.csv``; only with
+        ``files``) or itself.
 
         Raises
         ------
@@ -120,8 +280,20 @@ class Detection:
         if isinstance(value, Detection):
             return value
         expected = ("expected HITS/TOTAL, two integers with 1 <= HITS <= TOTAL "
-                    "(e.g. 214/237)")
+                    "(e.g. 214/237), or a detection.csv table")
+        if isinstance(value, dict) and set(value) == set(TABLE_COLUMNS):
+            cols = [value[c] for c in TABLE_COLUMNS]
+            if not all(isinstance(c, list | tuple) for c in cols):
+                raise ObserverInputError(f"{where}: expected lists {', '.join(TABLE_COLUMNS)}, "
+                                         f"got {value!r}")
+            try:
+                return cls.by_length(*cols)
+            except ObserverInputError as exc:
+                raise ObserverInputError(f"{where}: {exc}") from None
         pair: tuple[Any, Any] | None = None
+        if files and isinstance(value, str | Path) and not _FORM.match(str(value)) and (
+                Path(value).suffix.lower() == ".csv" or Path(value).is_file()):
+            return cls.read_table(Path(value))
         if isinstance(value, str):
             m = _FORM.match(value)
             if m:
@@ -138,6 +310,42 @@ class Detection:
             raise ObserverInputError(f"{where}: {expected}, got {h}/{n}")
         return cls(h, n)
 
+    @classmethod
+    def read_table(cls, path: Path) -> Detection:
+        """A binned calibration from a CSV of :data:`TABLE_COLUMNS` (``detection.csv``).
+
+        Raises
+        ------
+        observer.errors.ObserverInputError
+            One line naming the file and what was expected.
+        """
+        if not path.is_file():
+            raise ObserverInputError(f"{path}: no such file (expected a detection.csv with "
+                                     f"columns {', '.join(TABLE_COLUMNS)}, or HITS/TOTAL)")
+        lines = [ln.strip() for ln in path.read_text(errors="replace").splitlines()
+                 if ln.strip()]
+        if not lines or tuple(c.strip() for c in lines[0].split(",")) != TABLE_COLUMNS:
+            raise ObserverInputError(f"{path}: expected the header "
+                                     f"{','.join(TABLE_COLUMNS)}")
+        cols: list[list[Any]] = [[], [], []]
+        for k, ln in enumerate(lines[1:], start=2):
+            parts = [c.strip() for c in ln.split(",")]
+            try:
+                if len(parts) != 3:
+                    raise ValueError
+                cols[0].append(float(parts[0]))
+                cols[1].append(int(parts[1]))
+                cols[2].append(int(parts[2]))
+            except ValueError:
+                raise ObserverInputError(f"{path}: line {k}: expected min_length_m (m), hits "
+                                         f"and total (integers), got {ln!r}") from None
+        if not cols[0]:
+            raise ObserverInputError(f"{path}: expected at least one bin below the header")
+        try:
+            return cls.by_length(*cols)
+        except ObserverInputError as exc:
+            raise ObserverInputError(f"{path}: {exc}") from None
+
     @property
     def p(self) -> float:
         """Point estimate of the detection probability, ``hits / total``."""
@@ -148,6 +356,15 @@ class Detection:
         """``"HITS/TOTAL"``."""
         return f"{self.hits}/{self.total}"
 
+    def describe(self) -> str:
+        """One line: ``HITS/TOTAL (p = ..)``, and the bins' p when binned."""
+        out = f"{self.text} (p = {self.p:.3f})"
+        if self.binned:
+            bins = ", ".join(f">= {e:g} m {h}/{n}" for e, h, n in
+                             zip(self.edges_m, self.bin_hits, self.bin_total, strict=True))
+            out += f" by stretch length: {bins}"
+        return out
+
     @property
     def posterior(self) -> tuple[float, float]:
         """Jeffreys posterior Beta(a, b) of p: ``(hits + 1/2, total - hits + 1/2)``."""
@@ -157,6 +374,38 @@ class Detection:
         """Posterior standard deviation of p."""
         a, b = self.posterior
         return math.sqrt(a * b / ((a + b) ** 2 * (a + b + 1.0)))
+
+
+@dataclass(frozen=True)
+class RowDetection:
+    """Detection of each output row (link, or profile point): point estimate and posterior.
+
+    Attributes
+    ----------
+    p : ndarray, shape (R,)
+        ``hat bar p``, the rate's divisor.
+    a, b : ndarray, shape (R,)
+        Beta posterior (or its moment match) of the row's detection probability.
+    """
+
+    p: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+
+    def take(self, idx: np.ndarray) -> RowDetection:
+        """Rows ``idx``."""
+        return RowDetection(self.p[idx], self.a[idx], self.b[idx])
+
+
+def exposure_by_bin(link: np.ndarray, length_m: np.ndarray, tau_s: np.ndarray, n_links: int,
+                    detection: Detection) -> np.ndarray:
+    """Exposure (s) of each link in each of ``detection``'s stretch-length bins, shape (L, B),
+    from windows ``link``, ``length_m`` (x1 - x2) and ``tau_s``."""
+    nb = max(len(detection.edges_m), 1)
+    b = detection.bin_of(length_m)
+    flat = np.bincount(np.asarray(link, np.int64) * nb + b, weights=tau_s,
+                       minlength=n_links * nb)
+    return flat.reshape(n_links, nb)
 
 
 def beta_nodes(a: np.ndarray | float, b: np.ndarray | float, nodes: int = NODES
@@ -260,7 +509,7 @@ def detected_rate_interval(
     exposure_s: np.ndarray | float,
     confidence: float = 0.9,
     method: str = "garwood",
-    detection: Detection | float | None = None,
+    detection: Detection | RowDetection | float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Rate and interval of thinned Poisson counts, corrected for detection (module docstring).
 
@@ -274,8 +523,9 @@ def detected_rate_interval(
         Two-sided level in (0, 1).
     method : {"garwood", "jeffreys", "midp", "score"}
         The Poisson interval whose confidence distribution is averaged over p.
-    detection : Detection, float or None
-        A calibration (p uncertain, Jeffreys posterior); a float in (0, 1] is a known p
+    detection : Detection, RowDetection, float or None
+        A calibration (p uncertain, Jeffreys posterior; a binned one counts as pooled here);
+        per-row detections (:meth:`Detection.link_posterior`); a float in (0, 1] is a known p
         (bounds divided by it: 1.0 gives the uncorrected interval bit for bit); None: no
         correction (:func:`observer.poisson.poisson_rate_interval`).
 
@@ -297,7 +547,7 @@ def detected_rate_interval(
     rate, lower, upper = poisson_rate_interval(count, exposure_s, confidence, method)
     if detection is None:
         return rate, lower, upper
-    if not isinstance(detection, Detection):
+    if not isinstance(detection, Detection | RowDetection):
         p0 = float(detection)
         if not 0.0 < p0 <= 1.0:
             raise ValueError(f"known detection probability must be in (0, 1], got {p0}")
@@ -305,14 +555,17 @@ def detected_rate_interval(
     n = np.asarray(count, float)
     t = np.asarray(exposure_s, float)
     n, t = np.broadcast_arrays(n, t)
-    a, b = detection.posterior
+    if isinstance(detection, RowDetection):
+        a, b, p_hat = detection.a, detection.b, detection.p
+    else:
+        (a, b), p_hat = detection.posterior, detection.p
     lo_x, hi_x = detected_mean_interval(n, 1.0 - confidence, method, a, b)
     ok = t > 0
     with np.errstate(divide="ignore", invalid="ignore"):
         safe_t = np.where(ok, t, 1.0)
         lower = np.where(ok, lo_x / safe_t, np.nan)
         upper = np.where(ok, hi_x / safe_t, np.nan)
-    return rate / detection.p, lower, upper
+    return rate / p_hat, lower, upper
 
 
 @dataclass(frozen=True)
@@ -331,30 +584,88 @@ class CalibrationCounts:
         (false tracks, or a walker's track displaced into a neighbouring window).
     windows : int
         Accepted windows compared.
+    edges_m : tuple of float
+        Lower edges of the stretch-length bins counted (m; :data:`LENGTH_EDGES_M`).
+    bin_hits, bin_total : tuple of int
+        HITS and TOTAL per bin (they sum to ``hits`` and ``total``).
     """
 
     hits: int
     total: int
     surplus: int
     windows: int
+    edges_m: tuple[float, ...] = ()
+    bin_hits: tuple[int, ...] = ()
+    bin_total: tuple[int, ...] = ()
 
     @property
     def detection(self) -> Detection:
-        """The calibration as :class:`Detection` (error when no true walker was counted)."""
+        """The calibration as a pooled :class:`Detection` (error when no true walker was
+        counted)."""
         if self.total < 1 or self.hits < 1:
             raise ObserverInputError(f"detection calibration: {self.hits} of {self.total} "
                                      "true walkers tracked; expected at least one of each")
         return Detection(self.hits, self.total)
 
+    @property
+    def table(self) -> Detection:
+        """The calibration binned by stretch length (bins without a hit merged into their
+        neighbour, :meth:`Detection.by_length`); pooled when no bins were counted."""
+        pooled = self.detection
+        if not self.edges_m:
+            return pooled
+        return Detection.by_length(self.edges_m, self.bin_hits, self.bin_total)
+
+    def table_text(self) -> str:
+        """The bins as counted, CSV of :data:`TABLE_COLUMNS` (``detection.csv``): every bin of
+        ``edges_m``, so the tables of runs with the same edges add up bin by bin."""
+        rows = [",".join(TABLE_COLUMNS)]
+        rows += [f"{e:g},{h},{n}" for e, h, n in zip(self.edges_m, self.bin_hits,
+                                                     self.bin_total, strict=True)]
+        return "\n".join(rows) + "\n"
+
     def as_dict(self) -> dict[str, Any]:
-        """Plain data (summary.json): hits, total, p, surplus, windows, text."""
+        """Plain data (summary.json): hits, total, p, surplus, windows, text and the bins."""
         p = self.hits / self.total if self.total else float("nan")
-        return {"hits": self.hits, "total": self.total, "p": p, "surplus": self.surplus,
-                "windows": self.windows, "text": f"{self.hits}/{self.total}"}
+        out: dict[str, Any] = {"hits": self.hits, "total": self.total, "p": p,
+                               "surplus": self.surplus, "windows": self.windows,
+                               "text": f"{self.hits}/{self.total}"}
+        if self.edges_m:
+            out["bins"] = [{"min_length_m": e, "hits": h, "total": n,
+                            "p": h / n if n else float("nan")}
+                           for e, h, n in zip(self.edges_m, self.bin_hits, self.bin_total,
+                                              strict=True)]
+        return out
+
+
+def merge_bins(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
+               ) -> tuple[list[float], list[int], list[int]]:
+    """Stretch-length bins with at least one hit each: a bin without one is merged into the
+    next longer bin (the longest into the one below it). Without a hit a bin's Beta posterior
+    would put its p near 0 and a link seen only there would get an unbounded rate.
+
+    Returns the merged ``(edges_m, hits, total)``; one bin from 0 m when only one is left.
+    """
+    e, h, n = list(edges_m), list(hits), list(total)
+    k = 0
+    while k < len(e) and len(e) > 1:
+        if h[k] >= 1:
+            k += 1
+            continue
+        j = k + 1 if k + 1 < len(e) else k - 1
+        h[j] += h[k]
+        n[j] += n[k]
+        lo = min(e[j], e[k])
+        del e[k], h[k], n[k]
+        j = j - 1 if j > k else j
+        e[j] = lo
+        k = 0
+    return e, h, n
 
 
 def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any,
-                        config: Any = None, geometry: Any = None) -> CalibrationCounts:
+                        config: Any = None, geometry: Any = None,
+                        edges_m: Sequence[float] = LENGTH_EDGES_M) -> CalibrationCounts:
     """HITS/TOTAL of a perception measured against the true walkers, by the observer's rule.
 
     The moving observer counts walkers per window (a stretch of a link at an observation
@@ -375,6 +686,8 @@ def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any
     config : ObserverConfig, optional
         The estimator's (its ``detection`` is ignored).
     geometry : LinkGeometry, optional
+    edges_m : sequence of float
+        Lower edges of the stretch-length bins to count in (m).
 
     Returns
     -------
@@ -402,5 +715,13 @@ def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any
     m = left.merge(right, on=["t", "v", "link", "x2", "x1"], how="left")
     n_track = m["n_track"].fillna(0).to_numpy(np.int64)
     n_true = m["n_true"].to_numpy(np.int64)
-    return CalibrationCounts(int(np.minimum(n_track, n_true).sum()), int(n_true.sum()),
-                             int(np.maximum(n_track - n_true, 0).sum()), len(m))
+    hit = np.minimum(n_track, n_true)
+    edges = tuple(float(e) for e in edges_m)
+    nb = len(edges)
+    b = np.maximum(np.searchsorted(np.asarray(edges), (m["x1"] - m["x2"]).to_numpy(float),
+                                   side="right") - 1, 0)
+    bin_hits = np.bincount(b, weights=hit, minlength=nb).astype(np.int64)
+    bin_total = np.bincount(b, weights=n_true, minlength=nb).astype(np.int64)
+    return CalibrationCounts(int(hit.sum()), int(n_true.sum()),
+                             int(np.maximum(n_track - n_true, 0).sum()), len(m), edges,
+                             tuple(int(v) for v in bin_hits), tuple(int(v) for v in bin_total))

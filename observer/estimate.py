@@ -23,6 +23,7 @@ import pandas as pd
 
 from observer._kernels import COMPILED_MIN_WINDOWS
 from observer.config import ObserverConfig
+from observer.detection import RowDetection, exposure_by_bin
 from observer.dispersion import dispersion, unit_labels
 from observer.exposure import SpeedUnits, exposure_speed, link_speeds, pooled_speed
 from observer.geometry import LinkGeometry, link_geometry
@@ -100,6 +101,9 @@ class Solution:
     speed_log_var : ndarray, shape (L,)
         Variance of the log of each link's exposure speed that the interval includes (0 when
         it includes none).
+    detection : RowDetection or None
+        Each link's detection under a calibration binned by stretch length (None otherwise:
+        the rows use ``config.detection`` as it is).
     """
 
     speed: np.ndarray
@@ -115,6 +119,7 @@ class Solution:
     link_speed_mps: np.ndarray
     pooled_speed_mps: float
     speed_log_var: np.ndarray
+    detection: RowDetection | None = None
 
 
 #: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
@@ -174,7 +179,12 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
                          cfg.dispersion_scope, cfg.dispersion_prior_hits)
     else:
         phi = np.ones(n_links)
-    return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool, log_var)
+    det = None
+    if cfg.detection is not None and cfg.detection.binned:
+        det = cfg.detection.link_posterior(exposure_by_bin(
+            w.link[acc], d[acc], tau[acc], n_links, cfg.detection))
+    return Solution(v, tau, t1, t2, acc, cnt, expo, nobs, phi, unit, link_v, pool, log_var,
+                    det)
 
 
 class MovingObserver:
@@ -304,7 +314,7 @@ class MovingObserver:
             s = solve(cand, config, len(self.geometry.link_ids), self.compiled_min_windows)
             cfg = config
         return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg,
-                             s.speed_log_var)
+                             s.speed_log_var, s.detection)
 
     def candidates(self) -> Candidates:
         """The candidate windows of every row fed so far."""
@@ -346,7 +356,8 @@ class MovingObserver:
         phi = s.phi[sw.link] if cfg.dispersion_scope != "link" else sw.phi
         return profile_rows(self.geometry.link_ids, sw.link, sw.centre_s, sw.count,
                             sw.exposure_s, sw.observations, phi, cfg,
-                            s.speed_log_var[sw.link])
+                            s.speed_log_var[sw.link],
+                            None if s.detection is None else s.detection.take(sw.link))
 
     def notes(self) -> list[str]:
         """Repairs made to the rows so far, and links whose band is capped."""

@@ -14,7 +14,7 @@ import pandas as pd
 from scipy import special
 
 from observer.config import ObserverConfig
-from observer.detection import detected_rate_interval
+from observer.detection import RowDetection, detected_rate_interval
 
 METHOD = "moving_observer"
 ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
@@ -33,7 +33,8 @@ UNCORRECTED_COLUMNS = ("uncorrected_rate_per_min", "uncorrected_lower_per_min",
 
 
 def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
-                 cfg: ObserverConfig, log_var: np.ndarray | None = None
+                 cfg: ObserverConfig, log_var: np.ndarray | None = None,
+                 detection: RowDetection | None = None
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Rate and interval per minute of ``count`` in ``exposure_s`` (s).
 
@@ -41,7 +42,8 @@ def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
     ``exposure_s / phi`` (quasi-Poisson, :mod:`observer.dispersion`); the rate is
     ``count / exposure_s`` either way. With ``cfg.detection`` the rate is divided by the
     detection probability and the interval widened for its uncertainty first
-    (:func:`observer.detection.detected_rate_interval`).
+    (:func:`observer.detection.detected_rate_interval`); ``detection`` (per row, from a
+    calibration binned by stretch length) takes the place of ``cfg.detection`` then.
 
     ``log_var`` (per row): variance of the log of a factor the rate is multiplied by
     (the exposure speed, :mod:`observer.exposure`), independent of the count. Each side of
@@ -53,8 +55,9 @@ def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
     """
     if not cfg.ci_overdispersion:
         phi = np.ones_like(np.asarray(exposure_s, float))
+    det = cfg.detection if detection is None or cfg.detection is None else detection
     r, lo, hi = detected_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
-                                       cfg.interval, cfg.detection)
+                                       cfg.interval, det)
     if log_var is not None:
         lo, hi = widen_log(r, lo, hi, np.asarray(log_var, float), cfg.confidence)
     return r * 60.0, lo * 60.0, hi * 60.0
@@ -82,11 +85,12 @@ def widen_log(r: np.ndarray, lo: np.ndarray, hi: np.ndarray, log_var: np.ndarray
 
 def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
                   observations: np.ndarray, phi: np.ndarray, cfg: ObserverConfig,
-                  log_var: np.ndarray | None = None) -> pd.DataFrame:
+                  log_var: np.ndarray | None = None, detection: RowDetection | None = None
+                  ) -> pd.DataFrame:
     """``estimates.csv`` rows: one per link in network order (:data:`ESTIMATE_COLUMNS`, and
     :data:`UNCORRECTED_COLUMNS` after them when ``cfg.detection`` corrects the rates);
-    ``log_var`` as in :func:`rate_columns`."""
-    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var)
+    ``log_var`` and ``detection`` as in :func:`rate_columns`."""
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var, detection)
     links = list(network.links.values())
     df = pd.DataFrame({
         "link": [lk.id for lk in links],
@@ -106,13 +110,14 @@ def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
 
 def profile_rows(link_ids: tuple[str, ...], link: np.ndarray, centre_s: np.ndarray,
                  count: np.ndarray, exposure_s: np.ndarray, observations: np.ndarray,
-                 phi: np.ndarray, cfg: ObserverConfig, log_var: np.ndarray | None = None
-                 ) -> pd.DataFrame:
-    """``profile.csv`` rows (:data:`PROFILE_COLUMNS`), link-major; ``log_var`` per row as
-    in :func:`rate_columns`."""
+                 phi: np.ndarray, cfg: ObserverConfig, log_var: np.ndarray | None = None,
+                 detection: RowDetection | None = None) -> pd.DataFrame:
+    """``profile.csv`` rows (:data:`PROFILE_COLUMNS`), link-major; ``log_var`` and
+    ``detection`` per row as in :func:`rate_columns` (a profile point takes its link's
+    detection over the whole log)."""
     if len(link) == 0:
         return pd.DataFrame(columns=list(PROFILE_COLUMNS))
-    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var)
+    rate, lo, hi = rate_columns(count, exposure_s, phi, cfg, log_var, detection)
     return pd.DataFrame({
         "link": np.array(link_ids, dtype=object)[link], "time_s": centre_s,
         "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,

@@ -17,6 +17,7 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.outputs import atomic_write, estimate_stats
 from campus_scenario.pipeline import estimator_config, run_pipeline
 from campus_scenario.runner import Task
+from observer.detection import Detection
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net.network import PedestrianNetwork, load_network
 
@@ -85,6 +86,10 @@ def worker_network(cfg: ScenarioConfig) -> PedestrianNetwork:
 
 #: speed_average label of the profile binned by observation time (:func:`simulate_and_estimate`)
 OBSERVATION_TIME = "link, observation time"
+#: speed_average label of the ``"link"`` rule corrected by the pooled HITS/TOTAL of a
+#: calibration binned by stretch length (:func:`simulate_and_estimate`): the same runs under
+#: the single-p model, for a paired comparison.
+POOLED_DETECTION = "link, pooled detection"
 
 
 def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
@@ -101,9 +106,17 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     sliding-window profile per speed average) and ``counters`` (counts per period);
     ``observation_time_profile`` adds the ``"link"`` rule's profile binned by observation
     time (speed_average ``"link, observation time"``), the rule before arrival binning.
+    A calibration binned by stretch length adds the ``"link"`` rule under its pooled
+    HITS/TOTAL (:data:`POOLED_DETECTION`).
     """
     ocfg = estimator_config(cfg)  # with the scenario's detection calibration, if any
     configs = {avg: dataclasses.replace(ocfg, speed_average=avg) for avg in SPEED_AVERAGES}
+    rules = list(SPEED_AVERAGES)
+    if ocfg.detection is not None and ocfg.detection.binned:
+        pooled = Detection(ocfg.detection.hits, ocfg.detection.total)
+        configs[POOLED_DETECTION] = dataclasses.replace(ocfg, speed_average="link",
+                                                        detection=pooled)
+        rules.append(POOLED_DETECTION)
     if observation_time_profile:
         configs[OBSERVATION_TIME] = dataclasses.replace(ocfg, speed_average="link",
                                                         profile_time="observation")
@@ -112,7 +125,7 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
                            observer_configs=configs)
     sim = run.sim
     frames = []
-    for avg in SPEED_AVERAGES:
+    for avg in rules:
         res = run.observers[avg]
         obs = res.observations
         seen = (obs["x1_m"] - obs["x2_m"]).groupby(obs["link"]).sum()

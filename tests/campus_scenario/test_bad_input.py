@@ -73,6 +73,25 @@ def _run(argv: list[str]) -> int:
         return int(exc.code or 0)
 
 
+@pytest.mark.parametrize("value,expected", [
+    ("{ min_length_m = [0, 5], hits = [3, 9], total = [2, 10] }",
+     "expected hits <= total in every stretch-length bin"),
+    ("{ min_length_m = [1, 5], hits = [1, 9], total = [2, 10] }",
+     "expected min_length_m from 0 m, increasing"),
+    ("{ min_length_m = 0, hits = 1, total = 2 }", "expected lists min_length_m, hits, total"),
+    ("'detection.csv'", "expected HITS/TOTAL"),
+])
+def test_bad_binned_detection_calibration(tmp_path: Path, capsys, value: str,
+                                          expected: str) -> None:
+    f = tmp_path / "s.toml"
+    f.write_text(f"[perception]\nmode = 'fusion'\ndetection = {value}\n")
+    assert main(["run", str(f), "--quiet", "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert f"{f}: perception.detection: " in err and expected in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]
+
+
 @pytest.mark.parametrize("value", ["'5/3'", "'0/0'", "'-1/4'", "'most'", "'3/'", "0.9",
                                    "[5, 3]"])
 def test_bad_detection_calibration(tmp_path: Path, capsys, value: str) -> None:

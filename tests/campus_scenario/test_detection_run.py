@@ -20,6 +20,18 @@ DEFAULT_TOML = Path(__file__).resolve().parents[2] / "campus_scenario" / "scenar
 def test_default_is_no_correction() -> None:
     assert PerceptionConfig().detection is None
     assert PerceptionConfig(detection=[214, 237]).detection.p == 214 / 237
+    binned = PerceptionConfig(detection={"min_length_m": [0.0, 5.0], "hits": [3, 200],
+                                         "total": [10, 210]}).detection
+    assert binned.binned and (binned.hits, binned.total) == (203, 220)
+
+
+def test_shipped_fusion_calibration_is_binned() -> None:
+    """realistic_fusion.toml carries the binned calibration its comment derives."""
+    from campus_scenario.config import load_scenario
+
+    toml = DEFAULT_TOML.with_name("realistic_fusion.toml")
+    det = load_scenario(toml)[0].perception.detection
+    assert det.binned and det.text == "1631/1729" and len(det.edges_m) == 5
 
 
 @pytest.mark.sumo
@@ -61,6 +73,11 @@ def test_fusion_run_with_detection(tmp_path: Path) -> None:
         m = s["detection"]["measured"]
         assert (out / "detection.txt").read_text() == f"{m['hits']}/{m['total']}\n"
         assert 0 < m["hits"] <= m["total"]
+        table = pd.read_csv(out / "detection.csv")  # every bin, summing to detection.txt
+        assert list(table.columns) == ["min_length_m", "hits", "total"]
+        assert table["min_length_m"].tolist() == [0.0, 2.5, 5.0, 7.5, 10.0]
+        assert (table["hits"].sum(), table["total"].sum()) == (m["hits"], m["total"])
+        assert [b["hits"] for b in m["bins"]] == table["hits"].tolist()
     assert sa["detection"]["measured"] == sb["detection"]["measured"]
 
 

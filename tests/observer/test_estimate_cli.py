@@ -128,6 +128,34 @@ def test_detection_corrects_the_rates_and_keeps_the_uncorrected(tmp_path, mini_n
     pd.testing.assert_series_equal(b["count"], a["count"])
 
 
+def test_detection_table_file(tmp_path, mini_net_path, logs):
+    """--detection FILE.csv (a calibration binned by stretch length): each link's rate is the
+    uncorrected one over the exposure-weighted p of its accepted windows (observations.csv);
+    a bad table is one line naming the file, exit 2, nothing written."""
+    table = tmp_path / "detection.csv"
+    table.write_text("min_length_m,hits,total\n0,5,20\n5,180,200\n")
+    rc, out = _run(tmp_path / "det", mini_net_path, logs.tracks, logs.poses,
+                   extra=("--detection", str(table)))
+    assert rc == 0
+    est = pd.read_csv(out / "estimates.csv")
+    ob = pd.read_csv(out / "observations.csv")
+    short = (ob["x1_m"] - ob["x2_m"]) < 5.0
+    tau = ob.assign(ts=ob["tau_s"].where(short, 0.0), tl=ob["tau_s"].where(~short, 0.0))
+    per = tau.groupby("link")[["ts", "tl"]].sum()
+    p = (per["ts"] * 5 / 20 + per["tl"] * 180 / 200) / (per["ts"] + per["tl"])
+    seen = est[est["exposure_s"] > 0].set_index("link")
+    np.testing.assert_allclose(seen["rate_per_min"],
+                               seen["uncorrected_rate_per_min"] / p.reindex(seen.index),
+                               rtol=1e-8)
+    table.write_text("min_length_m,hits,total\n0,5,3\n")
+    logs.tracks.to_csv(tmp_path / "t.csv", index=False)
+    logs.poses.to_csv(tmp_path / "p.csv", index=False)
+    rc = main(["estimate", "--net", str(mini_net_path), "--tracks", str(tmp_path / "t.csv"),
+               "--poses", str(tmp_path / "p.csv"), "--out", str(tmp_path / "bad"), "--quiet",
+               "--detection", str(table)])
+    assert rc == 2 and not (tmp_path / "bad").exists()
+
+
 @pytest.mark.parametrize("value", ["0/0", "5/3", "-1/4", "abc", "3/", "0/7", "1.5/3"])
 def test_bad_detection_is_one_line_exit_2(fails, tmp_path, mini_net_path, logs, value):
     logs.tracks.to_csv(tmp_path / "t.csv", index=False)
