@@ -42,7 +42,7 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
-from campus_scenario.pipeline import measure_detection, run_pipeline
+from campus_scenario.pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
@@ -159,7 +159,8 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     resolved, routes = check_scenario(cfg, net)
     truth = configured_rates(resolved, net, routes) * 60.0  # as estimates.csv's ground truth
     t_end = cfg.warmup_s + cfg.duration_s
-    return LivePublisher(net, cfg.observer, server, truth, t_end)
+    # the estimator of the run itself: corrected for detection under a fusion calibration
+    return LivePublisher(net, estimator_config(cfg), server, truth, t_end)
 
 
 def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None,

@@ -71,3 +71,21 @@ def test_a_port_in_use_is_one_line(tmp_path):
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert f"--port {port}" in r.stderr and "already in use" in r.stderr
     assert not (tmp_path / "b").exists()
+
+
+def test_live_estimates_use_the_runs_detection_calibration():
+    """Under fusion with a calibration the live view shows the rates the run writes
+    (corrected for detection), under the oracle the plain observer's."""
+    import contextlib
+
+    from campus_scenario.config import load_scenario, replace
+    from campus_scenario.run import _start_live
+    from sumo_net.network import load_network
+
+    cfg, base = load_scenario(ROOT / "campus_scenario" / "scenarios" / "realistic_fusion.toml")
+    net = load_network(cfg.map_path(base))
+    for mode, expected in (("fusion", cfg.perception.detection), ("oracle", None)):
+        c = replace(cfg, perception=replace(cfg.perception, mode=mode))
+        with contextlib.ExitStack() as stack:
+            pub = _start_live(c, net, 0, stack)
+            assert pub.observer.config.detection == expected
