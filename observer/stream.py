@@ -51,8 +51,12 @@ from observer.logs import (
 from observer.matching import match_points
 from observer.windows import Windows, count_in_pieces
 
-#: Error when more than this fraction of sampled track points is far from every link.
-MAX_FAR_FRACTION = 0.5
+#: Error when more than this fraction of sampled track points is far from every link: logs in
+#: another frame than the map's put (nearly) all points off the paths. A real perception's
+#: tracks include objects off the paths (confirmed clutter, people on lawns), and where few
+#: walkers pass they can be most of the points (fusion tracks on a 100 m loop at 0.5 ped/min:
+#: 67 of 123 points), so the bar is well above one half.
+MAX_FAR_FRACTION = 0.9
 
 _INT = np.int64
 

@@ -226,10 +226,17 @@ def metrics(df: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
 
 
 def _pooled_ratio(g: pd.DataFrame) -> float:
-    """Sum of counts over the sum of truth x exposure: the exposure-weighted estimate /
-    truth (short exposures weigh little, unlike in the per-link mean ratio)."""
-    expected = float((g["truth_per_min"] * g["exposure_s"]).sum() / 60.0)
-    return float(g["count"].sum()) / expected if expected > 0 else float("nan")
+    """Sum of rate x exposure over the sum of truth x exposure: the exposure-weighted estimate /
+    truth (short exposures weigh little, unlike in the per-link mean ratio). Rate x exposure
+    is the count, or the count over the detection probability where a calibration corrects
+    the rates (rows whose rate is not count / exposure)."""
+    expo = g["exposure_s"].to_numpy(float)
+    expected = float((g["truth_per_min"].to_numpy(float) * expo).sum() / 60.0)
+    counted = np.where(expo > 0, g["rate_per_min"].to_numpy(float) * expo / 60.0, 0.0)
+    count = g["count"].to_numpy(float)
+    if np.allclose(counted, count, rtol=1e-9, atol=1e-9):
+        counted = count  # uncorrected: the counts themselves, exactly
+    return float(counted.sum()) / expected if expected > 0 else float("nan")
 
 
 def _length_ratio(g: pd.DataFrame) -> float:
