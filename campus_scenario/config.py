@@ -165,6 +165,19 @@ class WalkerConfig:
     stop_mean_s : float
         Mean duration of a stop (s); durations are exponential (an assumption: talk, read a
         map, wait for someone).
+    cyclist_share : float
+        Cyclists on the paths, per walker: on every route cyclists arrive as a Poisson process
+        of ``cyclist_share`` times the route's mean walker rate (over the whole run; they do
+        not follow a count table's profile), alone, without stops. They are not pedestrians:
+        ground truth, the stationary counters (SUMO's E1 loops filtered to the walkers'
+        vType) and the oracle leave them out; the fusion perception senses them with LIDAR
+        and its cameras mostly reject them (:mod:`fusion.config`). SUMO moves them as fast
+        persons on the footpaths (its pedestrian model on shared paths; an assumption).
+        Default 0: no cyclists.
+    cyclist_speed_mps : (float, float)
+        Range of cyclist speeds (m/s): a normal distribution of mean the middle and sd a
+        quarter of the range, truncated to it (15-22 km/h by default, urban cycling; an
+        assumption, as the tracking scenes use).
     """
 
     speed_mean_mps: float = 1.5
@@ -178,8 +191,21 @@ class WalkerConfig:
     link_pace_mps: dict[str, float] = field(default_factory=dict)
     stop_prob: float = 0.0
     stop_mean_s: float = 30.0
+    cyclist_share: float = 0.0
+    cyclist_speed_mps: tuple[float, float] = (4.0, 6.0)
 
     def __post_init__(self) -> None:
+        if isinstance(self.cyclist_share, bool) or not isinstance(
+                self.cyclist_share, int | float) or not 0 <= self.cyclist_share <= 1:
+            _fail("walkers", f"cyclist_share must be in [0, 1] cyclists per walker, got "
+                  f"{self.cyclist_share!r}")
+        cs = self.cyclist_speed_mps
+        if not (isinstance(cs, tuple | list) and len(cs) == 2
+                and all(isinstance(v, int | float) and not isinstance(v, bool) for v in cs)
+                and 0 < cs[0] < cs[1]):
+            _fail("walkers", f"cyclist_speed_mps must be [lo, hi] m/s with 0 < lo < hi, got "
+                  f"{cs!r}")
+        object.__setattr__(self, "cyclist_speed_mps", (float(cs[0]), float(cs[1])))
         if not 0 < self.speed_min_mps < self.speed_mean_mps < self.speed_max_mps:
             _fail("walkers", "need 0 < speed_min_mps < speed_mean_mps < speed_max_mps")
         if not self.speed_sd_mps >= 0:

@@ -140,7 +140,8 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
                       cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s,
                       crowd=crowd)
     add = workdir / "counters.add.xml"
-    layout = write_counters(add, net, net.lane_lengths_m, "counters.out.xml", COUNTER_PERIOD_S)
+    layout = write_counters(add, net, net.lane_lengths_m, "counters.out.xml", COUNTER_PERIOD_S,
+                            vtypes="walker" if cfg.walkers.cyclist_share > 0 else "")
     opts = dict(zip(SUMO_OPTIONS[::2], SUMO_OPTIONS[1::2], strict=True))
     proc = "\n".join(f'        <{k.lstrip("-")} value="{v}"/>' for k, v in opts.items())
     (workdir / "scenario.sumocfg").write_text(f"""<?xml version="1.0" encoding="UTF-8"?>

@@ -83,7 +83,7 @@ class CounterLayout:
 
 
 def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, float],
-                   output_name: str, period_s: float) -> CounterLayout:
+                   output_name: str, period_s: float, vtypes: str = "") -> CounterLayout:
     """Write the additional file with one E1 per (link, lane of its counter piece).
 
     Parameters
@@ -97,6 +97,9 @@ def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, f
         Output file name, relative to ``path``'s directory (SUMO resolves it there).
     period_s : float
         Aggregation period of the loops (s).
+    vtypes : str
+        If given, the loops count only persons of these vTypes (SUMO's ``vTypes``; e.g. the
+        walkers, not the cyclists on the same paths); empty: every person.
     """
     dets: dict[str, tuple[str, ...]] = {}
     pos: dict[str, float] = {}
@@ -113,8 +116,10 @@ def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, f
             did = f"sc{k}_{j}"
             p = lane_lengths[lane] / 2.0
             mode = "walkForward" if fwd else "walkBackward"
+            only = f' vTypes="{vtypes}"' if vtypes else ""
             lines.append(f'    <inductionLoop id="{did}" lane="{lane}" pos="{p:.3f}" '
-                         f'period="{period_s:g}" file="{output_name}" detectPersons="{mode}"/>')
+                         f'period="{period_s:g}" file="{output_name}" detectPersons="{mode}"'
+                         f'{only}/>')
             ids.append(did)
             pos[did] = p
         dets[lk.id] = tuple(ids)

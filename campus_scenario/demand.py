@@ -23,6 +23,42 @@ from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge
 
 #: Walker body length (m): SUMO's pedestrian default, written into the walkers' vType.
 PERSON_LENGTH_M = 0.215
+#: Cyclists' person ids begin with this (their flows are ``cyc_r<route>``); walkers' never do.
+CYCLIST_PREFIX = "cyc_"
+#: Length of a bicycle with its rider (m): SUMO's bicycle vClass default.
+CYCLIST_LENGTH_M = 1.6
+
+
+def is_cyclist(person_id: str) -> bool:
+    """Whether a SUMO person id is one of the cyclists (:data:`CYCLIST_PREFIX`)."""
+    return person_id.startswith(CYCLIST_PREFIX)
+
+
+def cyclist_lines(net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
+                  walkers: WalkerConfig, duration_s: float, lane_lengths: dict[str, float],
+                  warmup_s: float) -> list[str]:
+    """The cyclists' vType and one personFlow per route (none when ``cyclist_share`` is 0):
+    Poisson at ``cyclist_share`` x the route's mean walker rate from 0 to the run's end."""
+    w = walkers
+    if w.cyclist_share <= 0:
+        return []
+    lo, hi = w.cyclist_speed_mps
+    mean = 0.5 * (lo + hi)
+    lines = [f'    <vType id="cyclist" vClass="pedestrian" length="{CYCLIST_LENGTH_M:g}" '
+             f'desiredMaxSpeed="{mean:.6g}" speedFactor="normc(1,{(hi - lo) / 4 / mean:.6g},'
+             f'{lo / mean:.6g},{hi / mean:.6g})" maxSpeed="{hi * 1.01:.6g}"/>']
+    f = mean_factor(demand, duration_s)
+    for ri, r in enumerate(routes):
+        edges, back_first, back_last = walk_edges(net, r)
+        depart = lane_lengths[edges[0]] if back_first else 0.0
+        arrive = 0.0 if back_last else lane_lengths[edges[-1]]
+        rate = w.cyclist_share * r.rate_per_s * f
+        lines.append(f'    <personFlow id="{CYCLIST_PREFIX}r{ri}" type="cyclist" begin="0" '
+                     f'end="{duration_s + warmup_s:.6g}" period="exp({rate:.10g})" '
+                     f'departPos="{depart:.4f}">')
+        lines.append(f'        <walk edges="{" ".join(edges)}" arrivalPos="{arrive:.4f}"/>')
+        lines.append("    </personFlow>")
+    return lines
 #: The shuttle's acceleration and deceleration (m/s^2): an assumption for a GEM low-speed
 #: electric vehicle (SUMO's passenger defaults are 2.6 and 4.5); it drives at a constant speed
 #: set by the loop, so these act only at insertion and around crossing pedestrians.
@@ -269,6 +305,8 @@ def write_routes_file(
         f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
         'guiShape="passenger/hatchback" color="0,120,255"/>',
     ]
+    # cyclists first: their flows begin at 0, before any walker
+    lines += cyclist_lines(net, routes, demand, walkers, duration_s, lane_lengths, warmup_s)
     if crowd is not None:
         lines += _person_lines(net, routes, walkers, lane_lengths, crowd)
         lines.append("</routes>")

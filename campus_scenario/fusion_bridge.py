@@ -18,8 +18,10 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
+from campus_scenario.demand import CYCLIST_PREFIX
 from campus_scenario.sensing import Pose
 from fusion import FusionPerception, place_clutter
+from fusion.camera import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
 from sumo_net.network import PedestrianNetwork
 from sumo_net.session import NearbyPersons
 
@@ -54,6 +56,8 @@ class FusionBridge:
         self.buildings = net.buildings
         self.perceptions: dict[str, FusionPerception] = {}
         self._buf: dict[str, list[tuple]] = {}
+        #: cyclists on the paths: their snapshots carry the non-pedestrian kind
+        self._cyclists = cfg.walkers.cyclist_share > 0
         self.batch_s = float(self.config.batch_s)
         #: persons farther than this from the shuttle cannot matter: the pipeline clusters
         #: LIDAR returns (and casts its scans) only to dynamic_means.max_range_m, and cameras
@@ -89,7 +93,13 @@ class FusionBridge:
         buf = self._buf[vid]
         if buf:
             t, pose, ids, xy, vxy = zip(*buf, strict=True)
-            self.perceptions[vid].process(list(t), list(pose), list(ids), list(xy), list(vxy))
+            kind = None
+            if self._cyclists:
+                kind = [np.where(np.char.startswith(a.astype(str), CYCLIST_PREFIX),
+                                 AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN).astype(np.int8)
+                        for a in ids]
+            self.perceptions[vid].process(list(t), list(pose), list(ids), list(xy), list(vxy),
+                                          person_kind=kind)
             buf.clear()
 
     def finish(self) -> pd.DataFrame:

@@ -27,6 +27,7 @@ import pandas as pd
 from campus_scenario.config import WalkerConfig
 from campus_scenario.counters import counter_piece
 from campus_scenario.crowd import Crowd, person_speed
+from campus_scenario.demand import is_cyclist
 from sumo_net.network import PedestrianNetwork, lane_edge
 
 if TYPE_CHECKING:
@@ -129,7 +130,8 @@ class TruthRecorder:
             if w is not None and w.link >= 0:
                 self._exit(pid, w, t, arrived=True)
         for pid in s.departed_person_ids():
-            self._poll(s, pid, t)
+            if not is_cyclist(pid):  # cyclists are not pedestrians: never in the truth
+                self._poll(s, pid, t)
         q = self._queue
         while q and q[0][0] <= t + 1e-9:
             _, pid = heapq.heappop(q)

@@ -41,13 +41,18 @@ class OraclePerception:
         comes back under a new id.
     track_gap_s : float
         ``tracker``: the longest time out of view (s) across which a walker keeps its id.
+    skip_prefix : str
+        Persons whose SUMO id begins with this are not pedestrians (cyclists) and are never
+        tracked; empty: every person is a walker.
     """
 
     def __init__(self, cfg: ObserverConfig, candidate_margin_m: float = 5.0,
-                 identity: str = "person", track_gap_s: float = 1.0) -> None:
+                 identity: str = "person", track_gap_s: float = 1.0,
+                 skip_prefix: str = "") -> None:
         if identity not in ("person", "tracker"):
             raise ValueError(f"identity must be 'person' or 'tracker', got {identity!r}")
         self.cfg = cfg
+        self.skip_prefix = skip_prefix
         self.candidate_margin_m = float(candidate_margin_m)
         self.identity = identity
         self.track_gap_s = float(track_gap_s)
@@ -120,6 +125,8 @@ class OraclePerception:
         pid = np.array(ids, dtype=object)
         self._steps = []
         m = points_in_sector(pose, xy, self.cfg)
+        if self.skip_prefix:  # not pedestrians (cyclists): a perfect detector ignores them
+            m &= ~np.char.startswith(pid.astype(str), self.skip_prefix)
         seen, tm, vm = pid[m], t[m], veh[m]
         if self.identity == "person":
             for p in seen:  # first-seen order

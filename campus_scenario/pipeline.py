@@ -24,6 +24,7 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
+from campus_scenario.demand import CYCLIST_PREFIX
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.outputs import method_rows, write_csv
 from campus_scenario.sensing import Perception
@@ -55,7 +56,8 @@ def make_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
     if cfg.perception.mode == "oracle":
         p = cfg.perception
         return OraclePerception(cfg.observer, p.candidate_margin_m, p.oracle_identity,
-                                p.oracle_track_gap_s)
+                                p.oracle_track_gap_s,
+                                CYCLIST_PREFIX if cfg.walkers.cyclist_share > 0 else "")
     from campus_scenario.fusion_bridge import FusionBridge
 
     return FusionBridge(cfg, net, rng)
@@ -84,6 +86,7 @@ def truth_tracks(perception: object) -> pd.DataFrame:
     frames = []
     for vid, p in getattr(perception, "perceptions", {}).items():
         t = p.truth_table()
+        t = t[~t["person_id"].astype(str).str.startswith(CYCLIST_PREFIX)]  # walkers only
         frames.append(pd.DataFrame({
             "time_s": t["time_s"].to_numpy(float),
             "track_id": (f"{vid}:" + t["person_id"].astype(str)).to_numpy(object),

@@ -53,6 +53,12 @@ class ObserverConfig:
         still. It is not matched, so it enters neither the counts nor the snapshot speeds;
         :mod:`observer.matching` derives why that keeps the estimate unbiased. Assumption:
         0.2 m/s, below any walking pace and above the speed noise of exact-velocity tracks.
+    max_speed_mps : float or None
+        Speed gate (m/s): a point faster than this is not a walker (a cyclist the perception
+        took for one, a vehicle) and is not matched. None (default): no gate. 3 m/s is above
+        brisk walking (the walkers here are clipped at 2.5 m/s; Bohannon 1997, Age Ageing
+        26(1):15-19: fast gait 1.8-2.5 m/s) and below urban cycling (4-6 m/s); joggers
+        faster than it are dropped with the cyclists.
     visibility_halfwidth_m : float or None
         A stretch of a link counts as observed only where the centre line and both parallel
         lines at this lateral offset are inside the sensing region (m): walkers on either
@@ -152,6 +158,7 @@ class ObserverConfig:
     lateral_tolerance_m: float | None = None
     heading_tolerance_deg: float = 60.0
     min_speed_mps: float = 0.2
+    max_speed_mps: float | None = None
     visibility_halfwidth_m: float | None = None
     halfwidth_source: HalfwidthSource = "link"
     band_cap_m: float | None = None
@@ -203,7 +210,7 @@ class ObserverConfig:
             if not (_number(v) and v > 0):
                 raise ObserverInputError(f"observer config field {name!r}: expected a "
                                          f"positive number, got {v!r}")
-        for name in ("lateral_tolerance_m", "band_cap_m"):
+        for name in ("lateral_tolerance_m", "band_cap_m", "max_speed_mps"):
             v = getattr(self, name)
             if v is not None and not (_number(v) and v > 0):
                 raise ObserverInputError(f"observer config field {name!r}: expected a "

@@ -2,7 +2,8 @@ r"""Map matching of track points to directed links, and how stopped walkers ente
 
 A point matches a link when its distance to the link's centre line is within the link's
 lateral tolerance, its velocity points along the link's direction within
-``heading_tolerance_deg`` and its speed along the link is at least ``min_speed_mps``.
+``heading_tolerance_deg`` and its speed along the link is at least ``min_speed_mps`` (and,
+with a speed gate ``max_speed_mps``, its speed is at most that: faster objects are cyclists).
 Among matching links the nearest wins (ties: network order). Matching is per point, so a
 track that walks through a node onto the next link is matched to that link as soon as its
 heading and position agree with it. Points whose projection lies before the start or past
@@ -136,6 +137,8 @@ def match_points(
         ~outside & (dist <= tol) & np.isfinite(along)
         & (along >= cfg.min_speed_mps) & (cosang >= np.cos(np.radians(cfg.heading_tolerance_deg)))
     )
+    if cfg.max_speed_mps is not None:  # faster than any walker: a cyclist, not a pedestrian
+        ok &= speed <= cfg.max_speed_mps
     if not ok.any():
         return Matches(link, s_out, v_out, near)
     pi, si, dist, uc, along = pi[ok], si[ok], dist[ok], uc[ok], along[ok]
