@@ -54,9 +54,9 @@ Interval
 Detection that depends on the window
     A walker seen only briefly is tracked less often: a window whose stretch is cut short by
     the sector's edge or by an occluder holds walkers the perception has seen for a fraction
-    of a second, and a track needs hits before it is confirmed. (On 1 h fusion runs of the
-    realistic world, stretches shorter than 2.5 m saw 0.36 of their walkers tracked, full
-    17.6 m stretches 0.97.) A calibration can therefore be *binned by stretch length*:
+    of a second, and a track needs hits before it is confirmed. (On four 1 h fusion runs of
+    the realistic world 12 of 31 walkers were tracked in stretches shorter than 2.5 m, 1512
+    of 1565 in stretches of 10 m or more.) A calibration can therefore be *binned by stretch length*:
     ``p_b`` for windows whose stretch ``d = x1 - x2`` is in ``[e_b, e_{b+1})``, each with its
     own ``h_b`` of ``n_b`` and Jeffreys posterior. A link's count is then Poisson with mean
     ``lambda sum_i p_{b(i)} tau_i`` over its windows, so with ``T_b`` the link's exposure in

@@ -90,6 +90,9 @@ OBSERVATION_TIME = "link, observation time"
 #: calibration binned by stretch length (:func:`simulate_and_estimate`): the same runs under
 #: the single-p model, for a paired comparison.
 POOLED_DETECTION = "link, pooled detection"
+#: speed_average label of the ``"link"`` rule without the observer's speed gate
+#: (``max_speed_mps``), when the scenario sets one: what the cyclists it drops would add.
+NO_SPEED_GATE = "link, no speed gate"
 
 
 def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
@@ -107,7 +110,8 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     ``observation_time_profile`` adds the ``"link"`` rule's profile binned by observation
     time (speed_average ``"link, observation time"``), the rule before arrival binning.
     A calibration binned by stretch length adds the ``"link"`` rule under its pooled
-    HITS/TOTAL (:data:`POOLED_DETECTION`).
+    HITS/TOTAL (:data:`POOLED_DETECTION`), a speed gate the rule without it
+    (:data:`NO_SPEED_GATE`).
     """
     ocfg = estimator_config(cfg)  # with the scenario's detection calibration, if any
     configs = {avg: dataclasses.replace(ocfg, speed_average=avg) for avg in SPEED_AVERAGES}
@@ -117,6 +121,10 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
         configs[POOLED_DETECTION] = dataclasses.replace(ocfg, speed_average="link",
                                                         detection=pooled)
         rules.append(POOLED_DETECTION)
+    if ocfg.max_speed_mps is not None:
+        configs[NO_SPEED_GATE] = dataclasses.replace(ocfg, speed_average="link",
+                                                     max_speed_mps=None)
+        rules.append(NO_SPEED_GATE)
     if observation_time_profile:
         configs[OBSERVATION_TIME] = dataclasses.replace(ocfg, speed_average="link",
                                                         profile_time="observation")
