@@ -118,3 +118,30 @@ def test_speed_gate_drops_fast_tracks(mini_net) -> None:
 def test_bad_cyclist_fields(field: str, value) -> None:
     with pytest.raises(InputError, match=f"walkers: {field} must be"):
         WalkerConfig(**{field: value})
+
+
+@pytest.mark.sumo
+def test_study_rows_of_the_cyclist_world() -> None:
+    """One 120 s run of realistic_fusion_cyclists.toml through the network study's runner:
+    the binned calibration's rule, its pooled-p rule (uncorrected / (HITS/TOTAL) exactly)
+    and the rule without the speed gate are all there."""
+    from campus_scenario.config import load_scenario
+    from campus_scenario.experiments.base import (
+        NO_SPEED_GATE,
+        POOLED_DETECTION,
+        simulate_and_estimate,
+    )
+
+    cfg, _ = load_scenario(SCENARIOS / "realistic_fusion_cyclists.toml")
+    cfg = replace(cfg, duration_s=120.0, warmup_s=0.0, seed=5)
+    df = simulate_and_estimate(cfg)
+    mo = df[df["method"] == "moving_observer"]
+    rules = set(mo["speed_average"])
+    assert {"link", "link, uncorrected", POOLED_DETECTION, NO_SPEED_GATE} <= rules
+    det = cfg.perception.detection
+    pooled = mo[mo["speed_average"] == POOLED_DETECTION].set_index("link")
+    raw = mo[mo["speed_average"] == "link, uncorrected"].set_index("link")
+    seen = raw["exposure_s"] > 0
+    assert seen.any()
+    np.testing.assert_allclose(pooled.loc[seen, "rate_per_min"],
+                               raw.loc[seen, "rate_per_min"] / det.p, rtol=1e-9)
