@@ -48,7 +48,8 @@ def loop_cfg(seed: int, rate_per_min: float, traversals: int,
     cfg = scenario if scenario is not None else load_scenario()[0]
     period = loop_period_s(cfg.shuttle.speed_mps)
     return replace(
-        cfg, name="loop", map="loop", seed=seed,
+        cfg, name="loop" if scenario is None else f"loop-{scenario.name}", map="loop",
+        seed=seed,
         duration_s=round(traversals * period + 3.0, 1),
         demand=DemandConfig(rate_per_min=rate_per_min, links=LINKS),
         shuttle=replace(cfg.shuttle, start_links=("1->2",)),
@@ -117,14 +118,23 @@ def _single_link_report(df: pd.DataFrame, out: Path, by: str, title: str, xlabel
                         f"![{fig_name}]({fig_name})"])
 
 
+def _heading(study: str, figure: str, tasks: list[Task]) -> str:
+    """``## rates (Fig. 8b)`` of the shipped walkers, ``## rates-NAME`` of scenario NAME's."""
+    name = tasks[0]["config"].name if tasks else "loop"
+    if name == "loop":
+        return f"## {study} ({figure})\n\n"
+    return f"## {study}-{name.removeprefix('loop-')} ({figure} with scenario " \
+        f"`{name.removeprefix('loop-')}`)\n\n"
+
+
 def report_visits(df, out, tasks, quick) -> str:
-    return "## visits (Fig. 8a)\n\n" + _single_link_report(
+    return _heading("visits", "Fig. 8a", tasks) + _single_link_report(
         df, out, "traversals_set", "estimates vs traversals", "traversals of the link",
         "visits.png")
 
 
 def report_rates(df, out, tasks, quick) -> str:
-    return "## rates (Fig. 8b)\n\n" + _single_link_report(
+    return _heading("rates", "Fig. 8b", tasks) + _single_link_report(
         df, out, "rate", "estimates vs true rate, 10 traversals" if not quick else
         "estimates vs true rate", "true rate (ped/min)", "rates.png")
 
