@@ -37,3 +37,18 @@ def test_missing_study_is_exit_2(tmp_path, capsys) -> None:
     assert main([str(tmp_path / "a"), str(tmp_path / "nope")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no results.csv" in err
+
+
+def test_pooled_ratio_of_corrected_rows_sums_count_over_p() -> None:
+    """Uncorrected rows: sum of counts (bit for bit); rows whose rate is count / exposure / p:
+    sum of count / p."""
+    from campus_scenario.experiments.base import _pooled_ratio
+
+    g = pd.DataFrame({"count": [3.0, 5.0, 0.0], "exposure_s": [120.0, 300.0, 0.0],
+                      "truth_per_min": [1.5, 1.5, 1.5]})
+    g["rate_per_min"] = np.where(g["exposure_s"] > 0, g["count"] / g["exposure_s"] * 60.0,
+                                 np.nan)
+    expected = 1.5 * 420.0 / 60.0
+    assert _pooled_ratio(g) == 8.0 / expected
+    g["rate_per_min"] = g["rate_per_min"] / np.array([0.8, 0.5, 1.0])
+    assert abs(_pooled_ratio(g) - (3.0 / 0.8 + 5.0 / 0.5) / expected) < 1e-12
