@@ -134,7 +134,9 @@ def _alive(pid: int) -> bool:
 
 
 def _start_study(out: Path) -> tuple[subprocess.Popen, list[int]]:
-    cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "network", "--quick",
+    # full 1 h runs (10-20 s each): a signal a second after the workers start always finds
+    # them running (two quick runs could finish first on a fast machine)
+    cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "network",
            "--runs", "2", "--workers", "2", "--out", str(out)]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     return p, _workers(p)
