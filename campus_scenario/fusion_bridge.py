@@ -21,7 +21,7 @@ from campus_scenario.config import ScenarioConfig
 from campus_scenario.sensing import Pose
 from fusion import FusionPerception, place_clutter
 from sumo_net.network import PedestrianNetwork
-from sumo_net.session import NearbyPersons
+from sumo_net.session import NearbyPersons, stack_nearby
 
 #: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
 TRACK_ID_STRIDE = 1_000_000
@@ -77,19 +77,24 @@ class FusionBridge:
         return {}
 
     def observe(self, t_s: float, vehicle: str, pose: Pose, persons: NearbyPersons) -> None:
-        """Buffer one snapshot; tracks come from :meth:`finish`."""
-        self._perception(vehicle)
-        buf = self._buf[vehicle]
-        buf.append((t_s, np.array(pose, float), np.array(persons.ids, dtype=object),
-                    persons.xy, persons.vxy))
-        if buf[-1][0] - buf[0][0] >= self.batch_s:
+        """Buffer one snapshot as SUMO gave it; tracks come from :meth:`finish`."""
+        buf = self._buf.get(vehicle)
+        if buf is None:
+            self._perception(vehicle)
+            buf = self._buf[vehicle]
+        buf.append((t_s, pose, persons))
+        if t_s - buf[0][0] >= self.batch_s:
             self._flush(vehicle)
 
     def _flush(self, vid: str) -> None:
+        """Hand the buffered snapshots over, their persons converted in one go (the same
+        values as converting each step's on its own)."""
         buf = self._buf[vid]
         if buf:
-            t, pose, ids, xy, vxy = zip(*buf, strict=True)
-            self.perceptions[vid].process(list(t), list(pose), list(ids), list(xy), list(vxy))
+            ids, xy, speed, yaw = stack_nearby([b[2] for b in buf])
+            vxy = np.column_stack([speed * np.cos(yaw), speed * np.sin(yaw)])
+            self.perceptions[vid].process_rows([b[0] for b in buf], [b[1] for b in buf],
+                                               [len(b[2]) for b in buf], ids, xy, vxy)
             buf.clear()
 
     def finish(self) -> pd.DataFrame:

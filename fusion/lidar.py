@@ -173,18 +173,16 @@ class Lidar:
             if rng is None:
                 raise ValueError("Lidar.measure: rng is required when noise=True")
         if self.compiled:
-            from fusion.kernels.lidar import add_noise, label_returns
+            from fusion.kernels.lidar import label_returns, noisy_returns
 
-            code = label_returns(lab, world.n_building_segments, ns, nc,
-                                 np.ascontiguousarray(prow, np.int64), LABEL_NONE,
-                                 LABEL_BUILDING, LABEL_CLUTTER)
+            prow = np.ascontiguousarray(prow, np.int64)
             if noisy:
                 # Generator.normal(0, s) is 0 + s * standard_normal(), draw for draw.
-                z = rng.standard_normal(rng_m.shape)
-                u = rng.random(rng_m.shape)
-                rng_m = add_noise(rng_m, code, z, float(c.range_sigma_m), u,
-                                  float(c.dropout_prob), float(reach), LABEL_NONE)
-            return rng_m, code
+                return noisy_returns(rng, rng_m, lab, world.n_building_segments, ns, nc, prow,
+                                     float(c.range_sigma_m), float(c.dropout_prob),
+                                     float(reach), LABEL_NONE, LABEL_BUILDING, LABEL_CLUTTER)
+            return rng_m, label_returns(lab, world.n_building_segments, ns, nc, prow,
+                                        LABEL_NONE, LABEL_BUILDING, LABEL_CLUTTER)
         code = np.full(lab.shape, LABEL_NONE, np.int64)
         hit = lab >= 0
         is_bld = hit & (lab < world.n_building_segments)

@@ -158,13 +158,21 @@ class _SnapshotBatch:
             pose[:, 2] = pose[0, 2] + unwrap(pose[:, 2] - pose[0, 2])
         else:
             pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
-        all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
-        # np.unique(all_ids, return_inverse=True), by a set and a dict (the same order: str
-        # and numpy unicode arrays both compare by code point).
-        ids = all_ids.tolist()
+        # np.unique over the snapshots' ids with return_inverse, by a set and a dict (the
+        # same order: str and numpy unicode arrays both compare by code point). Ids come as
+        # str arrays (:meth:`FusionPerception.process`) or lists of str (``process_rows``,
+        # whose ids array then is as wide as its longest id, as a concatenation would be).
+        if any(isinstance(s[2], list) for s in snaps):
+            ids = [p for s in snaps for p in (s[2] if isinstance(s[2], list) else s[2].tolist())]
+            widths = [s[2].dtype for s in snaps if not isinstance(s[2], list)]
+        else:
+            all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
+            ids, widths = all_ids.tolist(), [all_ids.dtype]
         order = sorted(set(ids))
         row = {p: i for i, p in enumerate(order)}
-        uid = np.array(order, dtype=all_ids.dtype)
+        uid = np.array(order, dtype=str)
+        if widths:
+            uid = uid.astype(np.result_type(uid, *widths), copy=False)
         inv = np.array([row[p] for p in ids], dtype=np.int64)
         npers, ns = len(uid), len(t)
         kind = np.zeros(npers, np.int8)
@@ -482,6 +490,56 @@ class FusionPerception:
              None if person_kind is None else np.asarray(person_kind[i], np.int8))
             for i in range(len(times))
         ]
+        return self._process(snaps)
+
+    def process_rows(
+        self,
+        times_s: Sequence[float],
+        poses: Sequence[Sequence[float]],
+        counts: Sequence[int],
+        person_ids: Sequence[str],
+        person_xy: np.ndarray,
+        person_vxy: np.ndarray,
+    ) -> list[Tracks]:
+        """:meth:`process` with the steps' persons stacked: the same result, with one array
+        per quantity instead of small arrays per step (what a loop that buffers SUMO's
+        results hands over most cheaply).
+
+        Parameters
+        ----------
+        times_s : (s,) floats
+            Step times (s), increasing, after any earlier call's.
+        poses : (s, 3) floats
+            True front-bumper poses.
+        counts : (s,) ints
+            Persons of each step: step ``i`` has the next ``counts[i]`` rows.
+        person_ids : sequence of str, length sum(counts)
+            Person ids, step by step.
+        person_xy, person_vxy : (sum(counts), 2) float arrays
+            True positions (m) and velocities (m/s), step by step.
+
+        Returns
+        -------
+        list of Tracks
+            Online tracks at every step time.
+        """
+        times = np.asarray(times_s, float).reshape(-1)
+        poses_a = np.asarray(poses, float).reshape(-1, 3)
+        ids = list(person_ids)
+        xy = np.asarray(person_xy, float).reshape(-1, 2)
+        vxy = np.asarray(person_vxy, float).reshape(-1, 2)
+        ends = np.cumsum(np.asarray(counts, np.int64)).tolist()
+        if len(ends) != len(times) or (ends and ends[-1] != len(ids)):
+            raise ValueError(f"FusionPerception.process_rows: {len(times)} steps with "
+                             f"{ends[-1] if ends else 0} rows in counts, got {len(ids)} ids")
+        snaps, a = [], 0
+        for i, b in enumerate(ends):
+            snaps.append((float(times[i]), poses_a[i], ids[a:b], xy[a:b], vxy[a:b], None))
+            a = b
+        return self._process(snaps)
+
+    def _process(self, snaps: list[tuple]) -> list[Tracks]:
+        """The batches of ``snaps`` (``(t, pose, ids, xy, vxy, kind)`` per step)."""
         results: list[Tracks] = []
         i = 0
         if self._prev is None and snaps:

@@ -50,6 +50,25 @@ def add_noise(range_m, code, z, sigma_m, uniform, dropout_prob, reach_m, label_n
 
 
 @numba.njit(**JIT)
+def noisy_returns(rng, range_m, lab, n_building_segments, n_segments, n_circles, person_row,
+                  sigma_m, dropout_prob, reach_m, label_none, label_building, label_clutter):
+    """:func:`label_returns`, then :func:`add_noise` with its draws made here: ``z`` from
+    ``rng.standard_normal(range_m.shape)``, then ``uniform`` from ``rng.random(range_m.shape)``.
+
+    numba's ``Generator`` methods run numpy's algorithms (ziggurat normals, 53-bit doubles) on
+    the generator's own bit stream, so the draws, and the stream left behind, are numpy's;
+    here they skip numpy's per-call overhead and its slower normal loop. Returns the noisy
+    ranges (m) and the codes.
+    """
+    code = label_returns(lab, n_building_segments, n_segments, n_circles, person_row,
+                         label_none, label_building, label_clutter)
+    nf, nb = range_m.shape
+    z = rng.standard_normal(nf * nb).reshape(nf, nb)
+    u = rng.random(nf * nb).reshape(nf, nb)
+    return add_noise(range_m, code, z, sigma_m, u, dropout_prob, reach_m, label_none), code
+
+
+@numba.njit(**JIT)
 def free_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw, origin_xy, resolution_m,
                 occupied):
     """Map-frame points of the finite returns that fall outside occupied static-map cells.

@@ -182,6 +182,32 @@ def test_compiled_lidar_measure_and_points_equal_reference(body):
         _same(x, y)
 
 
+def test_noisy_returns_draw_numpys_stream_and_leave_it_where_numpy_does():
+    """The LIDAR noise drawn inside the kernel (numba's Generator methods on the generator's
+    own bit stream) equals numpy's draws, including the ziggurat's rare tail and wedge
+    branches (about 1 draw in 100, so thousands here), and the generator continues as it
+    would after numpy's draws."""
+    from fusion.kernels.lidar import add_noise, label_returns, noisy_returns
+
+    rng = np.random.default_rng(21)
+    nf, nb = 400, 541
+    range_m = np.where(rng.random((nf, nb)) < 0.4, rng.uniform(0.5, 60, (nf, nb)), np.inf)
+    lab = np.where(np.isfinite(range_m), rng.integers(0, 40, (nf, nb)), -1)
+    prow = rng.integers(0, 7, 20)
+    args = (12, 25, 5, prow)
+    ref_rng, new_rng = np.random.default_rng(8), np.random.default_rng(8)
+    code = label_returns(lab, *args, -1, -2, -3)
+    z = ref_rng.standard_normal((nf, nb))
+    u = ref_rng.random((nf, nb))
+    ref = add_noise(range_m, code, z, 0.02, u, 0.01, 30.0, -1)
+    new, new_code = noisy_returns(new_rng, range_m, lab, *args, 0.02, 0.01, 30.0, -1, -2, -3)
+    _same(ref, new)
+    _same(code, new_code)
+    assert (np.abs(z) > 3.4426).any()  # the tail beyond the ziggurat's last layer was drawn
+    _same(ref_rng.standard_normal(1000), new_rng.standard_normal(1000))
+    assert ref_rng.bit_generator.state == new_rng.bit_generator.state
+
+
 # ----------------------------------------------------------------------------- cameras
 def test_compiled_camera_detect_equals_reference():
     _, _, world = _random_world(6)
@@ -351,6 +377,39 @@ def test_compiled_pipeline_equals_reference_with_noise():
     pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
     pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
+
+
+@pytest.mark.parametrize("compiled", [False, True])
+def test_process_rows_equals_process(compiled):
+    """Stacked rows (ids as a list, the arrays of many steps in one) give the same tracks,
+    truth and sensor tables as per-step arrays, batch for batch and draw for draw."""
+    times, poses, ids, xy, vxy, bld, clu = _straight_scene()
+    # Persons come and go (an empty step, too), so batches gather different id sets.
+    keep = [np.arange(len(i)) % 3 != k % 3 if k != 20 else np.zeros(len(i), bool)
+            for k, i in enumerate(ids)]
+    ids = [i[m] for i, m in zip(ids, keep, strict=True)]
+    xy = [a[m] for a, m in zip(xy, keep, strict=True)]
+    vxy = [a[m] for a, m in zip(vxy, keep, strict=True)]
+    cfg = FusionPerceptionConfig()
+    runs = []
+    for stacked in (False, True):
+        p = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(4),
+                                         compiled=compiled)
+        for a, b in ((0, 12), (12, 13), (13, 37), (37, len(times))):
+            if stacked:
+                p.process_rows(times[a:b], poses[a:b], [len(i) for i in ids[a:b]],
+                               [str(x) for i in ids[a:b] for x in i],
+                               np.concatenate(xy[a:b]), np.concatenate(vxy[a:b]))
+            else:
+                p.process(times[a:b], poses[a:b], ids[a:b], xy[a:b], vxy[a:b])
+        runs.append(p)
+    a, b = runs
+    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
+    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
+    assert len(a.history()) > 50 and a.final_hits("df").max() > 0
+    with pytest.raises(ValueError, match="counts"):
+        b.process_rows([99.0], [poses[0]], [2], ["p0"], xy[0][:1], vxy[0][:1])
 
 
 def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
