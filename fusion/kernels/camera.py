@@ -253,6 +253,40 @@ def assemble(frame, kind, src, ok, u, noise, detect_near, exp_z, person_scale, l
 
 
 @numba.njit(**JIT)
+def draw_and_assemble(rng, frame, kind, src, ok, u, detect_near, exp_z, person_scale,
+                      lookalike_p, false_per_frame, width_px, false_range_lo_m,
+                      false_range_hi_m, pixel_sigma_px, fx0, halfwidth_m, n_frames, box_false):
+    """The detector's draws and :func:`assemble` with noise, in one call.
+
+    The draws are the reference's, in its order (numba's ``Generator`` methods run numpy's
+    algorithms on the generator's own bit stream): camera by camera ``random(targets)``, then
+    with false boxes ``poisson(false_per_frame, n_frames)`` and, when any, ``uniform(0,
+    width_px, total)`` and ``uniform(lo, hi, total)``; after the boxes are assembled,
+    ``normal(0, pixel_sigma_px, (boxes, 3))`` for :func:`add_pixel_noise`.
+    """
+    nc, n = ok.shape
+    uniform = np.empty((nc, n))
+    n_false = np.zeros((nc, n_frames), np.int64)
+    false_u = np.empty(0)
+    false_range = np.empty(0)
+    for j in range(nc):
+        uniform[j] = rng.random(n)
+        if false_per_frame > 0:
+            n_false[j] = rng.poisson(false_per_frame, n_frames)
+            tot = n_false[j].sum()
+            if tot:
+                false_u = np.concatenate((false_u, rng.uniform(0.0, width_px, tot)))
+                false_range = np.concatenate(
+                    (false_range, rng.uniform(false_range_lo_m, false_range_hi_m, tot)))
+    fr, cm, out_u, tr = assemble(frame, kind, src, ok, u, True, detect_near, exp_z,
+                                 person_scale, lookalike_p, uniform, n_false, false_u,
+                                 false_range, fx0, halfwidth_m, width_px, n_frames, box_false)
+    if len(out_u) and pixel_sigma_px > 0:
+        out_u = add_pixel_noise(out_u, rng.normal(0.0, pixel_sigma_px, (len(out_u), 3)))
+    return fr, cm, out_u, tr
+
+
+@numba.njit(**JIT)
 def add_pixel_noise(u, noise):
     """``np.sort(u + noise, axis=1)`` for (m, 3) arrays."""
     m = len(u)
@@ -354,31 +388,21 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     fx0 = c.fx_px
     u, ok, z = image_columns(np.tan(ang), fx0 * cal.focal_scale, float(c.width_px), ok, r,
                              float(c.detect_range50_m), float(c.detect_range_scale_m))
-    # The detector's draws, camera by camera in the reference's order.
-    uniform = np.empty((nc, nt))
-    n_false = np.zeros((nc, nf), np.int64)
-    false_u, false_range = [], []
+    scale = np.ascontiguousarray(person_scale, f64)
+    look_p = np.ascontiguousarray(lookalike_p, f64)
     if noise:
-        exp_z = np.exp(z)
-        for j in range(nc):
-            uniform[j] = rng.random(nt)
-            if c.false_boxes_per_frame > 0:
-                n_false[j] = rng.poisson(c.false_boxes_per_frame, nf)
-                tot = int(n_false[j].sum())
-                if tot:
-                    false_u.append(rng.uniform(0, c.width_px, tot))
-                    false_range.append(rng.uniform(*FALSE_BOX_RANGE_M, tot))
+        # The detector's draws, camera by camera in the reference's order, in the kernel.
+        lo, hi = FALSE_BOX_RANGE_M
+        fr, cm, u, tr = draw_and_assemble(
+            rng, tgt_frame, tgt_kind, tgt_src, ok, u, float(c.detect_prob_near), np.exp(z),
+            scale, look_p, float(c.false_boxes_per_frame), float(c.width_px), float(lo),
+            float(hi), float(c.pixel_sigma_px), fx0, float(c.person_halfwidth_m), nf,
+            BOX_FALSE)
     else:
-        exp_z = z
-    fr, cm, u, tr = assemble(
-        tgt_frame, tgt_kind, tgt_src, ok, u, bool(noise), float(c.detect_prob_near), exp_z,
-        np.ascontiguousarray(person_scale, f64), np.ascontiguousarray(lookalike_p, f64),
-        uniform, n_false,
-        np.concatenate(false_u) if false_u else np.zeros(0),
-        np.concatenate(false_range) if false_range else np.zeros(0), fx0,
-        float(c.person_halfwidth_m), float(c.width_px), nf, BOX_FALSE)
-    if noise and len(u) and c.pixel_sigma_px > 0:
-        u = add_pixel_noise(u, rng.normal(0.0, c.pixel_sigma_px, u.shape))
+        fr, cm, u, tr = assemble(
+            tgt_frame, tgt_kind, tgt_src, ok, u, False, float(c.detect_prob_near), z, scale,
+            look_p, np.empty((nc, nt)), np.zeros((nc, nf), np.int64), np.zeros(0),
+            np.zeros(0), fx0, float(c.person_halfwidth_m), float(c.width_px), nf, BOX_FALSE)
     origin, arg = back_project_origin(believed_pose, fr, u, float(c.mount_x_m),
                                       float(c.mount_y_m), float(c.width_px), fx0)
     bearing = back_project_bearing(believed_pose, fr, cm, rig._yaw, np.arctan(arg))
