@@ -94,7 +94,8 @@ class FusionBridge:
             ids, xy, speed, yaw = stack_nearby([b[2] for b in buf])
             vxy = np.column_stack([speed * np.cos(yaw), speed * np.sin(yaw)])
             self.perceptions[vid].process_rows([b[0] for b in buf], [b[1] for b in buf],
-                                               [len(b[2]) for b in buf], ids, xy, vxy)
+                                               [len(b[2]) for b in buf], ids, xy, vxy,
+                                               online=False)
             buf.clear()
 
     def finish(self) -> pd.DataFrame:

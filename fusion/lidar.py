@@ -150,12 +150,26 @@ class Lidar:
         """
         c = self.config
         pf = np.asarray(person_frame, np.int64).reshape(-1)
-        t_s = np.asarray(t_s, float).reshape(-1)
-        phase = (np.zeros(len(pf)) if person_phase_rad is None
-                 else np.asarray(person_phase_rad, float))
-        pc, prow = person_circles(c, person_xy, person_vxy, t_s[pf] if len(pf) else pf, phase)
-        circles = np.vstack([world.circles, pc])
-        circle_frame = np.concatenate([np.full(len(world.circles), -1, np.int64), pf[prow]])
+        nw = len(world.circles)
+        if c.body == "circle":
+            # person_circles stacked under the world's circles, filled in place
+            xy = np.asarray(person_xy, float).reshape(-1, 2)
+            circles = np.empty((nw + len(xy), 3))
+            circles[:nw] = world.circles
+            circles[nw:, :2] = xy
+            circles[nw:, 2] = c.body_radius_m
+            circle_frame = np.empty(nw + len(xy), np.int64)
+            circle_frame[:nw] = -1
+            circle_frame[nw:] = pf
+            prow = np.arange(len(xy))
+        else:
+            t_s = np.asarray(t_s, float).reshape(-1)
+            phase = (np.zeros(len(pf)) if person_phase_rad is None
+                     else np.asarray(person_phase_rad, float))
+            pc, prow = person_circles(c, person_xy, person_vxy, t_s[pf] if len(pf) else pf,
+                                      phase)
+            circles = np.vstack([world.circles, pc])
+            circle_frame = np.concatenate([np.full(nw, -1, np.int64), pf[prow]])
         step = np.radians(c.resolution_deg)
         reach = c.max_range_m if max_range_m is None else min(max_range_m, c.max_range_m)
         if self.compiled:

@@ -8,6 +8,8 @@ used for the LIDAR map-frame transform, the static-map filter and the camera pro
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from fusion.config import LocalizationConfig
@@ -73,9 +75,11 @@ class LocalizationError:
             err = np.vstack([e0, rest])
         else:
             dt = g[1] - g[0] if len(g) > 1 else g[0] - self._t_last
-            rho = np.exp(-dt / c.correlation_s)
+            # numpy's exp of a scalar, then Python's float arithmetic: the same libm pow and
+            # correctly rounded square root as numpy's scalars, without their overhead.
+            rho = float(np.exp(-dt / c.correlation_s))
             xi = self.rng.normal(0.0, 1.0, (len(g), 3))
-            err = self._ar1(xi * sig * np.sqrt(1 - rho**2), rho * self._e_last, -rho)
+            err = self._ar1(xi * sig * math.sqrt(1 - rho**2), rho * self._e_last, -rho)
             start_t, start_e = self._t_last, self._e_last
         tt = np.concatenate([[start_t], g]) if self._t_last is not None else g
         ee = np.vstack([start_e, err]) if self._t_last is not None else err

@@ -500,6 +500,7 @@ class FusionPerception:
         person_ids: Sequence[str],
         person_xy: np.ndarray,
         person_vxy: np.ndarray,
+        online: bool = True,
     ) -> list[Tracks]:
         """:meth:`process` with the steps' persons stacked: the same result, with one array
         per quantity instead of small arrays per step (what a loop that buffers SUMO's
@@ -517,11 +518,14 @@ class FusionPerception:
             Person ids, step by step.
         person_xy, person_vxy : (sum(counts), 2) float arrays
             True positions (m) and velocities (m/s), step by step.
+        online : bool
+            False: make no online tracks and return an empty list (the history and the
+            tables are the same), for a caller that reads only :meth:`tracks_table`.
 
         Returns
         -------
         list of Tracks
-            Online tracks at every step time.
+            Online tracks at every step time (none when not ``online``).
         """
         times = np.asarray(times_s, float).reshape(-1)
         poses_a = np.asarray(poses, float).reshape(-1, 3)
@@ -536,15 +540,16 @@ class FusionPerception:
         for i, b in enumerate(ends):
             snaps.append((float(times[i]), poses_a[i], ids[a:b], xy[a:b], vxy[a:b], None))
             a = b
-        return self._process(snaps)
+        return self._process(snaps, online)
 
-    def _process(self, snaps: list[tuple]) -> list[Tracks]:
+    def _process(self, snaps: list[tuple], online: bool = True) -> list[Tracks]:
         """The batches of ``snaps`` (``(t, pose, ids, xy, vxy, kind)`` per step)."""
         results: list[Tracks] = []
         i = 0
         if self._prev is None and snaps:
             self._prev = snaps[0]
-            results.append(Tracks.empty(snaps[0][0]))
+            if online:
+                results.append(Tracks.empty(snaps[0][0]))
             i = 1
         while i < len(snaps):
             t0 = self._prev[0]
@@ -555,7 +560,7 @@ class FusionPerception:
                 raise ValueError(f"FusionPerception: times must increase, got {snaps[i][0]} "
                                  f"after {t0}")
             batch = _SnapshotBatch.of([self._prev, *snaps[i:j + 1]], self.lidar.compiled)
-            results.extend(self._batch(batch))
+            results.extend(self._batch(batch, online))
             self._prev = snaps[j]
             i = j + 1
         return results
@@ -607,7 +612,7 @@ class FusionPerception:
                              "yaw_rad": a[:, 3]})
 
     # ----------------------------------------------------------------- one batch
-    def _batch(self, batch: _SnapshotBatch) -> list[Tracks]:
+    def _batch(self, batch: _SnapshotBatch, online: bool = True) -> list[Tracks]:
         """Every sensor frame between a batch's first and last snapshot, in named steps."""
         kl, tl = _frame_times(batch.t[0], batch.t[-1], self.lidar.config.rate_hz)
         _, tc = _frame_times(batch.t[0], batch.t[-1], self.cameras.config.rate_hz)
@@ -624,7 +629,8 @@ class FusionPerception:
         obs_step = (obs_step[np.searchsorted(kl, clusters.k)] if len(clusters.k)
                     else np.zeros(0, np.int64))
         return self.tracker.update(batch.t[1:], obs_step, clusters.id, clusters.xy,
-                                   clusters.vxy, clusters.n, self.clusterer.n_ids, events)
+                                   clusters.vxy, clusters.n, self.clusterer.n_ids, events,
+                                   online)
 
     def _scan(self, batch: _SnapshotBatch, kl: np.ndarray, tl: np.ndarray, err_l: np.ndarray):
         """Cast the batch's LIDAR scans from the true pose; return the frames and their
@@ -682,7 +688,10 @@ class FusionPerception:
                 ret = np.zeros(npers * n_out, np.int64)
             ret = ret.reshape(npers, n_out)
         lid = _mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m, self.lidar.compiled)
-        self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
+        sensor = np.empty((n_out, 4))
+        sensor[:, 0] = batch.t[1:]
+        sensor[:, 1:] = lid[1:]
+        self._sensor.append(sensor)
         # Step by step, the pedestrians present at each step (ascending rows).
         step, rows = np.nonzero(batch.present[:, 1:].T)
         if (batch.kind != AGENT_PEDESTRIAN).any():

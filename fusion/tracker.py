@@ -120,6 +120,7 @@ class HitTracker:
         obs_n: np.ndarray,
         n_ids: int,
         events: Mapping[str, HitEvents],
+        online: bool = True,
     ) -> list[Tracks]:
         """Take a batch of cluster observations and hits; return the online tracks per step.
 
@@ -139,12 +140,16 @@ class HitTracker:
             Cluster ids handed out so far (ids are ``0..n_ids-1``).
         events : mapping of method name to HitEvents
             This batch's hits; a missing method got none.
+        online : bool
+            False: record the batch only and return no tracks (for a caller that reads the
+            history afterwards).
 
         Returns
         -------
         list of Tracks
             Per output step, the clusters observed in it whose cumulative hits of
-            ``confirm_method`` have reached ``hit_threshold``, sorted by id.
+            ``confirm_method`` have reached ``hit_threshold``, sorted by id (empty when not
+            ``online``).
         """
         self._grow(n_ids)
         n_out = len(step_times_s)
@@ -161,7 +166,8 @@ class HitTracker:
             sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
             o_out, o_id = obs_step[sel], obs_id[sel]
             cum = self._cumulative(o_id, o_out, n_out, events)
-        return self._record(step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum)
+        return self._record(step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum,
+                            online)
 
     def _cumulative(self, o_id, o_out, n_out, events):
         cum = {}
@@ -176,7 +182,8 @@ class HitTracker:
                 cum[name] = base
         return cum
 
-    def _record(self, step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum):
+    def _record(self, step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum,
+                online=True):
         n_out = len(step_times_s)
         rec = {"time_s": step_times_s[o_out], "track_id": o_id, "x_m": obs_xy[sel, 0],
                "y_m": obs_xy[sel, 1], "vx_mps": obs_vxy[sel, 0], "vy_mps": obs_vxy[sel, 1],
@@ -184,6 +191,8 @@ class HitTracker:
         for name in self.methods:
             rec[f"hits_{name}"] = cum[name]
         self._hist.append(rec)
+        if not online:
+            return []
         conf = cum[self.confirm_method] >= self.hit_threshold
         # The selected rows are sorted by (step, id): each step's confirmed tracks are a slice.
         s = sel[conf]

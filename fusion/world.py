@@ -156,7 +156,8 @@ class StaticWorld:
         (:func:`fusion.kernels.world.near_masks`), same selection.
         """
         xy = np.asarray(xy, float).reshape(-1, 2)
-        c = xy.mean(axis=0)
+        # xy.mean(axis=0) without its Python wrapper: the same sum and the same division
+        c = np.add.reduce(xy, axis=0) / len(xy) if len(xy) else xy.mean(axis=0)
         if compiled and len(xy):
             from fusion.kernels.world import near_masks
 
