@@ -147,19 +147,20 @@ def _beams(lo, hi, start_rad, step_rad, n_beams, tol):
 
 
 @numba.njit(**JIT)
-def _test_interval(f, p, lo, hi, sxy, syaw, start_rad, step_rad, n_beams, max_range_m, seg,
+def _test_interval(f, g, p, lo, hi, sxy, syaw, start_rad, step_rad, n_beams, max_range_m, seg,
                    cir, ns, tol, eps, cos_t, sin_t, done, rng, lab):
     i0, i1 = _beams(lo, hi, start_rad, step_rad, n_beams, tol)
     ox = sxy[f, 0]
     oy = sxy[f, 1]
     for b in range(i0, i1 + 1):
-        if not done[f, b]:
+        # Beam directions are shared by the frames of one heading (row g of the tables).
+        if not done[g, b]:
             ang = syaw[f] + (start_rad + b * step_rad)
-            cos_t[f, b] = math.cos(ang)
-            sin_t[f, b] = math.sin(ang)
-            done[f, b] = True
-        dx = cos_t[f, b]
-        dy = sin_t[f, b]
+            cos_t[g, b] = math.cos(ang)
+            sin_t[g, b] = math.sin(ang)
+            done[g, b] = True
+        dx = cos_t[g, b]
+        dy = sin_t[g, b]
         if p < ns:
             t = _segment_t(ox, oy, dx, dy, seg[p, 0], seg[p, 1], seg[p, 2], seg[p, 3], eps)
         else:
@@ -174,16 +175,45 @@ def _test_interval(f, p, lo, hi, sxy, syaw, start_rad, step_rad, n_beams, max_ra
 
 
 @numba.njit(**JIT)
-def _cast(sxy, syaw, start_rad, step_rad, n_beams, max_range_m, seg, cir, seg_f, seg_s,
-          seg_at0, seg_at1, cir_f, cir_c, cir_dist, cir_at, cir_asin, no_hit, tol, eps):
-    """Nearest hit per beam over the culled segment and circle pairs (reference order)."""
+def _heading_groups(yaw_bits):
+    """Group of each frame: frames whose headings have the same bits share one (a vehicle
+    driving straight keeps its yaw exactly, frame after frame); and the number of groups."""
+    nf = len(yaw_bits)
+    grp = np.empty(nf, np.int64)
+    ng = 0
+    for f in range(nf):
+        g = -1
+        if f and yaw_bits[f] == yaw_bits[f - 1]:
+            g = grp[f - 1]
+        else:
+            for h in range(f):
+                if yaw_bits[h] == yaw_bits[f]:
+                    g = grp[h]
+                    break
+        if g < 0:
+            g = ng
+            ng += 1
+        grp[f] = g
+    return grp, ng
+
+
+@numba.njit(**JIT)
+def _cast(sxy, syaw, yaw_bits, start_rad, step_rad, n_beams, max_range_m, seg, cir, seg_f,
+          seg_s, seg_at0, seg_at1, cir_f, cir_c, cir_dist, cir_at, cir_asin, no_hit, tol, eps):
+    """Nearest hit per beam over the culled segment and circle pairs (reference order).
+
+    A beam's direction ``(cos, sin)(yaw + beam angle)`` is computed once per heading: frames
+    whose yaw has the same bits (``yaw_bits``, the yaws viewed as integers) have the same
+    beam angles, bit for bit, and so the same directions.
+    """
     nf = len(sxy)
     ns = len(seg)
     rng = np.full((nf, n_beams), np.inf)
     lab = np.full((nf, n_beams), no_hit, np.int64)
-    cos_t = np.empty((nf, n_beams))
-    sin_t = np.empty((nf, n_beams))
-    done = np.zeros((nf, n_beams), np.bool_)
+    grp, ng = _heading_groups(yaw_bits)
+    cos_t = np.empty((ng, n_beams))
+    sin_t = np.empty((ng, n_beams))
+    done = np.zeros((ng, n_beams), np.bool_)
     # Segments: angular interval of both ends, swapped when it wraps through +-pi.
     m = len(seg_f)
     s_lo = np.empty(m)
@@ -240,7 +270,7 @@ def _cast(sxy, syaw, start_rad, step_rad, n_beams, max_range_m, seg, cir, seg_f,
                     hi = np.pi
                 else:
                     lo = -np.pi
-                _test_interval(f, p, lo, hi, sxy, syaw, start_rad, step_rad, n_beams,
+                _test_interval(f, grp[f], p, lo, hi, sxy, syaw, start_rad, step_rad, n_beams,
                                max_range_m, seg, cir, ns, tol, eps, cos_t, sin_t, done, rng,
                                lab)
     return rng, lab
@@ -285,6 +315,6 @@ def cast_scans(
     else:
         cir_f = cir_c = np.zeros(0, np.int64)
         dist = at = asin = np.zeros(0)
-    return _cast(sxy, syaw, float(start_rad), float(step_rad), int(n_beams), float(max_range_m),
-                 seg, cir, seg_f, seg_s, at0, at1, cir_f, cir_c, dist, at, asin, NO_HIT,
-                 _BEAM_TOL, _EPS)
+    return _cast(sxy, syaw, syaw.view(np.int64), float(start_rad), float(step_rad),
+                 int(n_beams), float(max_range_m), seg, cir, seg_f, seg_s, at0, at1, cir_f,
+                 cir_c, dist, at, asin, NO_HIT, _BEAM_TOL, _EPS)

@@ -156,6 +156,32 @@ def test_compiled_cast_equals_reference_including_ties_and_wraps():
     assert (l_ref == len(world.segments) - 1).any()  # the duplicated edge won some ties
 
 
+def test_compiled_cast_shares_beam_directions_only_between_equal_headings():
+    """Frames with the same yaw bits (adjacent or not) share their beam directions; a yaw one
+    ulp away, or -0.0 beside 0.0, gets its own; the scans are the reference's either way."""
+    rng = np.random.default_rng(14)
+    _, _, world = _random_world(14)
+    a, b = 0.7, -2.9
+    syaw = np.array([a, a, b, a, np.nextafter(a, 4.0), b, b, 0.0, -0.0, a, 0.0, np.pi, np.pi])
+    nf = len(syaw)
+    sxy = rng.uniform(-15, 15, (nf, 2))
+    person = np.c_[rng.uniform(-20, 20, (40, 2)), np.full(40, 0.22)]
+    circles = np.vstack([world.circles, person])
+    cf = np.r_[np.full(len(world.circles), -1), rng.integers(0, nf, 40)]
+    lc = LidarConfig()
+    args = (sxy, syaw, -np.radians(lc.fov_deg) / 2, np.radians(lc.resolution_deg), lc.n_beams,
+            30.0, world.segments, circles, cf, world.one_sided)
+    r_ref, l_ref = cast_scans(*args)
+    r_new, l_new = cast_scans_compiled(*args)
+    _same(r_ref, r_new)
+    _same(l_ref, l_new)
+    assert np.isfinite(r_ref).sum() > 1000
+    from fusion.kernels.raycast import _heading_groups
+
+    grp, ng = _heading_groups(syaw.view(np.int64))
+    assert grp.tolist() == [0, 0, 1, 0, 2, 1, 1, 3, 4, 0, 3, 5, 5] and ng == 6
+
+
 @pytest.mark.parametrize("body", ["circle", "legs"])
 def test_compiled_lidar_measure_and_points_equal_reference(body):
     blds, _, world = _random_world(5)
