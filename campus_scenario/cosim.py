@@ -12,9 +12,11 @@ scenario (without the online shuttle control) opens in sumo-gui or runs with ``s
 
 from __future__ import annotations
 
+import gc
 import shutil
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -476,6 +478,28 @@ class CoSimulation:
         return True
 
 
+#: Allocations between two collections of the youngest generation during the loop (Python's
+#: default is 700): each step makes a few hundred short-lived containers and hardly any
+#: reference cycles, so collecting that often only costs time.
+LOOP_GC_THRESHOLD = 50_000
+
+
+@contextmanager
+def _loop_gc() -> Iterator[None]:
+    """Garbage collection for the loop: everything alive before it (modules, the network, the
+    scenario) is frozen out of the collector's passes, and young objects are collected every
+    :data:`LOOP_GC_THRESHOLD` allocations; both are restored afterwards. Only when objects are
+    freed changes, never what a run computes."""
+    old = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(max(old[0], LOOP_GC_THRESHOLD), *old[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*old)
+        gc.unfreeze()
+
+
 def simulate(
     cfg: ScenarioConfig,
     net: PedestrianNetwork,
@@ -540,7 +564,8 @@ def simulate(
                      seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
         loop.counters = layout
-        completed = loop.run(s, n_steps, progress, t_end, stop, tick)
+        with _loop_gc():
+            completed = loop.run(s, n_steps, progress, t_end, stop, tick)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
         sumo_wall = s.sumo_step_wall_s
