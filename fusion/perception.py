@@ -71,7 +71,7 @@ from fusion.association import (
     pair_boxes_with_clusters,
 )
 from fusion.camera import AGENT_PEDESTRIAN, Calibration, CameraRig, DetectorStreaks
-from fusion.config import FusionPerceptionConfig
+from fusion.config import FusionPerceptionConfig, StaticMapConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.frames import mount_pose
 from fusion.lidar import Lidar, free_points
@@ -91,6 +91,26 @@ _GOLDEN_ANGLE_RAD = 2.399963
 #: Extra radius (m) of the static world kept around the LIDAR for a batch: the cameras range
 #: from their own centre, which sits up to 0.8 m behind the LIDAR with the default mounts.
 _CULL_MARGIN_M = 1.0
+
+
+#: Static maps already rasterised in this process, by (buildings, static-map config): a study
+#: runs many perceptions on one map, and rasterising it costs a fifth of a second.
+_STATIC_MAPS: dict[tuple, OccupancyGrid] = {}
+#: At most this many maps are kept.
+_STATIC_MAPS_KEPT = 4
+
+
+def _static_map(buildings: tuple[Polygon, ...], config: StaticMapConfig) -> OccupancyGrid:
+    """:func:`fusion.static_map.rasterize` of ``buildings``, once per process (the same grid:
+    the perception only reads it)."""
+    key = (buildings, config)
+    grid = _STATIC_MAPS.get(key)
+    if grid is None:
+        grid = rasterize(buildings, config)
+        if len(_STATIC_MAPS) >= _STATIC_MAPS_KEPT:
+            _STATIC_MAPS.pop(next(iter(_STATIC_MAPS)))
+        _STATIC_MAPS[key] = grid
+    return grid
 
 
 def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]:
@@ -396,7 +416,7 @@ class FusionPerception:
         return cls(
             Lidar(config.lidar, r_lidar, compiled=compiled),
             CameraRig(config.camera, calibration, r_cam, compiled=compiled),
-            rasterize(buildings, config.static_map),
+            _static_map(tuple(buildings), config.static_map),
             dm,
             assoc,
             tracker,

@@ -332,9 +332,13 @@ def back_project_bearing(believed_pose, frame, camera, yaw_rad, b):
     return out
 
 
-def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, lookalike_xy,
-           rng, noise, body_radius_m, person_scale, lookalike_p):
-    """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes)."""
+def _constants(rig) -> dict:
+    """What :func:`detect` needs of ``rig`` besides the frames: its config's numbers as floats,
+    the true camera mounts and focal lengths, and the module constants. Worked out once per
+    rig and kept on it (again when its config or calibration object is replaced)."""
+    kept = getattr(rig, "_kernel_constants", None)
+    if kept is not None and kept[0] is rig.config and kept[1] is rig.calibration:
+        return kept[2]
     from fusion.camera import (
         BOX_FALSE,
         BOX_LOOKALIKE,
@@ -348,8 +352,36 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     )
     from fusion.raycast import _EPS
 
-    c = rig.config
-    cal = rig.calibration
+    c, cal = rig.config, rig.calibration
+    f64 = np.float64
+    lo, hi = FALSE_BOX_RANGE_M
+    k = {
+        "mount_x_m": float(c.mount_x_m), "mount_y_m": float(c.mount_y_m),
+        "max_range_m": float(c.max_range_m), "halfwidth_m": float(c.person_halfwidth_m),
+        "width_px": float(c.width_px), "detect_near": float(c.detect_prob_near),
+        "range50_m": float(c.detect_range50_m), "range_scale_m": float(c.detect_range_scale_m),
+        "false_per_frame": float(c.false_boxes_per_frame), "false_lo_m": float(lo),
+        "false_hi_m": float(hi), "pixel_sigma_px": float(c.pixel_sigma_px),
+        "half_fov_rad": float(np.radians(c.hfov_deg) / 2), "fx0": c.fx_px,
+        # true mounts and focal lengths of the cameras (nominal + calibration error)
+        "mx": np.ascontiguousarray(c.mount_x_m + cal.xy_err_m[:, 0], f64),
+        "my": np.ascontiguousarray(c.mount_y_m + cal.xy_err_m[:, 1], f64),
+        "fx": np.ascontiguousarray(c.fx_px * cal.focal_scale, f64),
+        "yaw_err_rad": np.ascontiguousarray(cal.yaw_err_rad, f64),
+        "fractions": np.array(VISIBILITY_RAY_FRACTIONS, f64),
+        "box_false": BOX_FALSE, "box_lookalike": BOX_LOOKALIKE,
+        "max_edge_rad": MAX_EDGE_ANGLE_RAD, "min_range_m": MIN_TARGET_RANGE_M,
+        "min_visible": MIN_VISIBLE_RAYS, "clearance_m": TARGET_CLEARANCE_M, "eps": _EPS,
+        "Boxes": Boxes,
+    }
+    rig._kernel_constants = (rig.config, rig.calibration, k)
+    return k
+
+
+def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, lookalike_xy,
+           rng, noise, body_radius_m, person_scale, lookalike_p):
+    """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes)."""
+    k = _constants(rig)
     f64 = np.float64
     true_pose = np.ascontiguousarray(true_pose, f64).reshape(-1, 3)
     believed_pose = np.ascontiguousarray(believed_pose, f64).reshape(-1, 3)
@@ -360,9 +392,9 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     if noise and rng is None:
         raise ValueError("CameraRig.detect: rng is required when noise=True")
     tgt_frame, tgt_xy, tgt_kind, tgt_src, o, v, rng_m = targets(
-        true_pose, pf, pxy, look, float(c.mount_x_m), float(c.mount_y_m), float(c.max_range_m),
-        MIN_TARGET_RANGE_M, BOX_LOOKALIKE)
-    half = np.arcsin(np.minimum(1.0, c.person_halfwidth_m / rng_m))
+        true_pose, pf, pxy, look, k["mount_x_m"], k["mount_y_m"], k["max_range_m"],
+        k["min_range_m"], k["box_lookalike"])
+    half = np.arcsin(np.minimum(1.0, k["halfwidth_m"] / rng_m))
     brg = np.arctan2(v[:, 1], v[:, 0])
     circles = np.empty((len(pxy), 3))
     circles[:, :2] = pxy
@@ -370,40 +402,34 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     own = np.where(tgt_kind >= 0, tgt_kind, -1)
     vis = visible(o, rng_m, brg, half, tgt_frame, own,
                   np.ascontiguousarray(segments, f64).reshape(-1, 4), circles, pf,
-                  np.array(VISIBILITY_RAY_FRACTIONS, f64), TARGET_CLEARANCE_M, MIN_VISIBLE_RAYS,
-                  nf, _EPS)
+                  k["fractions"], k["clearance_m"], k["min_visible"], nf, k["eps"])
     tgt_frame, tgt_xy, tgt_kind, tgt_src = (tgt_frame[vis], tgt_xy[vis], tgt_kind[vis],
                                             tgt_src[vis])
     nt = len(tgt_frame)
     # Every visible target in every camera's image: (camera, target) arrays; numpy evaluates
     # the arc tangents, arc sines, tangents and exponentials.
-    mx = c.mount_x_m + cal.xy_err_m[:, 0]
-    my = c.mount_y_m + cal.xy_err_m[:, 1]
-    vx, vy, r = camera_vectors(true_pose, tgt_frame, np.ascontiguousarray(tgt_xy), mx, my)
+    vx, vy, r = camera_vectors(true_pose, tgt_frame, np.ascontiguousarray(tgt_xy), k["mx"],
+                               k["my"])
     b, ratio = image_angles(np.arctan2(vy, vx), true_pose, tgt_frame, rig._yaw,
-                            np.ascontiguousarray(cal.yaw_err_rad, f64), r,
-                            float(c.person_halfwidth_m))
-    ang, ok = edge_angles(b, np.arcsin(ratio), float(np.radians(c.hfov_deg) / 2),
-                          MAX_EDGE_ANGLE_RAD)
-    fx0 = c.fx_px
-    u, ok, z = image_columns(np.tan(ang), fx0 * cal.focal_scale, float(c.width_px), ok, r,
-                             float(c.detect_range50_m), float(c.detect_range_scale_m))
+                            k["yaw_err_rad"], r, k["halfwidth_m"])
+    ang, ok = edge_angles(b, np.arcsin(ratio), k["half_fov_rad"], k["max_edge_rad"])
+    fx0 = k["fx0"]
+    u, ok, z = image_columns(np.tan(ang), k["fx"], k["width_px"], ok, r, k["range50_m"],
+                             k["range_scale_m"])
     scale = np.ascontiguousarray(person_scale, f64)
     look_p = np.ascontiguousarray(lookalike_p, f64)
     if noise:
         # The detector's draws, camera by camera in the reference's order, in the kernel.
-        lo, hi = FALSE_BOX_RANGE_M
         fr, cm, u, tr = draw_and_assemble(
-            rng, tgt_frame, tgt_kind, tgt_src, ok, u, float(c.detect_prob_near), np.exp(z),
-            scale, look_p, float(c.false_boxes_per_frame), float(c.width_px), float(lo),
-            float(hi), float(c.pixel_sigma_px), fx0, float(c.person_halfwidth_m), nf,
-            BOX_FALSE)
+            rng, tgt_frame, tgt_kind, tgt_src, ok, u, k["detect_near"], np.exp(z), scale,
+            look_p, k["false_per_frame"], k["width_px"], k["false_lo_m"], k["false_hi_m"],
+            k["pixel_sigma_px"], fx0, k["halfwidth_m"], nf, k["box_false"])
     else:
         fr, cm, u, tr = assemble(
-            tgt_frame, tgt_kind, tgt_src, ok, u, False, float(c.detect_prob_near), z, scale,
-            look_p, np.empty((nc, nt)), np.zeros((nc, nf), np.int64), np.zeros(0),
-            np.zeros(0), fx0, float(c.person_halfwidth_m), float(c.width_px), nf, BOX_FALSE)
-    origin, arg = back_project_origin(believed_pose, fr, u, float(c.mount_x_m),
-                                      float(c.mount_y_m), float(c.width_px), fx0)
+            tgt_frame, tgt_kind, tgt_src, ok, u, False, k["detect_near"], z, scale, look_p,
+            np.empty((nc, nt)), np.zeros((nc, nf), np.int64), np.zeros(0), np.zeros(0), fx0,
+            k["halfwidth_m"], k["width_px"], nf, k["box_false"])
+    origin, arg = back_project_origin(believed_pose, fr, u, k["mount_x_m"], k["mount_y_m"],
+                                      k["width_px"], fx0)
     bearing = back_project_bearing(believed_pose, fr, cm, rig._yaw, np.arctan(arg))
-    return Boxes(fr, cm, u, origin, bearing, tr)
+    return k["Boxes"](fr, cm, u, origin, bearing, tr)
