@@ -456,3 +456,22 @@ def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
     pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
     pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
     assert a.final_hits("df").max() > 0
+
+
+def test_static_map_is_rasterised_once_per_buildings_and_config():
+    """Perceptions on one map share one grid, equal to a fresh rasterisation; another config
+    or other buildings get their own."""
+    from fusion.perception import _static_map
+
+    blds = (box(0, 9, 30, 20), box(40, -22, 70, -9))
+    cfg = FusionPerceptionConfig()
+    a = FusionPerception.from_config(cfg, list(blds), None, np.random.default_rng(1))
+    b = FusionPerception.from_config(cfg, list(blds), None, np.random.default_rng(2))
+    assert a.static_filter is b.static_filter
+    fresh = rasterize(blds, cfg.static_map)
+    _same(a.static_filter.occupied, fresh.occupied)
+    _same(a.static_filter.origin_xy, fresh.origin_xy)
+    other = replace(cfg.static_map, dilation_m=cfg.static_map.dilation_m + 0.5)
+    assert _static_map(blds, other) is not a.static_filter
+    assert _static_map(blds, other).occupied.sum() > fresh.occupied.sum()
+    assert _static_map(blds[:1], cfg.static_map).occupied.sum() < fresh.occupied.sum()
