@@ -64,6 +64,17 @@ class LocalizationError:
             return np.zeros((len(g), 3)), np.zeros((len(q), 3))
         c = self.config
         sig = np.array([c.sigma_xy_m, c.sigma_xy_m, np.radians(c.sigma_yaw_deg)])
+        if self.compiled and self._t_last is not None and len(q):
+            # The steady state in one compiled call (the same arithmetic as below).
+            dt = g[1] - g[0] if len(g) > 1 else g[0] - self._t_last
+            rho = float(np.exp(-dt / c.correlation_s))
+            xi = self.rng.normal(0.0, 1.0, (len(g), 3))
+            from fusion.kernels.localization import ar1_step
+
+            err, qe = ar1_step(xi, sig, math.sqrt(1 - rho**2), self._e_last, rho,
+                               self._t_last, np.ascontiguousarray(g), np.ascontiguousarray(q))
+            self._t_last, self._e_last = float(g[-1]), err[-1].copy()
+            return err, qe
         if self._t_last is None:
             e0 = self.rng.normal(0.0, 1.0, 3) * sig
             xi = self.rng.normal(0.0, 1.0, (len(g) - 1, 3))

@@ -58,3 +58,27 @@ def interp_columns(q, xp, fp):
                 slope = (fp[j + 1, k] - fp[j, k]) / (xp[j + 1] - xp[j])
                 out[i, k] = slope * (x - xp[j]) + fp[j, k]
     return out
+
+
+@numba.njit(**JIT)
+def ar1_step(xi, sig, scale, e_last, rho, t_last, grid_t, query_t):
+    """One steady-state stretch of :meth:`fusion.localization.LocalizationError.sample`:
+    ``err = ar1(xi * sig * scale, rho * e_last, -rho)`` (products left to right, as numpy
+    evaluates them), then :func:`interp_columns` at ``query_t`` over the grid with the
+    previous stretch's last point ``(t_last, e_last)`` in front."""
+    n, m = xi.shape
+    x = np.empty((n, m))
+    for i in range(n):
+        for k in range(m):
+            x[i, k] = xi[i, k] * sig[k] * scale
+    z0 = np.empty(m)
+    for k in range(m):
+        z0[k] = rho * e_last[k]
+    err = ar1(x, z0, -rho)
+    tt = np.empty(n + 1)
+    tt[0] = t_last
+    tt[1:] = grid_t
+    ee = np.empty((n + 1, m))
+    ee[0] = e_last
+    ee[1:] = err
+    return err, interp_columns(query_t, tt, ee)
