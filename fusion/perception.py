@@ -712,6 +712,13 @@ class FusionPerception:
         sensor[:, 0] = batch.t[1:]
         sensor[:, 1:] = lid[1:]
         self._sensor.append(sensor)
+        if self.lidar.compiled:
+            from fusion.kernels.lidar import truth_rows
+
+            tt, rows, xy, ret_r, rr = truth_rows(batch.present, batch.kind, AGENT_PEDESTRIAN,
+                                                 batch.xy, lid, batch.t, ret)
+            self._truth.append((tt, batch.person_id[rows], xy, ret_r, rr))
+            return
         # Step by step, the pedestrians present at each step (ascending rows).
         step, rows = np.nonzero(batch.present[:, 1:].T)
         if (batch.kind != AGENT_PEDESTRIAN).any():

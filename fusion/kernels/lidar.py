@@ -118,3 +118,35 @@ def count_returns(code, person_row, step_of_frame, n_persons, n_steps):
             if c >= 0:
                 ret[person_row[c], s] += 1
     return ret
+
+
+@numba.njit(**JIT)
+def truth_rows(present, kind, pedestrian, xy, lidar_pose, t, returns):
+    """The truth-table rows of a batch of snapshots: step by step (snapshots 1..s-1), its
+    present agents of kind ``pedestrian`` in ascending row: time (s), row, position (m), LIDAR
+    returns (``returns[row, step - 1]``) and range from the LIDAR (m; ``math.hypot`` is
+    numpy's ``hypot``). The order of ``np.nonzero(present[:, 1:].T)``."""
+    npers, ns = present.shape
+    n = 0
+    for j in range(1, ns):
+        for p in range(npers):
+            n += present[p, j] and kind[p] == pedestrian
+    tt = np.empty(n)
+    rows = np.empty(n, np.int64)
+    out_xy = np.empty((n, 2))
+    ret = np.empty(n, np.int64)
+    rng = np.empty(n)
+    k = 0
+    for j in range(1, ns):
+        for p in range(npers):
+            if present[p, j] and kind[p] == pedestrian:
+                x = xy[p, j, 0]
+                y = xy[p, j, 1]
+                tt[k] = t[j]
+                rows[k] = p
+                out_xy[k, 0] = x
+                out_xy[k, 1] = y
+                ret[k] = returns[p, j - 1]
+                rng[k] = math.hypot(x - lidar_pose[j, 0], y - lidar_pose[j, 1])
+                k += 1
+    return tt, rows, out_xy, ret, rng
