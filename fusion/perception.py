@@ -71,7 +71,7 @@ from fusion.association import (
     pair_boxes_with_clusters,
 )
 from fusion.camera import AGENT_PEDESTRIAN, Calibration, CameraRig, DetectorStreaks
-from fusion.config import FusionPerceptionConfig
+from fusion.config import FusionPerceptionConfig, StaticMapConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.frames import mount_pose
 from fusion.lidar import Lidar, free_points
@@ -91,6 +91,26 @@ _GOLDEN_ANGLE_RAD = 2.399963
 #: Extra radius (m) of the static world kept around the LIDAR for a batch: the cameras range
 #: from their own centre, which sits up to 0.8 m behind the LIDAR with the default mounts.
 _CULL_MARGIN_M = 1.0
+
+
+#: Static maps already rasterised in this process, by (buildings, static-map config): a study
+#: runs many perceptions on one map, and rasterising it costs a fifth of a second.
+_STATIC_MAPS: dict[tuple, OccupancyGrid] = {}
+#: At most this many maps are kept.
+_STATIC_MAPS_KEPT = 4
+
+
+def _static_map(buildings: tuple[Polygon, ...], config: StaticMapConfig) -> OccupancyGrid:
+    """:func:`fusion.static_map.rasterize` of ``buildings``, once per process (the same grid:
+    the perception only reads it)."""
+    key = (buildings, config)
+    grid = _STATIC_MAPS.get(key)
+    if grid is None:
+        grid = rasterize(buildings, config)
+        if len(_STATIC_MAPS) >= _STATIC_MAPS_KEPT:
+            _STATIC_MAPS.pop(next(iter(_STATIC_MAPS)))
+        _STATIC_MAPS[key] = grid
+    return grid
 
 
 def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]:
@@ -158,13 +178,21 @@ class _SnapshotBatch:
             pose[:, 2] = pose[0, 2] + unwrap(pose[:, 2] - pose[0, 2])
         else:
             pose[:, 2] = pose[0, 2] + np.unwrap(pose[:, 2] - pose[0, 2])
-        all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
-        # np.unique(all_ids, return_inverse=True), by a set and a dict (the same order: str
-        # and numpy unicode arrays both compare by code point).
-        ids = all_ids.tolist()
+        # np.unique over the snapshots' ids with return_inverse, by a set and a dict (the
+        # same order: str and numpy unicode arrays both compare by code point). Ids come as
+        # str arrays (:meth:`FusionPerception.process`) or lists of str (``process_rows``,
+        # whose ids array then is as wide as its longest id, as a concatenation would be).
+        if any(isinstance(s[2], list) for s in snaps):
+            ids = [p for s in snaps for p in (s[2] if isinstance(s[2], list) else s[2].tolist())]
+            widths = [s[2].dtype for s in snaps if not isinstance(s[2], list)]
+        else:
+            all_ids = np.concatenate([s[2] for s in snaps]) if snaps else np.zeros(0, str)
+            ids, widths = all_ids.tolist(), [all_ids.dtype]
         order = sorted(set(ids))
         row = {p: i for i, p in enumerate(order)}
-        uid = np.array(order, dtype=all_ids.dtype)
+        uid = np.array(order, dtype=str)
+        if widths:
+            uid = uid.astype(np.result_type(uid, *widths), copy=False)
         inv = np.array([row[p] for p in ids], dtype=np.int64)
         npers, ns = len(uid), len(t)
         kind = np.zeros(npers, np.int8)
@@ -388,7 +416,7 @@ class FusionPerception:
         return cls(
             Lidar(config.lidar, r_lidar, compiled=compiled),
             CameraRig(config.camera, calibration, r_cam, compiled=compiled),
-            rasterize(buildings, config.static_map),
+            _static_map(tuple(buildings), config.static_map),
             dm,
             assoc,
             tracker,
@@ -482,11 +510,74 @@ class FusionPerception:
              None if person_kind is None else np.asarray(person_kind[i], np.int8))
             for i in range(len(times))
         ]
+        return self._process(snaps)
+
+    def process_rows(
+        self,
+        times_s: Sequence[float],
+        poses: Sequence[Sequence[float]],
+        counts: Sequence[int],
+        person_ids: Sequence[str],
+        person_xy: np.ndarray,
+        person_vxy: np.ndarray,
+        online: bool = True,
+        person_kind: np.ndarray | None = None,
+    ) -> list[Tracks]:
+        """:meth:`process` with the steps' persons stacked: the same result, with one array
+        per quantity instead of small arrays per step (what a loop that buffers SUMO's
+        results hands over most cheaply).
+
+        Parameters
+        ----------
+        times_s : (s,) floats
+            Step times (s), increasing, after any earlier call's.
+        poses : (s, 3) floats
+            True front-bumper poses.
+        counts : (s,) ints
+            Persons of each step: step ``i`` has the next ``counts[i]`` rows.
+        person_ids : sequence of str, length sum(counts)
+            Person ids, step by step.
+        person_xy, person_vxy : (sum(counts), 2) float arrays
+            True positions (m) and velocities (m/s), step by step.
+        online : bool
+            False: make no online tracks and return an empty list (the history and the
+            tables are the same), for a caller that reads only :meth:`tracks_table`.
+        person_kind : (sum(counts),) int array, optional
+            Each row's agent kind, as in :meth:`step` (default: all pedestrians).
+
+        Returns
+        -------
+        list of Tracks
+            Online tracks at every step time (none when not ``online``).
+        """
+        times = np.asarray(times_s, float).reshape(-1)
+        poses_a = np.asarray(poses, float).reshape(-1, 3)
+        ids = list(person_ids)
+        xy = np.asarray(person_xy, float).reshape(-1, 2)
+        vxy = np.asarray(person_vxy, float).reshape(-1, 2)
+        ends = np.cumsum(np.asarray(counts, np.int64)).tolist()
+        if len(ends) != len(times) or (ends and ends[-1] != len(ids)):
+            raise ValueError(f"FusionPerception.process_rows: {len(times)} steps with "
+                             f"{ends[-1] if ends else 0} rows in counts, got {len(ids)} ids")
+        kind = None if person_kind is None else np.asarray(person_kind, np.int8).reshape(-1)
+        if kind is not None and len(kind) != len(ids):
+            raise ValueError(f"FusionPerception.process_rows: {len(kind)} kinds for "
+                             f"{len(ids)} ids")
+        snaps, a = [], 0
+        for i, b in enumerate(ends):
+            snaps.append((float(times[i]), poses_a[i], ids[a:b], xy[a:b], vxy[a:b],
+                          None if kind is None else kind[a:b]))
+            a = b
+        return self._process(snaps, online)
+
+    def _process(self, snaps: list[tuple], online: bool = True) -> list[Tracks]:
+        """The batches of ``snaps`` (``(t, pose, ids, xy, vxy, kind)`` per step)."""
         results: list[Tracks] = []
         i = 0
         if self._prev is None and snaps:
             self._prev = snaps[0]
-            results.append(Tracks.empty(snaps[0][0]))
+            if online:
+                results.append(Tracks.empty(snaps[0][0]))
             i = 1
         while i < len(snaps):
             t0 = self._prev[0]
@@ -497,7 +588,7 @@ class FusionPerception:
                 raise ValueError(f"FusionPerception: times must increase, got {snaps[i][0]} "
                                  f"after {t0}")
             batch = _SnapshotBatch.of([self._prev, *snaps[i:j + 1]], self.lidar.compiled)
-            results.extend(self._batch(batch))
+            results.extend(self._batch(batch, online))
             self._prev = snaps[j]
             i = j + 1
         return results
@@ -549,7 +640,7 @@ class FusionPerception:
                              "yaw_rad": a[:, 3]})
 
     # ----------------------------------------------------------------- one batch
-    def _batch(self, batch: _SnapshotBatch) -> list[Tracks]:
+    def _batch(self, batch: _SnapshotBatch, online: bool = True) -> list[Tracks]:
         """Every sensor frame between a batch's first and last snapshot, in named steps."""
         kl, tl = _frame_times(batch.t[0], batch.t[-1], self.lidar.config.rate_hz)
         _, tc = _frame_times(batch.t[0], batch.t[-1], self.cameras.config.rate_hz)
@@ -566,7 +657,8 @@ class FusionPerception:
         obs_step = (obs_step[np.searchsorted(kl, clusters.k)] if len(clusters.k)
                     else np.zeros(0, np.int64))
         return self.tracker.update(batch.t[1:], obs_step, clusters.id, clusters.xy,
-                                   clusters.vxy, clusters.n, self.clusterer.n_ids, events)
+                                   clusters.vxy, clusters.n, self.clusterer.n_ids, events,
+                                   online)
 
     def _scan(self, batch: _SnapshotBatch, kl: np.ndarray, tl: np.ndarray, err_l: np.ndarray):
         """Cast the batch's LIDAR scans from the true pose; return the frames and their
@@ -624,7 +716,17 @@ class FusionPerception:
                 ret = np.zeros(npers * n_out, np.int64)
             ret = ret.reshape(npers, n_out)
         lid = _mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m, self.lidar.compiled)
-        self._sensor.append(np.column_stack([batch.t[1:], lid[1:]]))
+        sensor = np.empty((n_out, 4))
+        sensor[:, 0] = batch.t[1:]
+        sensor[:, 1:] = lid[1:]
+        self._sensor.append(sensor)
+        if self.lidar.compiled:
+            from fusion.kernels.lidar import truth_rows
+
+            tt, rows, xy, ret_r, rr = truth_rows(batch.present, batch.kind, AGENT_PEDESTRIAN,
+                                                 batch.xy, lid, batch.t, ret)
+            self._truth.append((tt, batch.person_id[rows], xy, ret_r, rr))
+            return
         # Step by step, the pedestrians present at each step (ascending rows).
         step, rows = np.nonzero(batch.present[:, 1:].T)
         if (batch.kind != AGENT_PEDESTRIAN).any():

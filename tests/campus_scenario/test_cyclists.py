@@ -76,8 +76,8 @@ def test_fusion_bridge_tells_the_perception_who_cycles() -> None:
     seen = []
 
     class Capture:
-        def process(self, t, pose, ids, xy, vxy, person_kind=None):
-            seen.append((list(map(list, ids)), person_kind))
+        def process_rows(self, t, pose, counts, ids, xy, vxy, online=True, person_kind=None):
+            seen.append((list(ids), person_kind))
 
     bridge.perceptions["gem0"] = Capture()
     bridge._buf["gem0"] = []
@@ -85,8 +85,8 @@ def test_fusion_bridge_tells_the_perception_who_cycles() -> None:
     bridge.observe(1.0, "gem0", (0.0, 0.0, 0.0), persons)
     bridge._flush("gem0")
     (ids, kinds), = seen
-    assert ids == [["cyc_r3.0", "r1p0.2"]]
-    assert kinds[0].tolist() == [AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN]
+    assert ids == ["cyc_r3.0", "r1p0.2"]
+    assert kinds.tolist() == [AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN]
 
 
 def test_speed_gate_drops_fast_tracks(mini_net) -> None:

@@ -156,6 +156,32 @@ def test_compiled_cast_equals_reference_including_ties_and_wraps():
     assert (l_ref == len(world.segments) - 1).any()  # the duplicated edge won some ties
 
 
+def test_compiled_cast_shares_beam_directions_only_between_equal_headings():
+    """Frames with the same yaw bits (adjacent or not) share their beam directions; a yaw one
+    ulp away, or -0.0 beside 0.0, gets its own; the scans are the reference's either way."""
+    rng = np.random.default_rng(14)
+    _, _, world = _random_world(14)
+    a, b = 0.7, -2.9
+    syaw = np.array([a, a, b, a, np.nextafter(a, 4.0), b, b, 0.0, -0.0, a, 0.0, np.pi, np.pi])
+    nf = len(syaw)
+    sxy = rng.uniform(-15, 15, (nf, 2))
+    person = np.c_[rng.uniform(-20, 20, (40, 2)), np.full(40, 0.22)]
+    circles = np.vstack([world.circles, person])
+    cf = np.r_[np.full(len(world.circles), -1), rng.integers(0, nf, 40)]
+    lc = LidarConfig()
+    args = (sxy, syaw, -np.radians(lc.fov_deg) / 2, np.radians(lc.resolution_deg), lc.n_beams,
+            30.0, world.segments, circles, cf, world.one_sided)
+    r_ref, l_ref = cast_scans(*args)
+    r_new, l_new = cast_scans_compiled(*args)
+    _same(r_ref, r_new)
+    _same(l_ref, l_new)
+    assert np.isfinite(r_ref).sum() > 1000
+    from fusion.kernels.raycast import _heading_groups
+
+    grp, ng = _heading_groups(syaw.view(np.int64))
+    assert grp.tolist() == [0, 0, 1, 0, 2, 1, 1, 3, 4, 0, 3, 5, 5] and ng == 6
+
+
 @pytest.mark.parametrize("body", ["circle", "legs"])
 def test_compiled_lidar_measure_and_points_equal_reference(body):
     blds, _, world = _random_world(5)
@@ -180,6 +206,32 @@ def test_compiled_lidar_measure_and_points_equal_reference(body):
     for x, y in zip(free_points(r0, ang, sxy, syaw, grid),
                     free_points(r0, ang, sxy, syaw, grid, compiled=True), strict=True):
         _same(x, y)
+
+
+def test_noisy_returns_draw_numpys_stream_and_leave_it_where_numpy_does():
+    """The LIDAR noise drawn inside the kernel (numba's Generator methods on the generator's
+    own bit stream) equals numpy's draws, including the ziggurat's rare tail and wedge
+    branches (about 1 draw in 100, so thousands here), and the generator continues as it
+    would after numpy's draws."""
+    from fusion.kernels.lidar import add_noise, label_returns, noisy_returns
+
+    rng = np.random.default_rng(21)
+    nf, nb = 400, 541
+    range_m = np.where(rng.random((nf, nb)) < 0.4, rng.uniform(0.5, 60, (nf, nb)), np.inf)
+    lab = np.where(np.isfinite(range_m), rng.integers(0, 40, (nf, nb)), -1)
+    prow = rng.integers(0, 7, 20)
+    args = (12, 25, 5, prow)
+    ref_rng, new_rng = np.random.default_rng(8), np.random.default_rng(8)
+    code = label_returns(lab, *args, -1, -2, -3)
+    z = ref_rng.standard_normal((nf, nb))
+    u = ref_rng.random((nf, nb))
+    ref = add_noise(range_m, code, z, 0.02, u, 0.01, 30.0, -1)
+    new, new_code = noisy_returns(new_rng, range_m, lab, *args, 0.02, 0.01, 30.0, -1, -2, -3)
+    _same(ref, new)
+    _same(code, new_code)
+    assert (np.abs(z) > 3.4426).any()  # the tail beyond the ziggurat's last layer was drawn
+    _same(ref_rng.standard_normal(1000), new_rng.standard_normal(1000))
+    assert ref_rng.bit_generator.state == new_rng.bit_generator.state
 
 
 # ----------------------------------------------------------------------------- cameras
@@ -353,6 +405,39 @@ def test_compiled_pipeline_equals_reference_with_noise():
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
 
 
+@pytest.mark.parametrize("compiled", [False, True])
+def test_process_rows_equals_process(compiled):
+    """Stacked rows (ids as a list, the arrays of many steps in one) give the same tracks,
+    truth and sensor tables as per-step arrays, batch for batch and draw for draw."""
+    times, poses, ids, xy, vxy, bld, clu = _straight_scene()
+    # Persons come and go (an empty step, too), so batches gather different id sets.
+    keep = [np.arange(len(i)) % 3 != k % 3 if k != 20 else np.zeros(len(i), bool)
+            for k, i in enumerate(ids)]
+    ids = [i[m] for i, m in zip(ids, keep, strict=True)]
+    xy = [a[m] for a, m in zip(xy, keep, strict=True)]
+    vxy = [a[m] for a, m in zip(vxy, keep, strict=True)]
+    cfg = FusionPerceptionConfig()
+    runs = []
+    for stacked in (False, True):
+        p = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(4),
+                                         compiled=compiled)
+        for a, b in ((0, 12), (12, 13), (13, 37), (37, len(times))):
+            if stacked:
+                p.process_rows(times[a:b], poses[a:b], [len(i) for i in ids[a:b]],
+                               [str(x) for i in ids[a:b] for x in i],
+                               np.concatenate(xy[a:b]), np.concatenate(vxy[a:b]))
+            else:
+                p.process(times[a:b], poses[a:b], ids[a:b], xy[a:b], vxy[a:b])
+        runs.append(p)
+    a, b = runs
+    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
+    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
+    assert len(a.history()) > 50 and a.final_hits("df").max() > 0
+    with pytest.raises(ValueError, match="counts"):
+        b.process_rows([99.0], [poses[0]], [2], ["p0"], xy[0][:1], vxy[0][:1])
+
+
 def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
     from fusion.synthetic_roc import CROWD_PERCEPTION
 
@@ -371,3 +456,22 @@ def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
     pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
     pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
     assert a.final_hits("df").max() > 0
+
+
+def test_static_map_is_rasterised_once_per_buildings_and_config():
+    """Perceptions on one map share one grid, equal to a fresh rasterisation; another config
+    or other buildings get their own."""
+    from fusion.perception import _static_map
+
+    blds = (box(0, 9, 30, 20), box(40, -22, 70, -9))
+    cfg = FusionPerceptionConfig()
+    a = FusionPerception.from_config(cfg, list(blds), None, np.random.default_rng(1))
+    b = FusionPerception.from_config(cfg, list(blds), None, np.random.default_rng(2))
+    assert a.static_filter is b.static_filter
+    fresh = rasterize(blds, cfg.static_map)
+    _same(a.static_filter.occupied, fresh.occupied)
+    _same(a.static_filter.origin_xy, fresh.origin_xy)
+    other = replace(cfg.static_map, dilation_m=cfg.static_map.dilation_m + 0.5)
+    assert _static_map(blds, other) is not a.static_filter
+    assert _static_map(blds, other).occupied.sum() > fresh.occupied.sum()
+    assert _static_map(blds[:1], cfg.static_map).occupied.sum() < fresh.occupied.sum()
