@@ -80,7 +80,12 @@ def test_resume_after_kill(tmp_path):
     first = {f.name: f.stat().st_mtime_ns for f in runs.glob("*.csv")}
     n_tasks = len(get_experiment("visits").tasks(3, True))
     assert 1 <= len(first) < n_tasks
-    assert not list(runs.glob(".*.tmp"))  # nothing half-written
+    # nothing half-written: every run file is whole (a SIGKILL inside a write can leave only
+    # the hidden temporary file it was writing, which no run reads)
+    for f in runs.glob("*.csv"):
+        df = pd.read_csv(f)
+        assert len(df) > 0 and {"method", "seed"} <= set(df.columns), f
+    assert all(t.name.startswith(".") for t in runs.glob("*.tmp"))
     r = subprocess.run(cmd, capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     assert f"{n_tasks} of {n_tasks} runs finished" in r.stdout

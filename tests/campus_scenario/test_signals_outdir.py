@@ -36,6 +36,19 @@ def _start_run(out: Path, duration: str = "1800") -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
+def _wait_for_handlers(p: subprocess.Popen, timeout_s: float = 60.0) -> None:
+    """Until ``p`` catches SIGTERM and SIGHUP (its own handlers: the interpreter catches only
+    SIGINT by itself), read from the caught-signals mask in /proc/PID/status."""
+    want = (1 << (signal.SIGTERM - 1)) | (1 << (signal.SIGHUP - 1))
+    deadline = time.time() + timeout_s
+    while time.time() < deadline and p.poll() is None:
+        for line in Path(f"/proc/{p.pid}/status").read_text().splitlines():
+            if line.startswith("SigCgt:") and int(line.split()[1], 16) & want == want:
+                return
+        time.sleep(0.01)
+    raise AssertionError("the run did not install its signal handlers")
+
+
 @pytest.mark.sumo
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP],
@@ -46,15 +59,18 @@ def test_signal_at_a_random_moment_keeps_the_outputs(tmp_path: Path, sig: signal
     for trial in range(TRIALS):
         out = tmp_path / f"run{trial}"
         p = _start_run(out)
-        # from 0.3 s (the interpreter has started and the command has installed its handlers:
-        # before that a signal has its default effect) through the warm-up into the loop
-        time.sleep(float(rng.uniform(0.3, 6.0)))
+        # once the command has installed its handlers (before that a signal has its default
+        # effect), at a random moment through the warm-up into the loop
+        _wait_for_handlers(p)
+        time.sleep(float(rng.uniform(0.0, 5.7)))
         p.send_signal(sig)
         _, err = p.communicate(timeout=120)
         s = json.loads((out / "summary.json").read_text())
         est = pd.read_csv(out / "estimates.csv")
         assert len(est) == 74 * 3
-        if p.returncode == 0:  # finished before the signal arrived
+        if p.returncode == 0 or (s["completed"] and p.returncode == -int(sig)):
+            # finished before the signal arrived, or it arrived after the outputs were in
+            # place, while the interpreter exits with the default handlers back
             assert s["completed"] is True
             continue
         assert p.returncode == 128 + int(sig), err
