@@ -10,6 +10,7 @@ reports. A piecewise-constant time profile multiplies every route rate.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
@@ -32,6 +33,11 @@ CYCLIST_LENGTH_M = 1.6
 def is_cyclist(person_id: str) -> bool:
     """Whether a SUMO person id is one of the cyclists (:data:`CYCLIST_PREFIX`)."""
     return person_id.startswith(CYCLIST_PREFIX)
+
+
+def cyclist_mask(person_ids: Sequence[str] | np.ndarray) -> np.ndarray:
+    """:func:`is_cyclist` of many ids at once, a bool array."""
+    return np.char.startswith(np.asarray(person_ids, dtype=str), CYCLIST_PREFIX)
 
 
 def cyclist_lines(net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,

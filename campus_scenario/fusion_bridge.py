@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig
-from campus_scenario.demand import CYCLIST_PREFIX
+from campus_scenario.demand import cyclist_mask
 from campus_scenario.sensing import Pose
 from fusion import FusionPerception, place_clutter
 from fusion.camera import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
@@ -99,8 +99,8 @@ class FusionBridge:
             vxy = np.column_stack([speed * np.cos(yaw), speed * np.sin(yaw)])
             kind = None
             if self._cyclists:  # cyclists: sensed by the LIDAR, mostly rejected by cameras
-                kind = np.where(np.char.startswith(np.asarray(ids, dtype=str), CYCLIST_PREFIX),
-                                AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN).astype(np.int8)
+                kind = np.where(cyclist_mask(ids), AGENT_NONPEDESTRIAN,
+                                AGENT_PEDESTRIAN).astype(np.int8)
             self.perceptions[vid].process_rows([b[0] for b in buf], [b[1] for b in buf],
                                                [len(b[2]) for b in buf], ids, xy, vxy,
                                                online=False, person_kind=kind)

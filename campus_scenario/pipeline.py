@@ -24,7 +24,7 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
-from campus_scenario.demand import CYCLIST_PREFIX
+from campus_scenario.demand import CYCLIST_PREFIX, cyclist_mask
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.outputs import method_rows, write_csv
 from campus_scenario.sensing import Perception
@@ -86,7 +86,7 @@ def truth_tracks(perception: object) -> pd.DataFrame:
     frames = []
     for vid, p in getattr(perception, "perceptions", {}).items():
         t = p.truth_table()
-        t = t[~t["person_id"].astype(str).str.startswith(CYCLIST_PREFIX)]  # walkers only
+        t = t[~cyclist_mask(t["person_id"].to_numpy(str))]  # walkers only
         frames.append(pd.DataFrame({
             "time_s": t["time_s"].to_numpy(float),
             "track_id": (f"{vid}:" + t["person_id"].astype(str)).to_numpy(object),

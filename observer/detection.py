@@ -114,6 +114,40 @@ TABLE_COLUMNS = ("min_length_m", "hits", "total")
 _FORM = re.compile(r"^\s*(-?\d+)\s*/\s*(-?\d+)\s*$")
 
 
+def _check_edges(edges_m: Sequence[Any]) -> None:
+    """Stretch-length bin edges: numbers from 0 m, increasing (error otherwise)."""
+    if any(not isinstance(v, int | float | np.integer | np.floating) or isinstance(v, bool)
+           for v in edges_m) or float(edges_m[0]) != 0.0 or any(
+            not float(b) > float(a) for a, b in itertools.pairwise(edges_m)):
+        raise ObserverInputError("detection: expected min_length_m from 0 m, increasing, "
+                                 f"got {list(edges_m)}")
+
+
+def length_bins(edges_m: Sequence[float], length_m: np.ndarray) -> np.ndarray:
+    """Bin index of each stretch length (m) among bins with lower edges ``edges_m``."""
+    return np.maximum(np.searchsorted(np.asarray(edges_m, float), np.asarray(length_m, float),
+                                      side="right") - 1, 0)
+
+
+def _beta_var(a: np.ndarray | float, b: np.ndarray | float) -> np.ndarray | float:
+    """Variance of Beta(a, b)."""
+    return a * b / ((a + b) ** 2 * (a + b + 1.0))
+
+
+def _table_csv(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]) -> str:
+    """Bins as CSV of :data:`TABLE_COLUMNS`."""
+    rows = [",".join(TABLE_COLUMNS)]
+    rows += [f"{e:g},{h},{n}" for e, h, n in zip(edges_m, hits, total, strict=True)]
+    return "\n".join(rows) + "\n"
+
+
+def _bins_list(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
+               ) -> list[dict[str, Any]]:
+    """Bins as plain data (summary.json): min_length_m, hits, total, p (NaN without walkers)."""
+    return [{"min_length_m": e, "hits": h, "total": n, "p": h / n if n else float("nan")}
+            for e, h, n in zip(edges_m, hits, total, strict=True)]
+
+
 @dataclass(frozen=True)
 class Detection:
     """A detection calibration: the perception tracked ``hits`` of ``total`` true walkers.
@@ -157,9 +191,7 @@ class Detection:
         if not (len(e) == len(h) == len(n) >= 1):
             raise ObserverInputError("detection: expected one min_length_m, hits and total per "
                                      f"bin, got {len(e)}, {len(h)} and {len(n)}")
-        if float(e[0]) != 0.0 or any(not float(b) > float(a) for a, b in itertools.pairwise(e)):
-            raise ObserverInputError("detection: expected min_length_m from 0 m, increasing, "
-                                     f"got {list(e)}")
+        _check_edges(e)
         for hb, nb in zip(h, n, strict=True):
             if any(isinstance(v, bool) or not isinstance(v, int | np.integer) for v in (hb, nb)
                    ) or not 1 <= hb <= nb:
@@ -187,11 +219,7 @@ class Detection:
                for v in vals):
             raise ObserverInputError(f"detection: expected integer hits and totals >= 0, got "
                                      f"{list(hits)} and {list(total)}")
-        if any(not isinstance(v, int | float | np.integer | np.floating) or isinstance(v, bool)
-               for v in edges_m) or float(edges_m[0]) != 0.0 or any(
-                not float(b) > float(a) for a, b in itertools.pairwise(edges_m)):
-            raise ObserverInputError("detection: expected min_length_m from 0 m, increasing, "
-                                     f"got {list(edges_m)}")
+        _check_edges(edges_m)
         if any(h > n for h, n in zip(hits, total, strict=True)):
             raise ObserverInputError("detection: expected hits <= total in every "
                                      f"stretch-length bin, got {list(hits)} of {list(total)}")
@@ -206,11 +234,9 @@ class Detection:
 
     def bin_of(self, length_m: np.ndarray) -> np.ndarray:
         """Bin index of each stretch length (m); 0 for every length when not binned."""
-        length_m = np.asarray(length_m, float)
         if not self.binned:
-            return np.zeros(length_m.shape, np.int64)
-        return np.maximum(np.searchsorted(np.asarray(self.edges_m), length_m, side="right") - 1,
-                          0)
+            return np.zeros(np.shape(length_m), np.int64)
+        return length_bins(self.edges_m, length_m)
 
     def link_posterior(self, exposure_by_bin: np.ndarray) -> RowDetection:
         """Each row's detection: ``bar p`` and its moment-matched Beta (module docstring).
@@ -234,7 +260,7 @@ class Detection:
         n = np.asarray(self.bin_total, float)
         a, b = h + 0.5, n - h + 0.5
         mean_b = a / (a + b)
-        var_b = a * b / ((a + b) ** 2 * (a + b + 1.0))
+        var_b = _beta_var(a, b)
         tot = eb.sum(axis=1)
         seen = tot > 0
         w = eb[seen] / tot[seen, None]
@@ -249,21 +275,15 @@ class Detection:
 
     def table_text(self) -> str:
         """The bins as CSV (:data:`TABLE_COLUMNS`; one bin from 0 m when not binned)."""
-        edges = self.edges_m or (0.0,)
-        hits = self.bin_hits or (self.hits,)
-        total = self.bin_total or (self.total,)
-        rows = [",".join(TABLE_COLUMNS)]
-        rows += [f"{e:g},{h},{n}" for e, h, n in zip(edges, hits, total, strict=True)]
-        return "\n".join(rows) + "\n"
+        return _table_csv(self.edges_m or (0.0,), self.bin_hits or (self.hits,),
+                          self.bin_total or (self.total,))
 
     def as_dict(self) -> dict[str, Any]:
         """Plain data (summary.json): hits, total, p, text and the bins (if binned)."""
         out: dict[str, Any] = {"hits": self.hits, "total": self.total, "p": self.p,
                                "text": self.text}
         if self.binned:
-            out["bins"] = [{"min_length_m": e, "hits": h, "total": n, "p": h / n}
-                           for e, h, n in zip(self.edges_m, self.bin_hits, self.bin_total,
-                                              strict=True)]
+            out["bins"] = _bins_list(self.edges_m, self.bin_hits, self.bin_total)
         return out
 
     @classmethod
@@ -373,8 +393,7 @@ class Detection:
 
     def posterior_sd(self) -> float:
         """Posterior standard deviation of p."""
-        a, b = self.posterior
-        return math.sqrt(a * b / ((a + b) ** 2 * (a + b + 1.0)))
+        return math.sqrt(_beta_var(*self.posterior))
 
 
 @dataclass(frozen=True)
@@ -620,10 +639,7 @@ class CalibrationCounts:
     def table_text(self) -> str:
         """The bins as counted, CSV of :data:`TABLE_COLUMNS` (``detection.csv``): every bin of
         ``edges_m``, so the tables of runs with the same edges add up bin by bin."""
-        rows = [",".join(TABLE_COLUMNS)]
-        rows += [f"{e:g},{h},{n}" for e, h, n in zip(self.edges_m, self.bin_hits,
-                                                     self.bin_total, strict=True)]
-        return "\n".join(rows) + "\n"
+        return _table_csv(self.edges_m, self.bin_hits, self.bin_total)
 
     def as_dict(self) -> dict[str, Any]:
         """Plain data (summary.json): hits, total, p, surplus, windows, text and the bins."""
@@ -632,10 +648,7 @@ class CalibrationCounts:
                                "surplus": self.surplus, "windows": self.windows,
                                "text": f"{self.hits}/{self.total}"}
         if self.edges_m:
-            out["bins"] = [{"min_length_m": e, "hits": h, "total": n,
-                            "p": h / n if n else float("nan")}
-                           for e, h, n in zip(self.edges_m, self.bin_hits, self.bin_total,
-                                              strict=True)]
+            out["bins"] = _bins_list(self.edges_m, self.bin_hits, self.bin_total)
         return out
 
 
@@ -719,8 +732,7 @@ def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any
     hit = np.minimum(n_track, n_true)
     edges = tuple(float(e) for e in edges_m)
     nb = len(edges)
-    b = np.maximum(np.searchsorted(np.asarray(edges), (m["x1"] - m["x2"]).to_numpy(float),
-                                   side="right") - 1, 0)
+    b = length_bins(edges, (m["x1"] - m["x2"]).to_numpy(float))
     bin_hits = np.bincount(b, weights=hit, minlength=nb).astype(np.int64)
     bin_total = np.bincount(b, weights=n_true, minlength=nb).astype(np.int64)
     return CalibrationCounts(int(hit.sum()), int(n_true.sum()),

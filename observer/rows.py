@@ -55,7 +55,7 @@ def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
     """
     if not cfg.ci_overdispersion:
         phi = np.ones_like(np.asarray(exposure_s, float))
-    det = cfg.detection if detection is None or cfg.detection is None else detection
+    det = cfg.detection if detection is None else detection
     r, lo, hi = detected_rate_interval(count / phi, exposure_s / phi, cfg.confidence,
                                        cfg.interval, det)
     if log_var is not None:
