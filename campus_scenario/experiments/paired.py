@@ -31,7 +31,7 @@ def _rows(path: Path, rule: str) -> pd.DataFrame:
     df = pd.read_csv(path / "results.csv")
     g = df[(df["method"] == "moving_observer") & (df["speed_average"].fillna("") == rule)]
     if g.empty:
-        raise SystemExit(f"{path / 'results.csv'}: no moving_observer rows with speed_average "
+        raise ValueError(f"{path / 'results.csv'}: no moving_observer rows with speed_average "
                          f"{rule!r}")
     return g
 
@@ -44,14 +44,20 @@ def _t_interval(x: pd.Series) -> tuple[float, float]:
 
 
 def paired_table(a_dir: Path, b_dir: Path, rule_a: str, rules_b: list[str]) -> pd.DataFrame:
-    """One row per study-rule: ratios over the shared (seed, link) runs, and B / A."""
+    """One row per study-rule: ratios over the shared (seed, link) runs, and B / A.
+
+    Raises
+    ------
+    ValueError
+        One line naming the file: a rule with no rows, or no (seed, link) runs in common.
+    """
     a = _rows(a_dir, rule_a)
     out = []
     for rule in rules_b:
         b = _rows(b_dir, rule)
         shared = a[KEY].merge(b[KEY], on=KEY)
         if shared.empty:
-            raise SystemExit(f"{a_dir} and {b_dir}: no (seed, link) runs in common")
+            raise ValueError(f"{a_dir} and {b_dir}: no (seed, link) runs in common")
         aa = a.merge(shared, on=KEY)
         bb = b.merge(shared, on=KEY)
         per_a = aa.groupby("seed").apply(_length_ratio, include_groups=False)
@@ -87,7 +93,11 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{d}: no results.csv (expected a network study's output directory)",
                   file=sys.stderr)
             return 2
-    table = paired_table(args.a, args.b, args.rule_a, args.rule or ["link"])
+    try:
+        table = paired_table(args.a, args.b, args.rule_a, args.rule or ["link"])
+    except ValueError as exc:
+        print(exc, file=sys.stderr)
+        return 2
     print(md_table(table))
     return 0
 

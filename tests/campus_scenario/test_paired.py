@@ -37,6 +37,10 @@ def test_missing_study_is_exit_2(tmp_path, capsys) -> None:
     assert main([str(tmp_path / "a"), str(tmp_path / "nope")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no results.csv" in err
+    _study(tmp_path / "b", 1.0)
+    assert main([str(tmp_path / "a"), str(tmp_path / "b"), "--rule", "lnk"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no moving_observer rows with speed_average 'lnk'" in err
 
 
 def test_pooled_ratio_of_corrected_rows_sums_count_over_p() -> None:
