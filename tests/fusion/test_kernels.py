@@ -129,6 +129,23 @@ def _random_world(seed):
     return blds, clutter, world
 
 
+def _cast_both(rng, world, sxy, syaw, n_persons):
+    """Scans of frames ``sxy``, ``syaw`` with ``n_persons`` walkers drawn from ``rng`` (each in
+    one frame), by the reference and the compiled cast: asserted equal, the reference's
+    returned."""
+    person = np.c_[rng.uniform(-20, 20, (n_persons, 2)), np.full(n_persons, 0.22)]
+    circles = np.vstack([world.circles, person])
+    cf = np.r_[np.full(len(world.circles), -1), rng.integers(0, len(syaw), n_persons)]
+    lc = LidarConfig()
+    args = (sxy, syaw, -np.radians(lc.fov_deg) / 2, np.radians(lc.resolution_deg), lc.n_beams,
+            30.0, world.segments, circles, cf, world.one_sided)
+    r_ref, l_ref = cast_scans(*args)
+    r_new, l_new = cast_scans_compiled(*args)
+    _same(r_ref, r_new)
+    _same(l_ref, l_new)
+    return r_ref, l_ref
+
+
 def test_compiled_cast_equals_reference_including_ties_and_wraps():
     rng = np.random.default_rng(4)
     _, _, world = _random_world(4)
@@ -142,16 +159,7 @@ def test_compiled_cast_equals_reference_including_ties_and_wraps():
     right = np.array([bb[1] - a[1], a[0] - bb[0]]) / np.hypot(*(bb - a))
     sxy[2] = 0.5 * (a + bb) + 4.0 * right
     syaw[2] = np.arctan2(-right[1], -right[0])
-    person = np.c_[rng.uniform(-20, 20, (30, 2)), np.full(30, 0.22)]
-    circles = np.vstack([world.circles, person])
-    cf = np.r_[np.full(len(world.circles), -1), rng.integers(0, nf, 30)]
-    lc = LidarConfig()
-    args = (sxy, syaw, -np.radians(lc.fov_deg) / 2, np.radians(lc.resolution_deg), lc.n_beams,
-            30.0, world.segments, circles, cf, world.one_sided)
-    r_ref, l_ref = cast_scans(*args)
-    r_new, l_new = cast_scans_compiled(*args)
-    _same(r_ref, r_new)
-    _same(l_ref, l_new)
+    r_ref, l_ref = _cast_both(rng, world, sxy, syaw, 30)
     assert np.isfinite(r_ref).sum() > 500
     assert (l_ref == len(world.segments) - 1).any()  # the duplicated edge won some ties
 
@@ -165,16 +173,7 @@ def test_compiled_cast_shares_beam_directions_only_between_equal_headings():
     syaw = np.array([a, a, b, a, np.nextafter(a, 4.0), b, b, 0.0, -0.0, a, 0.0, np.pi, np.pi])
     nf = len(syaw)
     sxy = rng.uniform(-15, 15, (nf, 2))
-    person = np.c_[rng.uniform(-20, 20, (40, 2)), np.full(40, 0.22)]
-    circles = np.vstack([world.circles, person])
-    cf = np.r_[np.full(len(world.circles), -1), rng.integers(0, nf, 40)]
-    lc = LidarConfig()
-    args = (sxy, syaw, -np.radians(lc.fov_deg) / 2, np.radians(lc.resolution_deg), lc.n_beams,
-            30.0, world.segments, circles, cf, world.one_sided)
-    r_ref, l_ref = cast_scans(*args)
-    r_new, l_new = cast_scans_compiled(*args)
-    _same(r_ref, r_new)
-    _same(l_ref, l_new)
+    r_ref, _ = _cast_both(rng, world, sxy, syaw, 40)
     assert np.isfinite(r_ref).sum() > 1000
     from fusion.kernels.raycast import _heading_groups
 
