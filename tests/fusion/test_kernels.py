@@ -369,6 +369,13 @@ def test_tiled_rasterisation_equals_pointwise_contains():
         _same(contains_centres(poly, cx, cy), shapely.contains_xy(poly, *np.meshgrid(cx, cy)))
 
 
+def _same_perception(a, b) -> None:
+    """Two perceptions' history, truth and sensor tables are equal bit for bit."""
+    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
+    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
+
+
 # ----------------------------------------------------------------------------- the pipeline
 def _straight_scene(duration_s=6.0, step_s=0.1):
     """Shuttle along +x past walkers both ways, two buildings and two trees."""
@@ -398,16 +405,16 @@ def test_compiled_pipeline_equals_reference_with_noise():
         p.process(times[25:], poses[25:], ids[25:], xy[25:], vxy[25:])
         runs.append(p)
     a, b = runs
-    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
-    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
-    pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
+    _same_perception(a, b)
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
 
 
+@pytest.mark.parametrize("with_kinds", [False, True])
 @pytest.mark.parametrize("compiled", [False, True])
-def test_process_rows_equals_process(compiled):
-    """Stacked rows (ids as a list, the arrays of many steps in one) give the same tracks,
-    truth and sensor tables as per-step arrays, batch for batch and draw for draw."""
+def test_process_rows_equals_process(compiled, with_kinds):
+    """Stacked rows (ids as a list, the arrays of many steps in one, agent kinds stacked too)
+    give the same tracks, truth and sensor tables as per-step arrays, batch for batch and draw
+    for draw."""
     times, poses, ids, xy, vxy, bld, clu = _straight_scene()
     # Persons come and go (an empty step, too), so batches gather different id sets.
     keep = [np.arange(len(i)) % 3 != k % 3 if k != 20 else np.zeros(len(i), bool)
@@ -415,6 +422,7 @@ def test_process_rows_equals_process(compiled):
     ids = [i[m] for i, m in zip(ids, keep, strict=True)]
     xy = [a[m] for a, m in zip(xy, keep, strict=True)]
     vxy = [a[m] for a, m in zip(vxy, keep, strict=True)]
+    kinds = [np.arange(len(i)) % 2 for i in ids] if with_kinds else [None] * len(ids)
     cfg = FusionPerceptionConfig()
     runs = []
     for stacked in (False, True):
@@ -424,14 +432,14 @@ def test_process_rows_equals_process(compiled):
             if stacked:
                 p.process_rows(times[a:b], poses[a:b], [len(i) for i in ids[a:b]],
                                [str(x) for i in ids[a:b] for x in i],
-                               np.concatenate(xy[a:b]), np.concatenate(vxy[a:b]))
+                               np.concatenate(xy[a:b]), np.concatenate(vxy[a:b]),
+                               person_kind=np.concatenate(kinds[a:b]) if with_kinds else None)
             else:
-                p.process(times[a:b], poses[a:b], ids[a:b], xy[a:b], vxy[a:b])
+                p.process(times[a:b], poses[a:b], ids[a:b], xy[a:b], vxy[a:b],
+                          kinds[a:b] if with_kinds else None)
         runs.append(p)
     a, b = runs
-    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
-    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
-    pd.testing.assert_frame_equal(a.sensor_table(), b.sensor_table(), check_exact=True)
+    _same_perception(a, b)
     assert len(a.history()) > 50 and a.final_hits("df").max() > 0
     with pytest.raises(ValueError, match="counts"):
         b.process_rows([99.0], [poses[0]], [2], ["p0"], xy[0][:1], vxy[0][:1])
@@ -452,8 +460,7 @@ def test_compiled_pipeline_equals_reference_with_streaks_and_cyclists():
         p.process(times[25:], poses[25:], ids[25:], xy[25:], vxy[25:], kinds[25:])
         runs.append(p)
     a, b = runs
-    pd.testing.assert_frame_equal(a.history(), b.history(), check_exact=True)
-    pd.testing.assert_frame_equal(a.truth_table(), b.truth_table(), check_exact=True)
+    _same_perception(a, b)
     assert a.final_hits("df").max() > 0
 
 
