@@ -28,6 +28,7 @@ import _tree  # noqa: F401  (this tree's code first on sys.path)
 import campus_scenario.cosim as cosim
 import sumo_net.session as session
 from campus_scenario.config import load_scenario, replace
+from campus_scenario.oracle import OraclePerception
 from campus_scenario.pipeline import run_pipeline
 from sumo_net.network import load_network
 
@@ -72,11 +73,14 @@ class _Meter:
         cosim.CoSimulation.run = timed_run
         undo += [(session.SumoSession, "step", step), (cosim.CoSimulation, "run", run)]
         if not perception:
-            sub, per = session.SumoSession.subscribe_persons_near, cosim.CoSimulation.perceive
+            sub, near = session.SumoSession.subscribe_persons_near, session.SumoSession.persons_near
+            obs = OraclePerception.observe
             session.SumoSession.subscribe_persons_near = lambda s, vid, r: None
-            cosim.CoSimulation.perceive = lambda loop, s, t, vid, pose: None
+            session.SumoSession.persons_near = lambda s, vid: session.NOBODY
+            OraclePerception.observe = lambda p, t, vid, pose, persons: None
             undo += [(session.SumoSession, "subscribe_persons_near", sub),
-                     (cosim.CoSimulation, "perceive", per)]
+                     (session.SumoSession, "persons_near", near),
+                     (OraclePerception, "observe", obs)]
         return undo
 
 

@@ -13,6 +13,7 @@ scenario (without the online shuttle control) opens in sumo-gui or runs with ``s
 from __future__ import annotations
 
 import gc
+import re
 import shutil
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -301,9 +302,9 @@ class CoSimulation:
     Each step (:meth:`step`): ground truth records link entries; at the end of the warm-up
     the measurement begins (:meth:`begin_measurement`: ground truth's snapshot of who has
     passed each counter, then the shuttles start); then, for every running shuttle, its pose
-    is logged (:meth:`log_pose`), its first step subscribes to the persons near it, and every
-    later step steers it (:meth:`steer`) and hands its surroundings to perception
-    (:meth:`perceive`).
+    is logged (:attr:`poses`), its first step subscribes to the persons near it, and every
+    later step steers it (:meth:`steer`) and hands the persons near it to perception
+    (:meth:`Perception.observe <campus_scenario.sensing.Perception.observe>`).
 
     Steering is by drive links (:attr:`PedestrianNetwork.drive_links`, chains of SUMO edges):
     a shuttle's SUMO route is the whole drive link it is on plus at least the next one, and
@@ -405,13 +406,13 @@ class CoSimulation:
                 self._left(vid, t)
         for vid in s.vehicle_id_list():
             pose = s.vehicle_pose(vid)
-            self.log_pose(t, vid, pose)
+            self.poses.append((t, vid, *pose))  # poses.csv
             if vid not in self._subscribed:
                 s.subscribe_persons_near(vid, self.radius_m)
                 self._subscribed.add(vid)
                 continue
             self.steer(s, vid)
-            self.perceive(s, t, vid, pose)
+            self.perception.observe(t, vid, pose, s.persons_near(vid))
         return t
 
     def _left(self, vid: str, t_s: float) -> None:
@@ -420,10 +421,6 @@ class CoSimulation:
             f"{self.net.source or 'network'}: shuttle {vid} left the simulation at "
             f"t={t_s:.1f} s on drive link {plan.links[plan.cur]!r} (SUMO ended its route or "
             "removed it); nothing would be observed from then on")
-
-    def log_pose(self, t_s: float, vid: str, pose: tuple[float, float, float]) -> None:
-        """Keep a shuttle's pose of this step (poses.csv)."""
-        self.poses.append((t_s, vid, *pose))
 
     def steer(self, s: Session, vid: str) -> None:
         """When a shuttle has entered a new edge of its route, tell the policy about every drive
@@ -450,11 +447,6 @@ class CoSimulation:
             plan.cur = 0
         if self._extend(vid, plan) or first:
             s.set_route(vid, self._route(plan, idx))
-
-    def perceive(self, s: Session, t_s: float, vid: str, pose: tuple[float, float, float]
-                 ) -> None:
-        """Hand the persons near a shuttle to perception."""
-        self.perception.observe(t_s, vid, pose, s.persons_near(vid))
 
     def run(self, s: Session, n_steps: int,
             progress: Callable[[float, float], None] | None = None,
@@ -580,8 +572,8 @@ def simulate(
     after = truth.passed_by(at_end, sim_time)
     index = {lid: i for i, lid in enumerate(net.link_ids)}
     passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
-                       for p, lid in zip(truth_df["person"], truth_df["link"], strict=True)],
-                      dtype=bool)
+                       for p, lid in zip(truth_df["person"].tolist(), truth_df["link"].tolist(),
+                                         strict=True)], dtype=bool)
     return SimulationResult(
         net=net, config=cfg, sumo_seed=sumo_seed, routes=routes, link_rate_per_s=lam,
         truth=truth_df, counter_count=counts, counter_per_period=per,
@@ -594,20 +586,28 @@ def simulate(
     )
 
 
+#: A ``<walk .../>`` element of SUMO's tripinfo output, and the two attributes read from it.
+_WALK_ELEMENT = re.compile(rb"<walk\s([^>]*)>")
+_WALK_ATTRIBUTE = re.compile(rb'\b(duration|routeLength)="([^"]*)"')
+
+
 def realised_walk_speeds(tripinfo: Path) -> np.ndarray:
     """Walking speed each finished walk realised (route length / duration) from SUMO's
-    tripinfo output, shape (n,), m/s."""
-    import xml.etree.ElementTree as ET
+    tripinfo output, shape (n,), m/s.
 
-    out = []
+    The file is SUMO's own flat output (a ``personinfo`` per person, a ``walk`` per walk):
+    its ``walk`` elements are read by a regular expression, several times faster than an
+    XML parser over thousands of persons; the values are the same numbers.
+    """
+    out: list[float] = []
     if tripinfo.is_file():
-        for _ev, el in ET.iterparse(tripinfo):
-            if el.tag == "walk":
-                d = float(el.get("duration", "0"))
-                if d > 0:
-                    out.append(float(el.get("routeLength", "0")) / d)
-            elif el.tag == "personinfo":
-                el.clear()
+        data = tripinfo.read_bytes()
+        start = max(data.find(b"<tripinfos"), 0)  # after the configuration comment
+        for m in _WALK_ELEMENT.finditer(data, start):
+            attrs = dict(_WALK_ATTRIBUTE.findall(m.group(1)))
+            d = float(attrs.get(b"duration", b"0"))
+            if d > 0:
+                out.append(float(attrs.get(b"routeLength", b"0")) / d)
     return np.asarray(out)
 
 

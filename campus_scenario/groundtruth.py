@@ -18,6 +18,7 @@ after its last piece.
 from __future__ import annotations
 
 import heapq
+import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -39,7 +40,7 @@ if TYPE_CHECKING:
 MIN_POLL_SPEED_MPS = 0.05
 
 
-@dataclass
+@dataclass(slots=True)
 class _Walker:
     road: str
     link: int  # index of the link it is on (-1 on none: a node's walkingarea or glue lane)
@@ -167,12 +168,14 @@ class TruthRecorder:
         pos = s.person_lane_position(pid)
         length = self._len[road]
         if w is not None and w.link >= 0:
-            cont = [f for f in (True, False) if self._edge_link.get((road, f)) == w.link]
-            if cont:
+            get = self._edge_link.get
+            fwd = True if get((road, True)) == w.link else False if \
+                get((road, False)) == w.link else None
+            if fwd is not None:
                 # the next piece of the link it is on, walked in the link's direction (a lane
                 # of a few tenths of a metre is crossed in one or two steps: its direction
                 # cannot be told from where on it the walker is found)
-                w.road, w.piece, w.forward = road, self._edge_piece[(road, cont[0])], cont[0]
+                w.road, w.piece, w.forward = road, self._edge_piece[(road, fwd)], fwd
                 self._schedule_on_lane(s, pid, road, t, w, pos=pos)
                 return
             self._exit(pid, w, t)
@@ -209,7 +212,7 @@ class TruthRecorder:
         left = (length - pos) if w.forward else pos
         v = max(w.speed, MIN_POLL_SPEED_MPS)
         # first step at which it can be off the lane; at least one step ahead
-        due = t + max(self.step_s, np.floor(left / v / self.step_s) * self.step_s)
+        due = t + max(self.step_s, math.floor(left / v / self.step_s) * self.step_s)
         heapq.heappush(self._queue, (due, pid))
 
     def passed_middle(self, s: Session) -> dict[tuple[str, int], bool]:
@@ -254,10 +257,10 @@ class TruthRecorder:
 
     def entries_frame(self) -> pd.DataFrame:
         """truth.csv rows: person, link, from_node, to_node, t_s, speed_mps (time order)."""
-        ids = self.net.link_ids
+        links = list(self.net.links.values())
         df = pd.DataFrame(self.entries, columns=["person", "link_index", "t_s", "speed_mps"])
-        df["link"] = [ids[i] for i in df["link_index"]]
-        df["from_node"] = [self.net.link(x).from_node for x in df["link"]]
-        df["to_node"] = [self.net.link(x).to_node for x in df["link"]]
+        li = df["link_index"].to_numpy(np.int64)
+        for col, attr in (("link", "id"), ("from_node", "from_node"), ("to_node", "to_node")):
+            df[col] = np.array([getattr(lk, attr) for lk in links], dtype=object)[li]
         df = df.sort_values(["t_s", "person"], kind="stable").reset_index(drop=True)
         return df[["person", "link", "from_node", "to_node", "t_s", "speed_mps"]]

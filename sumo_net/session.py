@@ -16,6 +16,8 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import chain
+from operator import itemgetter
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -29,6 +31,7 @@ _LIVE: SumoSession | None = None
 #: Variables of the person context subscription: libsumo's VAR_POSITION, VAR_SPEED, VAR_ANGLE
 #: (TraCI protocol constants, fixed: 0x42, 0x40, 0x43).
 CONTEXT_VARS: tuple[int, int, int] = (0x42, 0x40, 0x43)
+_GET_POSITION, _GET_SPEED, _GET_ANGLE = (itemgetter(k) for k in CONTEXT_VARS)
 
 
 class SumoError(InputError):
@@ -39,6 +42,29 @@ def _libsumo() -> ModuleType:
     import libsumo
 
     return libsumo
+
+
+def _not_running(*_args: object) -> Any:
+    raise RuntimeError("the SUMO session is not running")
+
+
+#: The libsumo functions the per-step loop calls, bound once per session (``name`` -> the
+#: domain and function of libsumo): each call then costs SUMO's own work and no Python
+#: attribute lookups (a few hundred nanoseconds per call, a dozen calls per step).
+_BOUND: dict[str, tuple[str, str]] = {
+    "_time": ("simulation", "getTime"),
+    "_departed_persons": ("simulation", "getDepartedPersonIDList"),
+    "_arrived_persons": ("simulation", "getArrivedPersonIDList"),
+    "_arrived_vehicles": ("simulation", "getArrivedIDList"),
+    "_vehicle_list": ("vehicle", "getIDList"),
+    "_vehicle_position": ("vehicle", "getPosition"),
+    "_vehicle_angle": ("vehicle", "getAngle"),
+    "_vehicle_route_index": ("vehicle", "getRouteIndex"),
+    "_context": ("vehicle", "getContextSubscriptionResults"),
+    "_person_road": ("person", "getRoadID"),
+    "_person_lane": ("person", "getLaneID"),
+    "_person_lane_position": ("person", "getLanePosition"),
+}
 
 
 def angle_to_yaw(angle_deg: np.ndarray | float) -> np.ndarray | float:
@@ -121,16 +147,8 @@ class NearbyPersons:
         self._xy = self._speed = self._yaw = None
         return self
 
-    def _rows(self) -> list[tuple[float, float, float, float]]:
-        """(x, y, speed, SUMO angle) of each person, in ``ids`` order (raw results only)."""
-        kp, ks, ka = CONTEXT_VARS
-        raw = self._raw
-        assert raw is not None
-        return [(*r[kp], r[ks], r[ka]) for r in map(raw.__getitem__, self.ids)]
-
     def _materialise(self) -> None:
-        a = np.array(self._rows(), dtype=float)
-        self._xy, self._speed, self._yaw = a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3])
+        _, self._xy, self._speed, self._yaw = stack_nearby((self,))
         self._raw = None
 
     @property
@@ -167,23 +185,27 @@ def stack_nearby(items: Sequence[NearbyPersons]
                  ) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
     """Several results concatenated in order: ids, xy (n, 2) m, speed (n,) m/s, yaw (n,) rad.
 
-    Results still holding SUMO's raw rows are converted together (one array, one angle
-    conversion for all of them) instead of one small array per step.
+    Results still holding SUMO's raw rows are converted together (each variable gathered from
+    every person's record by one C-level ``map``, one array and one angle conversion for all
+    of them) instead of one small array per step.
     """
     ids: list[str] = []
     chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-    rows: list[tuple[float, float, float, float]] = []
+    records: list[dict[int, Any]] = []
 
     def flush() -> None:
-        if rows:
-            a = np.array(rows, dtype=float)
-            chunks.append((a[:, :2], a[:, 2], np.radians(90.0 - a[:, 3])))
-            rows.clear()
+        if records:
+            n = len(records)
+            xy = np.fromiter(chain.from_iterable(map(_GET_POSITION, records)), float, 2 * n)
+            speed = np.fromiter(map(_GET_SPEED, records), float, n)
+            angle = np.fromiter(map(_GET_ANGLE, records), float, n)
+            chunks.append((xy.reshape(n, 2), speed, np.radians(90.0 - angle)))
+            records.clear()
 
     for p in items:
         ids.extend(p.ids)
         if p._raw is not None:
-            rows.extend(p._rows())
+            records.extend(map(p._raw.__getitem__, p.ids))
         elif len(p):
             flush()
             chunks.append((np.asarray(p.xy, float).reshape(-1, 2),
@@ -191,6 +213,8 @@ def stack_nearby(items: Sequence[NearbyPersons]
     flush()
     if not chunks:
         return ids, np.empty((0, 2)), np.empty(0), np.empty(0)
+    if len(chunks) == 1:
+        return ids, *chunks[0]
     xy, speed, yaw = (np.concatenate(c) for c in zip(*chunks, strict=True))
     return ids, xy, speed, yaw
 
@@ -242,6 +266,7 @@ class SumoSession:
         self.options = list(options)
         self._ls: ModuleType | None = None
         self._step: Any = None
+        self._bind(None)
         self._cache: dict[str, Any] = {}
         self._contexts: dict[str, float] = {}
         self.time_s = 0.0
@@ -282,9 +307,16 @@ class SumoSession:
         # listeners (none are used here) around it
         raw = getattr(ls, "_libsumo", None)
         self._step = getattr(raw, "simulation_step", None) or ls.simulation.step
+        self._bind(ls)
         _LIVE = self
         self.time_s = float(ls.simulation.getTime())
         return self
+
+    def _bind(self, ls: ModuleType | None) -> None:
+        """Bind the per-step libsumo functions (:data:`_BOUND`), or, with None, make them
+        raise as :attr:`_sumo` does."""
+        for name, (domain, fn) in _BOUND.items():
+            setattr(self, name, _not_running if ls is None else getattr(getattr(ls, domain), fn))
 
     def __exit__(self, *exc: object) -> None:
         self.close()
@@ -297,6 +329,8 @@ class SumoSession:
                 self._ls.close()
             finally:
                 self._ls = None
+                self._step = _not_running
+                self._bind(None)
                 if _LIVE is self:
                     _LIVE = None
 
@@ -314,7 +348,8 @@ class SumoSession:
         The wall time spent inside SUMO's step accumulates in :attr:`sumo_step_wall_s` (the
         floor any run's cost is measured against).
         """
-        ls = self._sumo
+        if self._ls is None:
+            raise RuntimeError("the SUMO session is not running")
         try:
             t0 = time.perf_counter()
             self._step(0.0)
@@ -322,9 +357,10 @@ class SumoSession:
         except Exception as exc:
             raise SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
                             f"{_sumo_message(exc)}") from None
-        self._cache.clear()
-        self.time_s = float(ls.simulation.getTime())
-        return self.time_s
+        if self._cache:
+            self._cache.clear()
+        t = self.time_s = float(self._time())
+        return t
 
     def _cached(self, key: str, fn: Any) -> Any:
         if key not in self._cache:
@@ -338,11 +374,11 @@ class SumoSession:
 
     def departed_person_ids(self) -> tuple[str, ...]:
         """Persons that departed in the last step (SUMO's tuple: read every step, kept cheap)."""
-        return self._sumo.simulation.getDepartedPersonIDList()
+        return self._departed_persons()
 
     def arrived_person_ids(self) -> tuple[str, ...]:
         """Persons that arrived in the last step (SUMO's tuple)."""
-        return self._sumo.simulation.getArrivedPersonIDList()
+        return self._arrived_persons()
 
     def person_roads(self) -> np.ndarray:
         """Road id of every walking person (order of :meth:`person_ids`), shape (n,)."""
@@ -370,15 +406,15 @@ class SumoSession:
 
     def person_road(self, pid: str) -> str:
         """Road id of one person (``":..."`` on walkingareas and crossings)."""
-        return self._sumo.person.getRoadID(pid)
+        return self._person_road(pid)
 
     def person_lane(self, pid: str) -> str:
         """Lane id of one person (an edge may have several pedestrian lanes)."""
-        return self._sumo.person.getLaneID(pid)
+        return self._person_lane(pid)
 
     def person_lane_position(self, pid: str) -> float:
         """Position of one person along its current lane (m)."""
-        return float(self._sumo.person.getLanePosition(pid))
+        return float(self._person_lane_position(pid))
 
     def person_speed_factor(self, pid: str) -> float:
         """The speed factor SUMO drew for one person (its speed / the vType's desired speed)."""
@@ -420,13 +456,12 @@ class SumoSession:
 
     def vehicle_id_list(self) -> tuple[str, ...]:
         """Ids of running vehicles as SUMO returns them (no array: for the per-step loop)."""
-        return self._sumo.vehicle.getIDList()
+        return self._vehicle_list()
 
     def vehicle_pose(self, vid: str) -> tuple[float, float, float]:
         """Front-bumper pose of one vehicle: x (m), y (m), yaw (rad)."""
-        v = self._sumo.vehicle
-        x, y = v.getPosition(vid)
-        return x, y, math.radians(90.0 - v.getAngle(vid))
+        x, y = self._vehicle_position(vid)
+        return x, y, math.radians(90.0 - self._vehicle_angle(vid))
 
     def vehicle_road(self, vid: str) -> str:
         """Road id of a vehicle (``":..."`` inside junctions)."""
@@ -435,11 +470,11 @@ class SumoSession:
     def vehicle_route_index(self, vid: str) -> int:
         """Index of the vehicle's current edge in its route (SUMO keeps the passed edges at the
         front of the route, also after :meth:`set_route`; inside a junction: the edge before)."""
-        return int(self._sumo.vehicle.getRouteIndex(vid))
+        return int(self._vehicle_route_index(vid))
 
     def arrived_vehicle_ids(self) -> tuple[str, ...]:
         """Vehicles that arrived (or were removed) in the last step (SUMO's tuple)."""
-        return self._sumo.simulation.getArrivedIDList()
+        return self._arrived_vehicles()
 
     def vehicle_speed(self, vid: str) -> float:
         """Current speed of a vehicle (m/s)."""
@@ -495,7 +530,7 @@ class SumoSession:
 
     def persons_near(self, vid: str) -> NearbyPersons:
         """Persons near a subscribed vehicle after this step (sorted by id)."""
-        res = self._sumo.vehicle.getContextSubscriptionResults(vid)
+        res = self._context(vid)
         if not res:
             return NOBODY
         return NearbyPersons.from_context(res)
