@@ -13,7 +13,6 @@ scenario (without the online shuttle control) opens in sumo-gui or runs with ``s
 from __future__ import annotations
 
 import gc
-import re
 import shutil
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -44,6 +43,7 @@ from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from sumo_net.errors import InputError
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge, natural_key
+from sumo_net.outputs import attributes
 from sumo_net.session import NearbyPersons, SumoSession
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without
@@ -586,28 +586,14 @@ def simulate(
     )
 
 
-#: A ``<walk .../>`` element of SUMO's tripinfo output, and the two attributes read from it.
-_WALK_ELEMENT = re.compile(rb"<walk\s([^>]*)>")
-_WALK_ATTRIBUTE = re.compile(rb'\b(duration|routeLength)="([^"]*)"')
-
-
 def realised_walk_speeds(tripinfo: Path) -> np.ndarray:
     """Walking speed each finished walk realised (route length / duration) from SUMO's
-    tripinfo output, shape (n,), m/s.
-
-    The file is SUMO's own flat output (a ``personinfo`` per person, a ``walk`` per walk):
-    its ``walk`` elements are read by a regular expression, several times faster than an
-    XML parser over thousands of persons; the values are the same numbers.
-    """
-    out: list[float] = []
-    if tripinfo.is_file():
-        data = tripinfo.read_bytes()
-        start = max(data.find(b"<tripinfos"), 0)  # after the configuration comment
-        for m in _WALK_ELEMENT.finditer(data, start):
-            attrs = dict(_WALK_ATTRIBUTE.findall(m.group(1)))
-            d = float(attrs.get(b"duration", b"0"))
-            if d > 0:
-                out.append(float(attrs.get(b"routeLength", b"0")) / d)
+    tripinfo output, shape (n,), m/s."""
+    out = []
+    for duration, length in attributes(tripinfo, "walk", ("duration", "routeLength"), "0"):
+        d = float(duration)
+        if d > 0:
+            out.append(float(length) / d)
     return np.asarray(out)
 
 

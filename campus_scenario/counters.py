@@ -25,13 +25,13 @@ during the measurement window (after the warm-up, before the run ended).
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from sumo_net.network import Link, PedestrianNetwork
+from sumo_net.outputs import attributes
 
 #: Shortest lane (m) that gets an E1 loop; see the module notes for the measurement.
 MIN_E1_LANE_M = 1.0
@@ -142,15 +142,11 @@ def read_counts(output: Path, layout: CounterLayout, net: PedestrianNetwork,
     n_per = max(1, int(np.ceil((end_s - start_s) / layout.period_s - 1e-9)))
     det_link = {d: i for i, lid in enumerate(net.link_ids) for d in layout.detectors[lid]}
     per = np.zeros((len(net.links), n_per), dtype=np.int64)
-    if output.is_file():
-        for _ev, el in ET.iterparse(output):
-            if el.tag != "interval":
-                continue
-            i = det_link.get(el.get("id", ""))
-            if i is None:
-                continue
-            k = int((float(el.get("begin", "0")) - start_s + 1e-6) // layout.period_s)
-            if 0 <= k < n_per:
-                per[i, k] += int(el.get("nVehContrib", "0"))
-            el.clear()
+    for did, begin, n in attributes(output, "interval", ("id", "begin", "nVehContrib")):
+        i = det_link.get(did)
+        if i is None:
+            continue
+        k = int((float(begin or "0") - start_s + 1e-6) // layout.period_s)
+        if 0 <= k < n_per:
+            per[i, k] += int(n or "0")
     return per.sum(axis=1), per

@@ -36,7 +36,7 @@ from observer.estimate import (
     OBSERVATION_COLUMNS,
     PROFILE_COLUMNS,
     EstimateResult,
-    estimate_from_logs,
+    estimate_many,
 )
 from observer.geometry import link_geometry
 from observer.logs import read_table
@@ -238,8 +238,7 @@ def run_pipeline(
         observers = {key: unobserved(net, ocfg) for key, ocfg in configs.items()}
     else:
         geom = link_geometry(net) if len(configs) > 1 else None
-        observers = {key: estimate_from_logs(net, tracks, poses, ocfg, geometry=geom, **names)
-                     for key, ocfg in configs.items()}
+        observers = estimate_many(net, tracks, poses, configs, geometry=geom, **names)
     t_est = time.perf_counter() - t1
     return PipelineRun(sim, observers, reference_rows(sim, cfg.observer.confidence),
                        {"simulation": t_sim, "estimation": t_est})

@@ -16,6 +16,8 @@ deterministic function of the input rows, used by ``campus-mod run`` and
 
 from __future__ import annotations
 
+import copy
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -305,14 +307,10 @@ class MovingObserver:
         interval or dispersion setting (fields of :data:`SOLVE_FIELDS` may differ; the
         others must equal this observer's).
         """
-        cand, s = self._solve()
+        if config is not None and config != self.config:
+            return self.under(config).estimates()
+        s = self._solve()[1]
         cfg = self.config
-        if config is not None and config != cfg:
-            if _stage1(config) != _stage1(cfg):
-                raise ValueError("config differs from the observer's in fields that shape the "
-                                 f"candidate windows (only {', '.join(SOLVE_FIELDS)} may)")
-            s = solve(cand, config, len(self.geometry.link_ids), self.compiled_min_windows)
-            cfg = config
         return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg,
                              s.speed_log_var, s.detection)
 
@@ -370,6 +368,28 @@ class MovingObserver:
                        f"it may be missed: {shown}")
         return out
 
+    def under(self, config: ObserverConfig) -> MovingObserver:
+        """This observer's candidate windows solved under another ``config`` (fields of
+        :data:`SOLVE_FIELDS` may differ; the others must equal this observer's): the rows
+        fed so far are shared, not fed again, and the result equals a fresh observer's
+        under ``config`` fed the same rows.
+
+        Raises
+        ------
+        ValueError
+            ``config`` differs in a field that shapes the candidate windows.
+        """
+        if _stage1(config) != _stage1(self.config):
+            raise ValueError("config differs from the observer's in fields that shape the "
+                             f"candidate windows (only {', '.join(SOLVE_FIELDS)} may)")
+        cand = self._solve()[0]
+        other = copy.copy(self)
+        other.config = config
+        other._cand = cand
+        other._solution = solve(cand, config, len(self.geometry.link_ids),
+                                self.compiled_min_windows)
+        return other
+
     def result(self) -> EstimateResult:
         """Estimates, observations, profile and notes of every row fed so far."""
         cand, s = self._solve()
@@ -420,8 +440,48 @@ def estimate_from_logs(
     observer.errors.ObserverInputError
         Bad input (see :mod:`observer.logs`).
     """
-    # one solve: compile the independence loop only for a long log
-    obs = MovingObserver(network, config, geometry=geometry,
-                         compiled_min_windows=COMPILED_MIN_WINDOWS)
-    obs._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
-    return obs.result()
+    return estimate_many(network, tracks, poses, {"": config or ObserverConfig()},
+                         geometry=geometry, tracks_name=tracks_name,
+                         poses_name=poses_name)[""]
+
+
+def estimate_many(
+    network: PedestrianNetwork,
+    tracks: pd.DataFrame,
+    poses: pd.DataFrame,
+    configs: Mapping[str, ObserverConfig],
+    *,
+    geometry: LinkGeometry | None = None,
+    tracks_name: str = "tracks",
+    poses_name: str = "poses",
+) -> dict[str, EstimateResult]:
+    """:func:`estimate_from_logs` under each of several configurations, the logs matched to
+    the links once for all configurations that differ only in :data:`SOLVE_FIELDS` (e.g.
+    the exposure rules of a study); each result equals :func:`estimate_from_logs` under its
+    configuration.
+
+    Parameters
+    ----------
+    network, tracks, poses, geometry, tracks_name, poses_name
+        As :func:`estimate_from_logs`.
+    configs : mapping of str -> ObserverConfig
+
+    Returns
+    -------
+    dict of str -> EstimateResult
+        In the order of ``configs``.
+    """
+    fed: list[MovingObserver] = []
+    out: dict[str, EstimateResult] = {}
+    for key, cfg in configs.items():
+        obs = next((o for o in fed if _stage1(o.config) == _stage1(cfg)), None)
+        if obs is None:
+            # one solve per log: compile the independence loop only for a long log
+            obs = MovingObserver(network, cfg, geometry=geometry,
+                                 compiled_min_windows=COMPILED_MIN_WINDOWS)
+            obs._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
+            fed.append(obs)
+            out[key] = obs.result()
+        else:
+            out[key] = obs.under(cfg).result()
+    return out

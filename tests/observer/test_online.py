@@ -84,3 +84,37 @@ def test_reestimating_the_same_windows_under_another_rule(mini_net, logs):
                                   estimate_from_logs(mini_net, tracks, poses, cfg).estimates)
     with pytest.raises(ValueError, match="shape the candidate windows"):
         obs.estimates(ObserverConfig(range_m=10.0))
+
+
+def _assert_same_result(a, b):
+    for name in ("estimates", "observations", "profile"):
+        pd.testing.assert_frame_equal(getattr(a, name), getattr(b, name), check_exact=True)
+    assert a.notes == b.notes
+    assert a.pooled_speed_mps == b.pooled_speed_mps
+    assert a.candidates == b.candidates
+    np.testing.assert_array_equal(a.link_speed_mps, b.link_speed_mps)
+    np.testing.assert_array_equal(a.dispersion, b.dispersion)
+
+
+def test_estimate_many_equals_one_estimate_per_config(mini_net, logs):
+    """Configs that differ only after the candidate windows share one feed; one that shapes
+    the windows (a shorter range) gets its own; every result is the single estimate's."""
+    from observer.detection import Detection
+    from observer.estimate import estimate_many
+
+    tracks, poses = logs
+    det = Detection.by_length((0.0, 2.5, 5.0), [3, 8, 40], [9, 10, 44])
+    configs = {
+        "link": ObserverConfig(detection=det),
+        "pooled": ObserverConfig(speed_average="pooled", detection=det),
+        "paper": ObserverConfig(speed_average="paper", interval="garwood", detection=det),
+        "one p": ObserverConfig(detection=Detection(51, 63)),
+        "observation time": ObserverConfig(detection=det, profile_time="observation"),
+        "short range": ObserverConfig(range_m=12.0, detection=det),
+        "paper, short range": ObserverConfig(range_m=12.0, speed_average="paper"),
+    }
+    many = estimate_many(mini_net, tracks, poses, configs)
+    assert list(many) == list(configs)
+    for key, cfg in configs.items():
+        _assert_same_result(many[key], estimate_from_logs(mini_net, tracks, poses, cfg))
+    assert not many["link"].estimates.equals(many["paper"].estimates)  # the rules do differ
