@@ -75,7 +75,7 @@ class OraclePerception:
 
     def observe(self, t_s: float, vehicle: str, pose: Pose, persons: NearbyPersons) -> None:
         """Keep one shuttle's step (processed in batches of :attr:`batch_steps`)."""
-        if len(persons):
+        if persons.ids:
             self._steps.append((t_s, pose, persons, vehicle))
             if len(self._steps) >= self.batch_steps:
                 chunk = self._process()

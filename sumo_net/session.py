@@ -50,7 +50,8 @@ def _not_running(*_args: object) -> Any:
 
 #: The libsumo functions the per-step loop calls, bound once per session (``name`` -> the
 #: domain and function of libsumo): each call then costs SUMO's own work and no Python
-#: attribute lookups (a few hundred nanoseconds per call, a dozen calls per step).
+#: attribute lookups or wrapper frames (a few hundred nanoseconds per call, a dozen calls
+#: per step).
 _BOUND: dict[str, tuple[str, str]] = {
     "_time": ("simulation", "getTime"),
     "_departed_persons": ("simulation", "getDepartedPersonIDList"),
@@ -64,6 +65,7 @@ _BOUND: dict[str, tuple[str, str]] = {
     "_person_road": ("person", "getRoadID"),
     "_person_lane": ("person", "getLaneID"),
     "_person_lane_position": ("person", "getLanePosition"),
+    "_person_speed_factor": ("person", "getSpeedFactor"),
 }
 
 
@@ -315,8 +317,15 @@ class SumoSession:
     def _bind(self, ls: ModuleType | None) -> None:
         """Bind the per-step libsumo functions (:data:`_BOUND`), or, with None, make them
         raise as :attr:`_sumo` does."""
+        raw = getattr(ls, "_libsumo", None)
         for name, (domain, fn) in _BOUND.items():
-            setattr(self, name, _not_running if ls is None else getattr(getattr(ls, domain), fn))
+            if ls is None:
+                setattr(self, name, _not_running)
+                continue
+            # the compiled function itself where libsumo has one (its Python-level
+            # ``ls.domain.fn`` only passes the arguments on), else libsumo's public one
+            setattr(self, name, getattr(raw, f"{domain}_{fn}", None)
+                    or getattr(getattr(ls, domain), fn))
 
     def __exit__(self, *exc: object) -> None:
         self.close()
@@ -418,7 +427,7 @@ class SumoSession:
 
     def person_speed_factor(self, pid: str) -> float:
         """The speed factor SUMO drew for one person (its speed / the vType's desired speed)."""
-        return float(self._sumo.person.getSpeedFactor(pid))
+        return float(self._person_speed_factor(pid))
 
     def set_person_speed(self, pid: str, speed_mps: float) -> None:
         """Set one person's walking speed (m/s) from now on."""
