@@ -153,6 +153,37 @@ def test_second_session_refused(mini_net_path, routes):
         s.step()
 
 
+def test_bound_calls_equal_libsumos_and_refuse_a_closed_session(mini_net_path, routes):
+    """The per-step reads go to libsumo's compiled functions: the same values as libsumo's
+    public API, and a closed (or never started) session refuses them instead of calling
+    into a SUMO that is not running."""
+    fresh = SumoSession(mini_net_path, routes=[routes])
+    with pytest.raises(RuntimeError, match="not running"):
+        fresh.step()
+    with pytest.raises(RuntimeError, match="not running"):
+        fresh.departed_person_ids()
+    with SumoSession(mini_net_path, routes=[routes]) as s:
+        ls = s._sumo
+        seen = 0
+        for _ in range(200):
+            s.step()
+            assert s.time_s == ls.simulation.getTime()
+            assert s.departed_person_ids() == ls.simulation.getDepartedPersonIDList()
+            assert s.arrived_person_ids() == ls.simulation.getArrivedPersonIDList()
+            for pid in ls.person.getIDList():
+                seen += 1
+                assert s.person_road(pid) == ls.person.getRoadID(pid)
+                assert s.person_lane(pid) == ls.person.getLaneID(pid)
+                assert s.person_lane_position(pid) == ls.person.getLanePosition(pid)
+                assert s.person_speed_factor(pid) == ls.person.getSpeedFactor(pid)
+        assert seen > 0
+    for call in (s.step, s.vehicle_id_list, s.departed_person_ids, s.arrived_vehicle_ids):
+        with pytest.raises(RuntimeError, match="not running"):
+            call()
+    with pytest.raises(RuntimeError, match="not running"):
+        s.persons_near("gem")
+
+
 def test_sumo_error_message_surfaces(mini_net_path, tmp_path):
     bad = tmp_path / "bad.rou.xml"
     bad.write_text('<routes><person id="p" depart="0"><walk edges="nope"/></person></routes>')
