@@ -8,6 +8,7 @@ Handlers are imported lazily so that ``campus-mod --help`` stays fast.
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import sys
 import typing
@@ -237,7 +238,15 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``campus-mod`` console script."""
+    """Entry point of the ``campus-mod`` console script.
+
+    Called without ``argv`` (as the script, or ``python -m campus_scenario.cli``), the
+    process ends when it returns: every object is then frozen out of the garbage collector
+    (:func:`gc.freeze`), so that the interpreter's exit does not search the heap it is about
+    to drop for cycles (about 0.15 s after a run); exit handlers still run and every output
+    is already closed.
+    """
+    as_script = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["run"]:
         # a run records SIGINT/SIGTERM/SIGHUP from its first moment (even while the modules it
@@ -245,8 +254,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         from campus_scenario.signals import graceful_stop
 
         with graceful_stop() as stop:
-            return _dispatch(argv, stop=stop)
-    return _dispatch(argv)
+            rc = _dispatch(argv, stop=stop)
+    else:
+        rc = _dispatch(argv)
+    if as_script:
+        gc.freeze()
+    return rc
 
 
 def _dispatch(argv: list[str], **extra: object) -> int:

@@ -14,6 +14,7 @@ import contextlib
 import os
 import warnings
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -81,28 +82,65 @@ def widest_links(est: pd.DataFrame, n: int, method: str = "moving_observer") -> 
     return [lid for lid in order if lid in pick]
 
 
+@dataclass
+class RateAxes:
+    """The part of the rate figure that depends only on the network's links: the figure and
+    its axes, and (up to ``max_links`` links) the x ticks labelled with the link ids.
+
+    Built before the estimates exist (:func:`rate_axes`) and used once by
+    :func:`plot_link_rates`.
+    """
+
+    links: list[str]
+    max_links: int
+    fig: Any
+    ax: Any
+    sc: Any
+
+
+def rate_axes(links: list[str], max_links: int = MAX_RATE_LINKS) -> RateAxes:
+    """The rate figure's axes for ``links`` (in network order), ready for the estimates."""
+    plt = _plt()
+    links = list(links)
+    sc = None
+    if len(links) > max_links:
+        fig, (ax, sc) = plt.subplots(1, 2, figsize=(0.22 * max_links + 5.5, 4.6),
+                                     gridspec_kw={"width_ratios": [0.22 * max_links, 4.5]})
+    else:
+        fig, ax = plt.subplots(figsize=(max(8, 0.22 * len(links)), 4.2))
+        x = np.arange(len(links))
+        ax.set_xticks(x, links, rotation=90, fontsize=6)
+        ax.set_ylabel("arrival rate (ped/min)")
+        ax.set_xlim(-1, len(links))
+    return RateAxes(links, max_links, fig, ax, sc)
+
+
 def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "",
-                    max_links: int = MAX_RATE_LINKS) -> None:
+                    max_links: int = MAX_RATE_LINKS, axes: RateAxes | None = None) -> None:
     """Per-link estimate and CI of each method (moving observer, counter, truth).
 
     Up to ``max_links`` links, one column each. With more links the figure shows the
     ``max_links`` links with the widest moving-observer intervals, and beside them every
     link's estimate against its true rate, so its size does not grow with the network.
+
+    ``axes`` (from :func:`rate_axes` for the links of ``est``, in its order) is used instead
+    of building them here; the figure is the same, byte for byte.
     """
     plt = _plt()
     all_links = list(dict.fromkeys(est["link"]))
-    many = len(all_links) > max_links
+    if axes is not None and (axes.links != all_links or axes.max_links != max_links):
+        plt.close(axes.fig)
+        axes = None
+    axes = axes or rate_axes(all_links, max_links)
+    fig, ax, sc = axes.fig, axes.ax, axes.sc
+    many = sc is not None
     links = widest_links(est, max_links) if many else all_links
     x = np.arange(len(links))
-    if many:
-        fig, (ax, sc) = plt.subplots(1, 2, figsize=(0.22 * max_links + 5.5, 4.6),
-                                     gridspec_kw={"width_ratios": [0.22 * max_links, 4.5]})
-    else:
-        fig, ax = plt.subplots(figsize=(max(8, 0.22 * len(links)), 4.2))
     _errorbars(ax, x, est, links)
-    ax.set_xticks(x, links, rotation=90, fontsize=6)
-    ax.set_ylabel("arrival rate (ped/min)")
-    ax.set_xlim(-1, len(links))
+    if many:  # the ticks name the links shown, known only now
+        ax.set_xticks(x, links, rotation=90, fontsize=6)
+        ax.set_ylabel("arrival rate (ped/min)")
+        ax.set_xlim(-1, len(links))
     # links seen for a few seconds have huge upper bounds: keep the scale of the rates
     truth = est.loc[est["method"] == "ground_truth", "rate_per_min"].to_numpy(float)
     top = 4.0 * float(np.nanmax(truth)) if np.isfinite(truth).any() else None
@@ -173,30 +211,57 @@ def offset_right(coords: np.ndarray, d_m: float) -> np.ndarray:
     return pts + d_m * vert
 
 
-def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
-                  poses: pd.DataFrame | None = None, method: str = "moving_observer",
-                  quantile: float = COLOR_QUANTILE) -> None:
-    """The network with each directed link coloured by its estimated rate (ped/min).
+@dataclass
+class MapAxes:
+    """The part of the map that depends only on the network: the figure and its axes with
+    the buildings drawn, and every link's line offset to its right-hand side (network
+    order). Built before the estimates exist (:func:`map_axes`) and used once by
+    :func:`plot_rate_map`."""
 
-    The two links of a path are drawn side by side (offset to the right of their direction).
-    The colour scale ends at the ``quantile`` of the estimated rates; links above it are drawn
-    in the top colour and marked with a red triangle at their middle.
-    """
+    net: PedestrianNetwork
+    fig: Any
+    ax: Any
+    segs: list[np.ndarray]
+
+
+def map_axes(net: PedestrianNetwork) -> MapAxes:
+    """The map's axes for ``net``, ready for the estimates."""
     plt = _plt()
-    from matplotlib.collections import LineCollection, PolyCollection
+    from matplotlib.collections import PolyCollection
 
-    g = est[est["method"] == method].drop_duplicates("link").set_index("link")
     fig, ax = plt.subplots(figsize=(8, 7))
     if net.buildings:
         ax.add_collection(PolyCollection(
             [np.asarray(b.exterior.coords)[:, :2] for b in net.buildings],
             facecolors="0.85", edgecolors="none"))
+    segs = [offset_right(np.asarray(lk.geometry.coords), LINK_OFFSET_M)
+            for lk in net.links.values()]
+    return MapAxes(net, fig, ax, segs)
+
+
+def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
+                  poses: pd.DataFrame | None = None, method: str = "moving_observer",
+                  quantile: float = COLOR_QUANTILE, axes: MapAxes | None = None) -> None:
+    """The network with each directed link coloured by its estimated rate (ped/min).
+
+    The two links of a path are drawn side by side (offset to the right of their direction).
+    The colour scale ends at the ``quantile`` of the estimated rates; links above it are drawn
+    in the top colour and marked with a red triangle at their middle.
+
+    ``axes`` (from :func:`map_axes` for ``net``) is used instead of building them here; the
+    figure is the same, byte for byte.
+    """
+    plt = _plt()
+    from matplotlib.collections import LineCollection
+
+    g = est[est["method"] == method].drop_duplicates("link").set_index("link")
+    if axes is not None and axes.net is not net:
+        plt.close(axes.fig)
+        axes = None
+    axes = axes or map_axes(net)
+    fig, ax, segs = axes.fig, axes.ax, axes.segs
     rates = g["rate_per_min"]
-    segs, vals = [], []
-    for lk in net.links.values():
-        segs.append(offset_right(np.asarray(lk.geometry.coords), LINK_OFFSET_M))
-        vals.append(rates.get(lk.id, np.nan))
-    v = np.asarray(vals, dtype=float)
+    v = np.asarray([rates.get(lk.id, np.nan) for lk in net.links.values()], dtype=float)
     seen = np.isfinite(v)
     ax.add_collection(LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if not ok],
                                      colors="0.6", linewidths=1.5, linestyles="dotted"))
@@ -237,10 +302,43 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
     plt.close(fig)
 
 
+def prepare_run_figures(net: PedestrianNetwork) -> dict[str, Any]:
+    """What of the run's figures depends only on ``net``, built ahead (figure name ->
+    :class:`RateAxes` or :class:`MapAxes`), for :func:`write_run_figures`."""
+    return {"rates.png": rate_axes(net.link_ids), "map.png": map_axes(net)}
+
+
+def warm_up() -> None:
+    """Draw both run figures once, small, into a temporary folder, and forget them.
+
+    The first figure a process draws pays for loading fonts and glyphs, the PNG writer and
+    matplotlib's lazily built parts; a process that will draw the run's figures later does
+    that here, while it would otherwise wait. The drawn figures leave no state that changes
+    later figures: those are the same, byte for byte.
+    """
+    import tempfile
+
+    net = PedestrianNetwork.from_polylines({"A": (0.0, 0.0), "B": (50.0, 0.0)},
+                                           [("A", "B")])
+    ids = net.link_ids
+    r = np.ones(len(ids))
+    est = pd.concat([pd.DataFrame({"link": ids, "method": m, "rate_per_min": r * f,
+                                   "lower_per_min": r * lo, "upper_per_min": r * hi})
+                     for m, f, lo, hi in (("moving_observer", 2.0, 1.0, 9.0),
+                                          ("stationary_counter", 1.0, 0.5, 1.5),
+                                          ("ground_truth", 1.0, np.nan, np.nan))],
+                    ignore_index=True)
+    poses = pd.DataFrame({"x_m": [0.0, 50.0] * 20, "y_m": [0.0, 0.0] * 20})
+    with tempfile.TemporaryDirectory(prefix="campus-mod-warm-up-") as tmp:
+        write_run_figures(net, est, Path(tmp), title="warm-up: 1 min, seed 0", poses=poses,
+                          warn=lambda m: None)
+
+
 def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, title: str = "",
                       poses: pd.DataFrame | None = None,
                       warn: Callable[[str], None] | None = None,
-                      only: tuple[str, ...] = RUN_FIGURES) -> list[str]:
+                      only: tuple[str, ...] = RUN_FIGURES,
+                      prepared: dict[str, Any] | None = None) -> list[str]:
     """Draw ``rates.png`` and ``map.png`` into ``out``; a figure that fails is skipped.
 
     Parameters
@@ -255,6 +353,8 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
         Called with each failure message (default: :func:`warnings.warn`).
     only : tuple of str
         Draw only these of :data:`RUN_FIGURES`.
+    prepared : dict, optional
+        From :func:`prepare_run_figures` for ``net`` (each entry is used at most once).
 
     Returns
     -------
@@ -263,9 +363,12 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
         other outputs of the run are unaffected.
     """
     problems: list[str] = []
+    ready = dict(prepared or {})
     jobs: list[tuple[str, Callable[[], None]]] = [
-        ("rates.png", lambda: plot_link_rates(est, out / "rates.png", title=title)),
-        ("map.png", lambda: plot_rate_map(net, est, out / "map.png", poses=poses)),
+        ("rates.png", lambda: plot_link_rates(est, out / "rates.png", title=title,
+                                              axes=ready.pop("rates.png", None))),
+        ("map.png", lambda: plot_rate_map(net, est, out / "map.png", poses=poses,
+                                          axes=ready.pop("map.png", None))),
     ]
     for name, job in jobs:
         if name not in only:
@@ -281,8 +384,9 @@ def write_run_figures(net: PedestrianNetwork, est: pd.DataFrame, out: Path, titl
 
 
 def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid: int) -> None:
-    """The forked drawing process: import matplotlib at once (while the parent simulates),
-    then, for the one job it is sent, draw the first figure itself and every other one in a
+    """The forked drawing process: import matplotlib at once, warm it up and build the
+    network's part of the figures (while the parent simulates), then, for the one job it is
+    sent, draw the first figure itself and every other one in a
     fork of itself (matplotlib already imported), side by side, and send back the problems.
 
     ``parent_end`` is the parent's end of the pipe, inherited by the fork: closed at once, so
@@ -297,8 +401,13 @@ def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid
     parent_end.close()
     _die_with_parent(parent_pid)  # also ignores SIGINT: Ctrl-C is the parent's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    with contextlib.suppress(Exception):  # a failing import shows up when drawing
+    prepared: dict[str, Any] = {}
+    # while the parent simulates: matplotlib imported, warmed up, the network's part of the
+    # figures built (a failure here shows up when drawing)
+    with contextlib.suppress(Exception):
         _plt()
+        warm_up()
+        prepared = prepare_run_figures(net)
     try:
         est, out, title, poses = conn.recv()
     except (EOFError, OSError):  # the parent went away or needs no figures
@@ -306,7 +415,7 @@ def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid
 
     def draw(name: str) -> list[str]:
         return write_run_figures(net, est, out, title=title, poses=poses, warn=lambda m: None,
-                                 only=(name,))
+                                 only=(name,), prepared=prepared)
 
     first, *rest = RUN_FIGURES
     forks = []

@@ -12,18 +12,11 @@ import numpy as np
 import pandas as pd
 
 from observer.estimate import ESTIMATE_COLUMNS
-from observer.io import FLOAT_FORMAT, atomic_write
+from observer.io import FLOAT_FORMAT, atomic_write, write_csv
 from observer.poisson import poisson_rate_interval
 
 __all__ = ["ESTIMATE_COLUMNS", "FLOAT_FORMAT", "Progress", "atomic_write", "estimate_stats",
            "method_rows", "write_csv", "write_json"]
-
-
-def write_csv(df: pd.DataFrame, path: Path, float_format: str | None = FLOAT_FORMAT) -> None:
-    """Atomically write a DataFrame as CSV with the observer's fixed float format
-    (``float_format=None``: full round-trip precision, for logs)."""
-    atomic_write(path, lambda p: df.to_csv(p, index=False, float_format=float_format,
-                                           lineterminator="\n"))
 
 
 def write_json(obj: Any, path: Path) -> None:

@@ -39,6 +39,7 @@ from observer.estimate import (
     estimate_from_logs,
 )
 from observer.geometry import link_geometry
+from observer.io import reads_back_unchanged
 from observer.logs import read_table
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork, load_network
@@ -124,12 +125,21 @@ class PipelineRun:
         estimates.csv rows of the stationary counter and the ground truth.
     timing_s : dict
         Wall time of the simulation and of the estimation (s).
+    pending_logs : dict of Path -> DataFrame
+        Log files the pipeline was asked to leave to the caller (``defer_logs``), written
+        by :meth:`write_logs`.
     """
 
     sim: SimulationResult
     observers: dict[str, EstimateResult]
     reference: pd.DataFrame
     timing_s: dict[str, float] = field(default_factory=dict)
+    pending_logs: dict[Path, pd.DataFrame] = field(default_factory=dict)
+
+    def write_logs(self) -> None:
+        """Write the pending log files (full precision), once."""
+        write_logs(self.pending_logs)
+        self.pending_logs = {}
 
     @property
     def net(self) -> PedestrianNetwork:
@@ -151,6 +161,12 @@ def unobserved(net: PedestrianNetwork, cfg: ObserverConfig) -> EstimateResult:
     return EstimateResult(rows, pd.DataFrame(columns=list(OBSERVATION_COLUMNS)),
                           pd.DataFrame(columns=list(PROFILE_COLUMNS)),
                           ["no shuttle pose: the run was stopped before the shuttles drove"])
+
+
+def write_logs(frames: Mapping[Path, pd.DataFrame]) -> None:
+    """Write tracks and poses tables as logs: CSV at full round-trip precision."""
+    for path, df in frames.items():
+        write_csv(df, path, float_format=None)
 
 
 def reference_rows(sim: SimulationResult, confidence: float) -> pd.DataFrame:
@@ -175,6 +191,7 @@ def run_pipeline(
     observer_configs: Mapping[str, ObserverConfig] | None = None,
     stop: StopRequest | None = None,
     tick: Tick | None = None,
+    defer_logs: bool = False,
 ) -> PipelineRun:
     """Simulate ``cfg`` and estimate every link by every method.
 
@@ -191,8 +208,10 @@ def run_pipeline(
         ``progress(sim_time_s, end_s)`` during the simulation.
     logs_dir : Path, optional
         If given, the tracks and poses are written there as ``tracks.csv`` and ``poses.csv``
-        (full precision) and the observer estimates from those files exactly as
-        ``campus-mod estimate`` reads logged data; otherwise from memory.
+        (full precision) and the observer estimates from what those files hold, exactly as
+        ``campus-mod estimate`` reads logged data (from the frames in memory when they read
+        back unchanged, :func:`observer.io.reads_back_unchanged`, else from the files);
+        otherwise from memory.
     logs_shown_as : Path, optional
         The folder named in messages for those files (default ``logs_dir``), e.g. the final
         output folder when ``logs_dir`` is a temporary one.
@@ -204,6 +223,10 @@ def run_pipeline(
         Ends the simulation early when requested (see :mod:`campus_scenario.signals`).
     tick : Tick, optional
         Called every few simulated seconds (see :func:`campus_scenario.cosim.simulate`).
+    defer_logs : bool
+        With ``logs_dir``: leave the files of the frames estimated from memory to the caller
+        (:attr:`PipelineRun.pending_logs`, :meth:`PipelineRun.write_logs`), e.g. to write them
+        while figures are drawn.
 
     Raises
     ------
@@ -218,17 +241,26 @@ def run_pipeline(
                    stop=stop, tick=tick)
     t_sim = time.perf_counter() - t0
 
-    tracks, poses = sim.tracks, sim.poses
+    logs = {"tracks": sim.tracks, "poses": sim.poses}
     names = {"tracks_name": "tracks", "poses_name": "poses"}
+    pending: dict[Path, pd.DataFrame] = {}
     if logs_dir is not None:
-        paths = {"tracks": logs_dir / "tracks.csv", "poses": logs_dir / "poses.csv"}
-        write_csv(sim.tracks, paths["tracks"], float_format=None)
-        write_csv(sim.poses, paths["poses"], float_format=None)
-    t1 = time.perf_counter()
-    if logs_dir is not None:
-        tracks, poses = read_table(paths["tracks"]), read_table(paths["poses"])
+        # a frame that reads back unchanged is what its file holds (what campus-mod estimate
+        # reads): estimated from memory, its file written now or, deferred, by the caller;
+        # any other frame is estimated from its file
+        for key, df in logs.items():
+            path = logs_dir / f"{key}.csv"
+            if reads_back_unchanged(df):
+                pending[path] = df
+            else:
+                write_csv(df, path, float_format=None)
+                logs[key] = read_table(path)
+        if not defer_logs:
+            write_logs(pending)
         shown = logs_shown_as or logs_dir
         names = {"tracks_name": str(shown / "tracks.csv"), "poses_name": str(shown / "poses.csv")}
+    t1 = time.perf_counter()
+    tracks, poses = logs["tracks"], logs["poses"]
     configs = dict({"": estimator_config(cfg)} if observer_configs is None
                    else observer_configs)
     if configs and len(poses) == 0:
@@ -242,4 +274,5 @@ def run_pipeline(
                      for key, ocfg in configs.items()}
     t_est = time.perf_counter() - t1
     return PipelineRun(sim, observers, reference_rows(sim, cfg.observer.confidence),
-                       {"simulation": t_sim, "estimation": t_est})
+                       {"simulation": t_sim, "estimation": t_est},
+                       pending if defer_logs else {})

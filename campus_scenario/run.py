@@ -134,7 +134,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                 # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
                 # reads them
                 run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
-                                   logs_shown_as=shown_as, stop=stop, tick=publisher)
+                                   logs_shown_as=shown_as, stop=stop, tick=publisher,
+                                   defer_logs=True)
             finally:
                 bar.close()
             if publisher is not None:
@@ -179,6 +180,7 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None,
     if figs is not None:
         figs.submit(est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
                     poses=sim.poses)
+    run.write_logs()  # tracks.csv, poses.csv: while the figures are drawn
     write_csv(est, out / "estimates.csv")
     truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
     write_csv(truth, out / "truth.csv")

@@ -116,8 +116,8 @@ def test_figure_process_draws_what_the_run_would_draw_in_process(tmp_path):
     assert figures.write_run_figures(net, est, inline, title="t") == []
     for name in ("rates.png", "map.png"):
         assert (tmp_path / name).stat().st_size > 0
-        # the same figure: same pixels size, similar bytes (PNG metadata may differ)
-        assert abs((tmp_path / name).stat().st_size - (inline / name).stat().st_size) < 2000
+        # the same bytes: the child's warm-up and the axes it built ahead change nothing
+        assert (tmp_path / name).read_bytes() == (inline / name).read_bytes(), name
 
 
 def test_figure_process_problems_and_a_dead_child(tmp_path, monkeypatch):
