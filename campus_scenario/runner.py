@@ -23,7 +23,7 @@ from typing import Any
 
 import pandas as pd
 
-from campus_scenario.outputs import Progress, atomic_write
+from campus_scenario.outputs import Progress, atomic_write, write_csv
 
 Task = dict[str, Any]
 #: How long to try to reach a Dask scheduler before giving up (s).
@@ -89,9 +89,7 @@ def run_tasks(
         nonlocal done
         err = runs_dir / f"{task['id']}.error.txt"
         if status == "ok":
-            atomic_write(runs_dir / f"{task['id']}.csv",
-                         lambda p: value.to_csv(p, index=False, float_format="%.10g",
-                                                lineterminator="\n"))
+            write_csv(value, runs_dir / f"{task['id']}.csv", float_format="%.10g")
             err.unlink(missing_ok=True)
         else:
             failed.append(task["id"])
