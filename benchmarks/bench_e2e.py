@@ -5,7 +5,12 @@ Both are whole processes timed from outside (start-up, imports, simulation, outp
 walkers, detectors and duration, without the online shuttle). Runs alternate, and the ratio of
 medians is printed with both medians beside it.
 
-    python benchmarks/bench_e2e.py [--duration 1800] [--repeats 3]
+The tree's modules are byte-compiled first (``compileall``), as an installed package's are and
+as Python does itself on a first run: where ``PYTHONDONTWRITEBYTECODE`` is set (as on this
+sandbox) every start would otherwise compile the project's sources again, about 0.1 s that an
+installed copy does not pay. ``--no-compile`` measures that case.
+
+    python benchmarks/bench_e2e.py [--duration 1800] [--repeats 3] [--no-compile]
 """
 
 from __future__ import annotations
@@ -25,6 +30,8 @@ import _tree  # noqa: F401  (this tree's code first on sys.path)
 from sumo_net.build import sumo_binary
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The project's packages (byte-compiled before the runs, see above).
+PACKAGES = ("campus_scenario", "fusion", "observer", "sumo_net")
 
 
 def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
@@ -47,7 +54,15 @@ def main() -> None:
     ap.add_argument("--tree", type=Path, default=ROOT,
                     help="run the code of this checkout (e.g. an earlier commit in a git "
                     "worktree, for a before/after)")
+    ap.add_argument("--no-compile", action="store_true",
+                    help="do not byte-compile the tree's modules first")
     a = ap.parse_args()
+    if not a.no_compile:
+        subprocess.run([sys.executable, "-m", "compileall", "-q",
+                        *(str(a.tree.resolve() / pkg) for pkg in PACKAGES)], check=True)
+    print(f"the tree's bytecode: {'not ' if a.no_compile else ''}compiled before the runs "
+          f"(PYTHONDONTWRITEBYTECODE {'set' if sys.flags.dont_write_bytecode else 'not set'} "
+          "here)")
     runs, sumos, inner, run_cpu, sumo_cpu = [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out"
