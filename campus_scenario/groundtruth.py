@@ -168,9 +168,12 @@ class TruthRecorder:
         pos = s.person_lane_position(pid)
         length = self._len[road]
         if w is not None and w.link >= 0:
-            get = self._edge_link.get
-            fwd = True if get((road, True)) == w.link else False if \
-                get((road, False)) == w.link else None
+            if self._edge_link.get((road, True)) == w.link:
+                fwd: bool | None = True
+            elif self._edge_link.get((road, False)) == w.link:
+                fwd = False
+            else:
+                fwd = None
             if fwd is not None:
                 # the next piece of the link it is on, walked in the link's direction (a lane
                 # of a few tenths of a metre is crossed in one or two steps: its direction

@@ -391,7 +391,7 @@ class SumoSession:
 
     def person_roads(self) -> np.ndarray:
         """Road id of every walking person (order of :meth:`person_ids`), shape (n,)."""
-        get = self._sumo.person.getRoadID
+        get = self._person_road
         return self._cached("proad",
                             lambda: np.array([get(p) for p in self.person_ids()], dtype=object))
 
@@ -409,7 +409,7 @@ class SumoSession:
 
     def person_lanepos(self) -> np.ndarray:
         """Lane positions of every walking person, shape (n,), m."""
-        get = self._sumo.person.getLanePosition
+        get = self._person_lane_position
         return self._cached("plp", lambda: np.array([get(p) for p in self.person_ids()],
                                                     dtype=float))
 
@@ -452,7 +452,7 @@ class SumoSession:
     # -- vehicles -------------------------------------------------------------------------
     def vehicle_ids(self) -> np.ndarray:
         """Ids of running vehicles, shape (k,)."""
-        return self._cached("vid", lambda: np.array(self._sumo.vehicle.getIDList(), dtype=object))
+        return self._cached("vid", lambda: np.array(self._vehicle_list(), dtype=object))
 
     def vehicle_poses(self) -> np.ndarray:
         """Front-bumper poses x, y (m), yaw (rad) of running vehicles, shape (k, 3)."""
