@@ -5,17 +5,23 @@ function in a separate process: libsumo runs one simulation per process, so runs
 one. As each run finishes, its table is written at once to ``RUNS/<task id>.csv`` (atomically);
 a failed run writes ``RUNS/<task id>.error.txt`` with its error and loses no other run.
 Rerunning the same command skips every task that has a result and retries failed ones.
+Local workers keep their scratch files (each run's SUMO inputs and outputs) in
+``RUNS/.scratch-<pid>``, removed when the batch ends, also when it is interrupted; the scratch
+of a batch whose own process was killed is removed by the next batch in the same folder.
 With ``scheduler`` set, tasks go to an existing ``dask.distributed`` cluster instead.
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
+import shutil
 import signal
+import tempfile
 import time
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +32,8 @@ import pandas as pd
 from campus_scenario.outputs import Progress, atomic_write, write_csv
 
 Task = dict[str, Any]
+#: Local workers' scratch folder in the runs folder: this prefix and the batch process's pid.
+SCRATCH_PREFIX = ".scratch-"
 #: How long to try to reach a Dask scheduler before giving up (s).
 DASK_CONNECT_TIMEOUT_S = 10.0
 
@@ -104,7 +112,8 @@ def run_tasks(
         elif scheduler:
             _run_dask(fn, todo, scheduler, finish)
         else:
-            _run_local(fn, todo, workers or os.cpu_count() or 1, finish)
+            with _scratch(runs_dir) as scratch:
+                _run_local(fn, todo, workers or os.cpu_count() or 1, finish, scratch)
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -116,9 +125,39 @@ def run_tasks(
 _PR_SET_PDEATHSIG = 1
 
 
-def _die_with_parent(parent_pid: int) -> None:
+@contextlib.contextmanager
+def _scratch(runs_dir: Path) -> Iterator[Path]:
+    """This batch's scratch folder in ``runs_dir`` (removed afterwards), once the folders of
+    batches whose process no longer exists are removed."""
+    for old in runs_dir.glob(f"{SCRATCH_PREFIX}*"):
+        pid = old.name[len(SCRATCH_PREFIX):]
+        if old.is_dir() and pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(old, ignore_errors=True)
+    path = runs_dir / f"{SCRATCH_PREFIX}{os.getpid()}"
+    path.mkdir(exist_ok=True)
+    try:
+        yield path
+    finally:
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    """Whether a process with this id exists (on this machine)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process
+        return True
+    return True
+
+
+def _die_with_parent(parent_pid: int, scratch: str | None = None) -> None:
     """Worker initializer: end this worker when the parent process dies (Linux), so that
-    killing a study never leaves simulations running."""
+    killing a study never leaves simulations running; temporary files go to ``scratch``
+    (the batch's scratch folder, which the parent removes)."""
+    if scratch is not None:
+        tempfile.tempdir = scratch
     try:
         import ctypes
 
@@ -131,10 +170,11 @@ def _die_with_parent(parent_pid: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; it ends the workers
 
 
-def _run_local(fn, todo: list[Task], workers: int, finish) -> None:
+def _run_local(fn, todo: list[Task], workers: int, finish, scratch: Path) -> None:
     ctx = mp.get_context("spawn")  # a fresh interpreter per worker: one libsumo each
     with ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx,
-                             initializer=_die_with_parent, initargs=(os.getpid(),)) as ex:
+                             initializer=_die_with_parent,
+                             initargs=(os.getpid(), str(scratch.resolve()))) as ex:
         pending = {ex.submit(_guarded, fn, t): t for t in todo}
         try:
             while pending:
@@ -149,8 +189,11 @@ def _run_local(fn, todo: list[Task], workers: int, finish) -> None:
         except KeyboardInterrupt:
             # stop at once: queued runs are cancelled and running ones killed (their results
             # were not written, so a rerun does them again)
-            for proc in list(getattr(ex, "_processes", {}).values()):
+            procs = list(getattr(ex, "_processes", {}).values())
+            for proc in procs:
                 proc.kill()
+            for proc in procs:  # gone before their scratch files are removed
+                proc.join(timeout=10.0)
             ex.shutdown(wait=False, cancel_futures=True)
             raise
 

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from campus_scenario.experiments import get_experiment, run_experiment
-from campus_scenario.runner import run_tasks
+from campus_scenario.runner import SCRATCH_PREFIX, _scratch, run_tasks
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
@@ -77,6 +77,10 @@ def test_resume_after_kill(tmp_path):
         time.sleep(0.2)
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
+    # the killed batch's scratch (its running worker's SUMO files) is in the runs folder, not
+    # in the system's temporary folder
+    (left,) = runs.glob(f"{SCRATCH_PREFIX}*")
+    assert left.name == f"{SCRATCH_PREFIX}{p.pid}"
     first = {f.name: f.stat().st_mtime_ns for f in runs.glob("*.csv")}
     n_tasks = len(get_experiment("visits").tasks(3, True))
     assert 1 <= len(first) < n_tasks
@@ -91,6 +95,7 @@ def test_resume_after_kill(tmp_path):
     assert f"{n_tasks} of {n_tasks} runs finished" in r.stdout
     for name, mtime in first.items():  # finished runs were not redone
         assert (runs / name).stat().st_mtime_ns == mtime
+    assert not list(runs.glob(f"{SCRATCH_PREFIX}*"))  # the resume removed the stale scratch
 
 
 def test_dask_local_cluster(tmp_path):
@@ -179,6 +184,8 @@ def test_interrupting_a_study_ends_its_workers_and_says_how_to_resume(tmp_path, 
     assert "rerun the same command to resume" in err
     assert f"writing to {tmp_path / 'net'}/" in err
     assert _gone(workers)
+    # the killed workers' scratch files went with them
+    assert not list((tmp_path / "net" / "runs").glob(f"{SCRATCH_PREFIX}*"))
 
 
 LONG_STUDY = """
@@ -201,6 +208,12 @@ def test_killing_the_parent_of_a_study_ends_its_workers(tmp_path):
     p.kill()
     p.wait()
     assert _gone(workers)
+    runs = tmp_path / "runs"
+    (left,) = runs.glob(f"{SCRATCH_PREFIX}*")  # what the workers were simulating
+    assert list(left.glob("campus-mod-*/sumo/*.net.xml"))
+    with _scratch(runs) as mine:  # the next batch in the folder removes it
+        assert [d.name for d in runs.glob(f"{SCRATCH_PREFIX}*")] == [mine.name]
+    assert not list(runs.glob(f"{SCRATCH_PREFIX}*"))
 
 
 def test_a_worker_loads_each_network_once_and_again_when_it_changes(tmp_path, mini_net_path):
