@@ -3,7 +3,9 @@
 The baseline is measured inside the study itself: every run records the wall time spent in
 SUMO's own steps (``sumo_step_s`` in its rows), the floor any run costs. With W workers the
 study cannot finish before ``sum(sumo_step_s) / W``; the ratio printed is the study's wall
-time over that floor (1.0 would mean no cost but SUMO's). The study runs as one process from
+time over that floor (1.0 would mean no cost but SUMO's). SUMO's starts (loading the network
+and the demand, ``sumo_start_s``) are the rest of SUMO's own cost: printed beside it, with the
+ratio to starts and steps together. The study runs as one process from
 this tree (``python -m campus_scenario.cli experiment network``), timed from outside:
 interpreter start, imports, worker start-up, every run, the report and its figure. While it
 runs, the resident memory of its process tree is sampled (psutil) for the peak of the
@@ -90,7 +92,10 @@ def study(runs: int, workers: int, quick: bool, out: Path, tree: Path = ROOT) ->
     df = pd.read_csv(out / "results.csv")
     per_run = df.drop_duplicates("run")
     batch = pd.read_csv(out / "batches.csv")["wall_s"].sum()
+    # SUMO's start (loading its inputs), where the tree records it
+    start = per_run["sumo_start_s"].sum() if "sumo_start_s" in per_run else float("nan")
     return {"wall": wall, "batch": float(batch), "step_sum": float(per_run["sumo_step_s"].sum()),
+            "start_sum": float(start),
             "sim_sum": float(per_run["wall_s"].sum()), "runs": len(per_run),
             "simulated_s": float(per_run["simulated_s"].max()),
             "peak_one_mb": mem.peak_one_mb, "peak_tree_mb": mem.peak_tree_mb}
@@ -128,6 +133,10 @@ def main() -> None:
     print(f"  ratio wall / (stepping / workers):         {med['wall'] / floor:8.3f}")
     print(f"  ratio of the batch alone (runs, no start-up or report): "
           f"{med['batch'] / floor:.3f}")
+    whole = (med["step_sum"] + med["start_sum"]) / a.workers
+    print(f"  SUMO's starts (loading the inputs, expanding the personFlows): "
+          f"{med['start_sum']:.1f} s; wall / ((starts + stepping) / workers): "
+          f"{med['wall'] / whole:.3f}")
     print(f"  per run: SUMO stepping {med['step_sum'] / n:.2f} s, the run's simulation "
           f"{med['sim_sum'] / n:.2f} s, everything else "
           f"{(a.workers * med['batch'] - med['sim_sum']) / n:.2f} s")

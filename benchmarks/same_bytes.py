@@ -40,7 +40,7 @@ CASES: dict[str, list[str]] = {
                            "--out", "{out}"],
 }
 #: columns of experiment tables that hold wall-clock time
-TIMING_COLUMNS = ("wall_s", "sumo_step_s")
+TIMING_COLUMNS = ("wall_s", "sumo_step_s", "sumo_start_s")
 #: summary.json keys that hold wall-clock time or machine facts
 TIMING_KEYS = ("timing_s",)
 

@@ -82,6 +82,8 @@ class SimulationResult:
         time_s, vehicle_id, x_m, y_m, yaw_rad.
     completed : bool
         False when the run was interrupted; ``sim_time_s`` then says how far it got.
+    sumo_step_wall_s, sumo_start_wall_s : float
+        Wall time spent inside SUMO's steps, and in SUMO's start (loading its inputs) (s).
     """
 
     net: PedestrianNetwork
@@ -107,6 +109,7 @@ class SimulationResult:
     walk_speeds_mps: np.ndarray = field(default_factory=lambda: np.empty(0))
     crowd: Crowd | None = None
     sumo_step_wall_s: float = 0.0
+    sumo_start_wall_s: float = 0.0
 
     @property
     def measured_s(self) -> float:
@@ -561,7 +564,7 @@ def simulate(
             completed = loop.run(s, n_steps, progress, t_end, stop, tick)
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
-        sumo_wall = s.sumo_step_wall_s
+        sumo_wall, sumo_start = s.sumo_step_wall_s, s.sumo_start_wall_s
     wall = time.perf_counter() - wall0
 
     counts, per = read_counts(workdir / "counters.out.xml", layout, net, t_start,
@@ -582,7 +585,7 @@ def simulate(
         sim_time_s=sim_time, wall_s=wall, visits=dict(policy.visits),
         person_of_track=perception.person_of_track, truth_polls=truth.polls,
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
-        sumo_step_wall_s=sumo_wall,
+        sumo_step_wall_s=sumo_wall, sumo_start_wall_s=sumo_start,
     )
 
 

@@ -324,7 +324,8 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est,
         "shuttle_network": shuttle_coverage(sim.net, est, sim.visits, cfg.observer.range_m),
         "observer_notes": obs.notes,
         "timing_s": {"simulation": round(t_sim, 3), "estimation": round(t_est, 3),
-                     "sumo_stepping": round(sim.sumo_step_wall_s, 3), **extra_timing},
+                     "sumo_stepping": round(sim.sumo_step_wall_s, 3),
+                     "sumo_start": round(sim.sumo_start_wall_s, 3), **extra_timing},
     }
 
 

@@ -273,6 +273,7 @@ class SumoSession:
         self._contexts: dict[str, float] = {}
         self.time_s = 0.0
         self.sumo_step_wall_s = 0.0
+        self.sumo_start_wall_s = 0.0
 
     # -- lifecycle ------------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -300,10 +301,14 @@ class SumoSession:
             if not f.is_file():
                 raise InputError(f"{f}: no such file (needed to start SUMO)")
         ls = _libsumo()
+        t0 = time.perf_counter()
         try:
             ls.start(self.command())
         except Exception as exc:  # libsumo.TraCIException / FatalTraCIError carry SUMO's text
             raise SumoError(f"{self.net}: SUMO failed to start: {_sumo_message(exc)}") from None
+        # SUMO loading its inputs (the network, the demand: it expands every personFlow into its
+        # persons here), the part of SUMO's own cost that is not a step
+        self.sumo_start_wall_s = time.perf_counter() - t0
         self._ls = ls
         # SUMO's own step: libsumo's module-level simulationStep only adds traci-style step
         # listeners (none are used here) around it

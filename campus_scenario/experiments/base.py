@@ -154,6 +154,7 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     df["seed"] = cfg.seed
     df["wall_s"] = run.timing_s["simulation"]
     df["sumo_step_s"] = sim.sumo_step_wall_s
+    df["sumo_start_s"] = sim.sumo_start_wall_s
     df["simulated_s"] = sim.measured_s
     if sim.crowd is not None:  # the realistic world: each link's pace and group share
         df["link_pace_mps"] = df["link"].map(dict(zip(sim.net.link_ids,

@@ -150,7 +150,9 @@ def test_second_session_refused(mini_net_path, routes):
             SumoSession(mini_net_path, routes=[routes]).__enter__()
     # after close a new one may start
     with SumoSession(mini_net_path, routes=[routes]) as s:
+        assert s.sumo_step_wall_s == 0.0 < s.sumo_start_wall_s  # loading is not a step
         s.step()
+        assert s.sumo_step_wall_s > 0.0
 
 
 def test_bound_calls_equal_libsumos_and_refuse_a_closed_session(mini_net_path, routes):
