@@ -396,9 +396,11 @@ def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid
     import json
     import signal
 
+    from campus_scenario.outdir import close_inherited_locks
     from campus_scenario.runner import _die_with_parent
 
     parent_end.close()
+    close_inherited_locks()
     _die_with_parent(parent_pid)  # also ignores SIGINT: Ctrl-C is the parent's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     prepared: dict[str, Any] = {}

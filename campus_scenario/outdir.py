@@ -9,7 +9,10 @@ old one, so a reader sees either the old results or the new ones.
 
 A lock (``fcntl.flock`` on ``.NAME.lock`` beside the target, which exists only while a run
 writes; the kernel releases it if the process dies) makes a second run into the same target
-refuse at once.
+refuse at once. The temporary folder of a run that was killed (``SIGKILL``, a power cut) is
+removed by the next run into the same target, which holds the lock, so no other run is writing
+it; it is kept while the target does not exist (a run killed between the two renames leaves
+its complete results there).
 
 Everything is checked before any work starts: the target is a folder or does not exist yet,
 its parent can be created and written.
@@ -22,7 +25,7 @@ import os
 import shutil
 import tempfile
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
 
 from sumo_net.errors import InputError
@@ -59,6 +62,8 @@ def output_folder(out: Path) -> Iterator[Path]:
     """
     target = check_target(out)
     with _locked(target.parent / f".{target.name}.lock", out):
+        if target.is_dir():
+            _remove_stale(target)
         tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
         os.chmod(tmp, 0o777 & ~_umask())
         try:
@@ -67,6 +72,15 @@ def output_folder(out: Path) -> Iterator[Path]:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
         _replace_folder(tmp, target)
+
+
+def _remove_stale(target: Path) -> None:
+    """Remove the temporary folders killed runs left beside ``target`` (call with its lock)."""
+    prefix = f".{target.name}.partial-"
+    for name in os.listdir(target.parent):
+        stale = target.parent / name
+        if name.startswith(prefix) and stale.is_dir() and not stale.is_symlink():
+            shutil.rmtree(stale, ignore_errors=True)
 
 
 @contextmanager
@@ -96,11 +110,31 @@ def _locked(path: Path, out: Path) -> Iterator[None]:
         if same:
             break
         os.close(fd)
+    _HELD.add(fd)
     try:
         yield
     finally:
+        _HELD.discard(fd)
         Path(path).unlink(missing_ok=True)
         os.close(fd)
+
+
+#: Descriptors of the locks this process holds (a forked child closes its copies).
+_HELD: set[int] = set()
+
+
+def close_inherited_locks() -> None:
+    """In a forked child: close the copies of the parent's lock descriptors.
+
+    A lock belongs to the open file, which a fork shares: a child still alive for a moment
+    after its parent was killed would otherwise hold the parent's folder locked, and a rerun
+    into that folder be refused as though the killed run were still writing it. The parent's
+    lock is unaffected.
+    """
+    for fd in _HELD:
+        with suppress(OSError):
+            os.close(fd)
+    _HELD.clear()
 
 
 def _replace_folder(new: Path, target: Path) -> None:

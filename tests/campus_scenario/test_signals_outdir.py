@@ -106,6 +106,71 @@ def test_a_rerun_replaces_the_folder_whole(tmp_path: Path) -> None:
     assert mode == 0o666 & ~umask
 
 
+@pytest.mark.sumo
+def test_the_next_run_removes_what_a_killed_run_left(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    assert main(["run", "--duration", "60", "--seed", "1", "--quiet", "--out", str(out)]) == 0
+    p = subprocess.Popen([sys.executable, "-m", "campus_scenario.cli", "run", "--duration",
+                          "3600", "--quiet", "--out", str(out)],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while time.time() < deadline and not list(tmp_path.glob(".o.partial-*/sumo/*.net.xml")):
+        time.sleep(0.1)
+    p.kill()  # no handler runs: its temporary folder stays
+    p.wait()
+    (left,) = tmp_path.glob(".o.partial-*")
+    assert main(["run", "--duration", "60", "--seed", "2", "--quiet", "--out", str(out)]) == 0
+    assert not left.exists() and not list(tmp_path.glob(".o.partial-*"))
+    assert json.loads((out / "summary.json").read_text())["seed"] == 2
+    # without the target a left folder may hold the only results (a run killed between its
+    # two renames): kept
+    kept = tmp_path / ".n.partial-x"
+    kept.mkdir()
+    with output_folder(tmp_path / "n"):
+        pass
+    assert kept.is_dir()
+
+
+KILLED_WITH_A_CHILD = """
+import os, sys, time
+from pathlib import Path
+from campus_scenario.outdir import close_inherited_locks, output_folder
+with output_folder(Path(sys.argv[1])):
+    if os.fork() == 0:  # a child that outlives the run by a while (as a dying one can)
+        if sys.argv[2] == "1":
+            close_inherited_locks()
+        print(os.getpid(), flush=True)
+        time.sleep(30)
+        os._exit(0)
+    time.sleep(0.5)
+    os._exit(0)  # killed: no cleanup, the lock file stays
+"""
+
+
+@pytest.mark.parametrize("closes", [True, False])
+def test_a_forked_child_does_not_keep_a_killed_runs_folder_locked(tmp_path: Path,
+                                                                   closes: bool) -> None:
+    """A child forked while a run holds its folder's lock (the figure process) closes its
+    copy of the lock: once the run is killed the folder is free, though the child lives on
+    (without closing it, its copy keeps the folder locked)."""
+    out = tmp_path / "o"
+    p = subprocess.Popen([sys.executable, "-c", KILLED_WITH_A_CHILD, str(out), str(int(closes))],
+                         stdout=subprocess.PIPE, text=True)
+    assert p.stdout is not None
+    child = int(p.stdout.readline())
+    p.wait()
+    try:
+        if closes:
+            with output_folder(out):
+                pass
+        else:
+            with pytest.raises(InputError, match="another campus-mod run is writing"):
+                with output_folder(out):
+                    pass
+    finally:
+        os.kill(child, signal.SIGKILL)
+
+
 def test_a_second_writer_of_the_same_folder_refuses(tmp_path: Path) -> None:
     out = tmp_path / "o"
     with output_folder(out) as tmp:
