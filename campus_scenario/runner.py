@@ -6,8 +6,9 @@ one. As each run finishes, its table is written at once to ``RUNS/<task id>.csv`
 a failed run writes ``RUNS/<task id>.error.txt`` with its error and loses no other run.
 Rerunning the same command skips every task that has a result and retries failed ones.
 Local workers keep their scratch files (each run's SUMO inputs and outputs) in
-``RUNS/.scratch-<pid>``, removed when the batch ends, also when it is interrupted; the scratch
-of a batch whose own process was killed is removed by the next batch in the same folder.
+``RUNS/.scratch-<host>-<pid>``, removed when the batch ends, also when it is interrupted; the
+scratch of a batch whose own process was killed is removed by the next batch on the same
+machine in the same folder.
 With ``scheduler`` set, tasks go to an existing ``dask.distributed`` cluster instead.
 """
 
@@ -18,6 +19,7 @@ import multiprocessing as mp
 import os
 import shutil
 import signal
+import socket
 import tempfile
 import time
 import traceback
@@ -32,7 +34,8 @@ import pandas as pd
 from campus_scenario.outputs import Progress, atomic_write, write_csv
 
 Task = dict[str, Any]
-#: Local workers' scratch folder in the runs folder: this prefix and the batch process's pid.
+#: Local workers' scratch folder in the runs folder: this prefix, the machine's name and the
+#: batch process's pid.
 SCRATCH_PREFIX = ".scratch-"
 #: How long to try to reach a Dask scheduler before giving up (s).
 DASK_CONNECT_TIMEOUT_S = 10.0
@@ -128,12 +131,15 @@ _PR_SET_PDEATHSIG = 1
 @contextlib.contextmanager
 def _scratch(runs_dir: Path) -> Iterator[Path]:
     """This batch's scratch folder in ``runs_dir`` (removed afterwards), once the folders of
-    batches whose process no longer exists are removed."""
+    this machine's batches whose process no longer exists are removed (a folder shared by
+    several machines keeps the others')."""
+    mine = f"{SCRATCH_PREFIX}{socket.gethostname()}-"
     for old in runs_dir.glob(f"{SCRATCH_PREFIX}*"):
-        pid = old.name[len(SCRATCH_PREFIX):]
-        if old.is_dir() and pid.isdigit() and not _alive(int(pid)):
+        pid = old.name[len(mine):]
+        if (old.name.startswith(mine) and old.is_dir() and pid.isdigit()
+                and not _alive(int(pid))):
             shutil.rmtree(old, ignore_errors=True)
-    path = runs_dir / f"{SCRATCH_PREFIX}{os.getpid()}"
+    path = runs_dir / f"{mine}{os.getpid()}"
     path.mkdir(exist_ok=True)
     try:
         yield path

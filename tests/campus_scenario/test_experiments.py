@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -80,7 +81,7 @@ def test_resume_after_kill(tmp_path):
     # the killed batch's scratch (its running worker's SUMO files) is in the runs folder, not
     # in the system's temporary folder
     (left,) = runs.glob(f"{SCRATCH_PREFIX}*")
-    assert left.name == f"{SCRATCH_PREFIX}{p.pid}"
+    assert left.name == f"{SCRATCH_PREFIX}{socket.gethostname()}-{p.pid}"
     first = {f.name: f.stat().st_mtime_ns for f in runs.glob("*.csv")}
     n_tasks = len(get_experiment("visits").tasks(3, True))
     assert 1 <= len(first) < n_tasks
@@ -211,9 +212,12 @@ def test_killing_the_parent_of_a_study_ends_its_workers(tmp_path):
     runs = tmp_path / "runs"
     (left,) = runs.glob(f"{SCRATCH_PREFIX}*")  # what the workers were simulating
     assert list(left.glob("campus-mod-*/sumo/*.net.xml"))
-    with _scratch(runs) as mine:  # the next batch in the folder removes it
-        assert [d.name for d in runs.glob(f"{SCRATCH_PREFIX}*")] == [mine.name]
-    assert not list(runs.glob(f"{SCRATCH_PREFIX}*"))
+    other = runs / f"{SCRATCH_PREFIX}another-machine-{p.pid}"
+    other.mkdir()  # a batch of another machine sharing the folder (its pid means nothing here)
+    with _scratch(runs) as mine:  # the next batch on this machine removes the stale one
+        assert sorted(d.name for d in runs.glob(f"{SCRATCH_PREFIX}*")) == sorted(
+            [mine.name, other.name])
+    assert [d.name for d in runs.glob(f"{SCRATCH_PREFIX}*")] == [other.name]
 
 
 def test_a_worker_loads_each_network_once_and_again_when_it_changes(tmp_path, mini_net_path):
