@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import fcntl
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Iterator
@@ -74,12 +75,19 @@ def output_folder(out: Path) -> Iterator[Path]:
         _replace_folder(tmp, target)
 
 
+#: The random part of a name ``tempfile.mkdtemp`` makes.
+_TEMP_NAME = re.compile(r"[a-z0-9_]{8}")
+
+
 def _remove_stale(target: Path) -> None:
     """Remove the temporary folders killed runs left beside ``target`` (call with its lock)."""
     prefix = f".{target.name}.partial-"
     for name in os.listdir(target.parent):
         stale = target.parent / name
-        if name.startswith(prefix) and stale.is_dir() and not stale.is_symlink():
+        # the prefix and mkdtemp's 8 random characters exactly: the folders of another target
+        # whose name begins like this one's (``o.partial-x`` beside ``o``) are not ours
+        if (name.startswith(prefix) and _TEMP_NAME.fullmatch(name[len(prefix):])
+                and stale.is_dir() and not stale.is_symlink()):
             shutil.rmtree(stale, ignore_errors=True)
 
 

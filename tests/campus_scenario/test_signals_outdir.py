@@ -124,11 +124,18 @@ def test_the_next_run_removes_what_a_killed_run_left(tmp_path: Path) -> None:
     assert json.loads((out / "summary.json").read_text())["seed"] == 2
     # without the target a left folder may hold the only results (a run killed between its
     # two renames): kept
-    kept = tmp_path / ".n.partial-x"
+    kept = tmp_path / ".n.partial-abcd1234"
     kept.mkdir()
     with output_folder(tmp_path / "n"):
         pass
     assert kept.is_dir()
+    # nor are another target's, whose name begins like this one's
+    (tmp_path / "o.partial-x").mkdir()
+    other = tmp_path / ".o.partial-x.partial-abcd1234"
+    other.mkdir()
+    with output_folder(out):
+        pass
+    assert other.is_dir()
 
 
 KILLED_WITH_A_CHILD = """
