@@ -84,6 +84,9 @@ class SimulationResult:
         False when the run was interrupted; ``sim_time_s`` then says how far it got.
     sumo_step_wall_s, sumo_start_wall_s : float
         Wall time spent inside SUMO's steps, and in SUMO's start (loading its inputs) (s).
+    compiled_stepper : bool
+        The loop stepped SUMO through the compiled stepper (:mod:`sumo_net.stepper`), not
+        libsumo's Python API (the same results).
     """
 
     net: PedestrianNetwork
@@ -110,6 +113,7 @@ class SimulationResult:
     crowd: Crowd | None = None
     sumo_step_wall_s: float = 0.0
     sumo_start_wall_s: float = 0.0
+    compiled_stepper: bool = False
 
     @property
     def measured_s(self) -> float:
@@ -351,6 +355,10 @@ class CoSimulation:
         self._subscribed: set[str] = set()
         self._k = 0
         self.counters: CounterLayout | None = None
+        #: Poses the compiled stepper kept (:meth:`drain`), after :attr:`poses`.
+        self.pose_chunks: list[pd.DataFrame] = []
+        #: :meth:`run` steps through the compiled stepper.
+        self.compiled = False
 
     def _choose_after(self, vid: str, did: str) -> str:
         options = self.net.drive_successors.get(did, ())
@@ -418,6 +426,59 @@ class CoSimulation:
             self.perception.observe(t, vid, pose, s.persons_near(vid))
         return t
 
+    def step_compiled(self, s: Session, stepper: Any) -> float:
+        """:meth:`step` through the compiled stepper (:meth:`SumoSession.stepper
+        <sumo_net.session.SumoSession.stepper>`): the same work on the same values, with the
+        poses and the persons near each shuttle kept in the stepper until :meth:`drain`."""
+        if self._k == 0 and self.warmup_steps == 0:
+            self.start_shuttles(s)
+        try:
+            t, departed, arrived, left, vehicles, index = stepper.step()
+        except stepper.Error as exc:
+            raise s.failure(exc) from None
+        s.stepped(t)
+        self._k += 1
+        self.truth.step(s, arrived, departed)
+        if self._k == self.warmup_steps:
+            self.begin_measurement(s)
+        for vid in left:
+            if vid in self.plans:
+                self._left(vid, t)
+        for vid, idx in zip(vehicles, index, strict=True):
+            if vid not in self._subscribed:
+                s.subscribe_persons_near(vid, self.radius_m)
+                stepper.watch(vid)
+                self._subscribed.add(vid)
+                continue
+            self.steer(s, vid, idx)
+        return t
+
+    def drain(self, stepper: Any) -> None:
+        """Hand what the stepper kept to perception (persons near) and :attr:`pose_chunks`."""
+        names, t, veh, x, y, angle, count, ids, px, py, speed, pangle = stepper.drain_near()
+        if t:
+            vehicles = np.array(names, dtype=object)[np.frombuffer(veh, np.int32)]
+            yaw = np.radians(90.0 - np.frombuffer(angle))
+            poses = np.column_stack([np.frombuffer(x), np.frombuffer(y), yaw])
+            self.perception.observe_many(
+                np.frombuffer(t), vehicles, poses, np.frombuffer(count, np.int64), ids,
+                np.column_stack([np.frombuffer(px), np.frombuffer(py)]), np.frombuffer(speed),
+                np.radians(90.0 - np.frombuffer(pangle)))
+        names, t, veh, x, y, angle = stepper.drain_poses()
+        if t:
+            self.pose_chunks.append(pd.DataFrame({
+                "time_s": np.frombuffer(t),
+                "vehicle_id": np.array(names, dtype=object)[np.frombuffer(veh, np.int32)],
+                "x_m": np.frombuffer(x), "y_m": np.frombuffer(y),
+                "yaw_rad": np.radians(90.0 - np.frombuffer(angle))}))
+
+    def poses_frame(self) -> pd.DataFrame:
+        """poses.csv: time_s, vehicle_id, x_m, y_m, yaw_rad of every shuttle and step."""
+        if not self.pose_chunks:
+            return _poses_frame(self.poses)
+        chunks = [_poses_frame(self.poses)] if self.poses else []
+        return pd.concat([*chunks, *self.pose_chunks], ignore_index=True)
+
     def _left(self, vid: str, t_s: float) -> None:
         plan = self.plans[vid]
         raise InputError(
@@ -425,15 +486,17 @@ class CoSimulation:
             f"t={t_s:.1f} s on drive link {plan.links[plan.cur]!r} (SUMO ended its route or "
             "removed it); nothing would be observed from then on")
 
-    def steer(self, s: Session, vid: str) -> None:
+    def steer(self, s: Session, vid: str, idx: int | None = None) -> None:
         """When a shuttle has entered a new edge of its route, tell the policy about every drive
         link it has entered since, and extend its route when it no longer reaches far enough.
 
         The first time a shuttle is steered it is planned afresh from the link it is on, as
         though it had just entered it (the policy is told again and chooses again): SUMO
         inserts a vehicle one step after it is added, and the loop sees it one step later.
+        ``idx``: its route index after this step, when already read.
         """
-        idx = s.vehicle_route_index(vid)
+        if idx is None:
+            idx = s.vehicle_route_index(vid)
         plan = self.plans[vid]
         first = vid not in self._index
         if not first and idx == self._index[vid]:
@@ -460,7 +523,12 @@ class CoSimulation:
         every ``tick.every_s`` simulated seconds (e.g. a live view's publisher)."""
         report_every = max(1, round(PROGRESS_EVERY_S / self.truth.step_s))
         tick_every = max(1, round(tick.every_s / self.truth.step_s)) if tick else 0
+        stepper = self._stepper(s, tick)
+        self.compiled = stepper is not None
         try:
+            if stepper is not None:
+                return self._run_compiled(s, stepper, n_steps, progress, t_end_s, stop,
+                                          report_every)
             for k in range(n_steps):
                 if stop is not None and stop.signum:
                     return False
@@ -471,7 +539,37 @@ class CoSimulation:
                     tick(self, s, t)
         except KeyboardInterrupt:
             return False
+        finally:
+            if stepper is not None:
+                self.drain(stepper)
         return True
+
+    def _stepper(self, s: Session, tick: Tick | None) -> Any:
+        """The compiled stepper where it can do this run's steps: a SUMO session that has one,
+        a perception that takes steps in bulk (``observe_many``), no tick (a live view reads
+        the poses as they come)."""
+        get = getattr(s, "stepper", None)
+        if get is None or tick is not None or not hasattr(self.perception, "observe_many"):
+            return None
+        return get()
+
+    def _run_compiled(self, s: Session, stepper: Any, n_steps: int,
+                      progress: Callable[[float, float], None] | None, t_end_s: float,
+                      stop: StopRequest | None, report_every: int) -> bool:
+        for k in range(n_steps):
+            if stop is not None and stop.signum:
+                return False
+            t = self.step_compiled(s, stepper)
+            if (k + 1) % DRAIN_EVERY_STEPS == 0:
+                self.drain(stepper)
+            if progress is not None and (k + 1) % report_every == 0:
+                progress(t, t_end_s)
+        return True
+
+
+#: Steps between two hand-overs of what the compiled stepper keeps (poses, persons near): what
+#: is held besides the results stays bounded however long the run.
+DRAIN_EVERY_STEPS = 4096
 
 
 #: Allocations between two collections of the youngest generation during the loop (Python's
@@ -581,11 +679,12 @@ def simulate(
         net=net, config=cfg, sumo_seed=sumo_seed, routes=routes, link_rate_per_s=lam,
         truth=truth_df, counter_count=counts, counter_per_period=per,
         counter_period_s=layout.period_s, truth_passed_counter=passed, warmup_s=t_start,
-        tracks=perception.finish(), poses=_poses_frame(loop.poses), completed=completed,
+        tracks=perception.finish(), poses=loop.poses_frame(), completed=completed,
         sim_time_s=sim_time, wall_s=wall, visits=dict(policy.visits),
         person_of_track=perception.person_of_track, truth_polls=truth.polls,
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
         sumo_step_wall_s=sumo_wall, sumo_start_wall_s=sumo_start,
+        compiled_stepper=loop.compiled,
     )
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -123,14 +124,16 @@ class TruthRecorder:
         self._queue: list[tuple[float, str]] = []
         self._paced = paced
 
-    def step(self, s: Session) -> None:
-        """Update after one SUMO step (call once per step)."""
+    def step(self, s: Session, arrived: Sequence[str] | None = None,
+             departed: Sequence[str] | None = None) -> None:
+        """Update after one SUMO step (call once per step); ``arrived`` and ``departed``: the
+        step's persons as the session would list them, when already read."""
         t = s.time_s
-        for pid in s.arrived_person_ids():
+        for pid in s.arrived_person_ids() if arrived is None else arrived:
             w = self._walkers.pop(pid, None)
             if w is not None and w.link >= 0:
                 self._exit(pid, w, t, arrived=True)
-        for pid in s.departed_person_ids():
+        for pid in s.departed_person_ids() if departed is None else departed:
             if not is_cyclist(pid):  # cyclists are not pedestrians: never in the truth
                 self._poll(s, pid, t)
         q = self._queue

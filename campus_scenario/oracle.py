@@ -9,6 +9,8 @@ every step.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import pandas as pd
 
@@ -85,9 +87,7 @@ class OraclePerception:
     def flush(self) -> pd.DataFrame:
         """Tracks of the steps kept since the last flush (for a live view); :meth:`finish`
         still returns the whole run, the same as without flushing."""
-        chunk = self._process()
-        if chunk is not None:
-            self._rows.append(chunk)
+        self._flush_steps()
         new, self._flushed = self._rows[self._flushed:], len(self._rows)
         if not new:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
@@ -103,14 +103,39 @@ class OraclePerception:
 
     def finish(self) -> pd.DataFrame:
         """Tracks of the whole run: time_s, track_id, x_m, y_m, vx_mps, vy_mps."""
-        chunk = self._process()
-        if chunk is not None:
-            self._rows.append(chunk)
+        self._flush_steps()
         if not self._rows:
             return tracks_table(np.empty(0), np.empty(0, np.int64), np.empty((0, 2)),
                                 np.empty((0, 2)))
         rows, self._rows, self._flushed = self._rows, [], 0
         return self._table(*(np.concatenate(c) for c in zip(*rows, strict=True)))
+
+    def observe_many(self, t_s: np.ndarray, vehicles: np.ndarray, poses: np.ndarray,
+                     counts: np.ndarray, ids: Sequence[str], xy: np.ndarray, speed: np.ndarray,
+                     yaw: np.ndarray) -> None:
+        """Keep many shuttle steps at once, in step order: what :meth:`observe` keeps, as
+        arrays (e.g. from :mod:`sumo_net.stepper`), with the same tracks as a result.
+
+        Parameters
+        ----------
+        t_s, vehicles, poses, counts : ndarray, shapes (k,), (k,), (k, 3), (k,)
+            Per (shuttle, step) with somebody near: time (s), shuttle id, pose (x m, y m,
+            yaw rad) and how many persons were near.
+        ids, xy, speed, yaw : shapes (n,), (n, 2), (n,), (n,)
+            Those persons, ``counts[0]`` of the first step first (ids sorted in each step):
+            ids, positions (m), speeds (m/s), walking directions (rad).
+        """
+        if len(t_s):
+            self._flush_steps()
+            self._rows.append(self._sector(
+                np.repeat(t_s, counts), np.repeat(poses, counts, axis=0),
+                np.repeat(vehicles, counts), np.array(ids, dtype=object), xy, speed, yaw))
+
+    def _flush_steps(self) -> None:
+        """Process the steps :meth:`observe` kept, before others are added in bulk."""
+        chunk = self._process()
+        if chunk is not None:
+            self._rows.append(chunk)
 
     def _process(self) -> tuple[np.ndarray, ...] | None:
         """The kept steps as (t, track id, xy, vxy) of the persons in the sector, in step
@@ -122,8 +147,13 @@ class OraclePerception:
         pose = np.repeat(np.array([s[1] for s in self._steps], dtype=float), n, axis=0)
         veh = np.repeat(np.array([s[3] for s in self._steps], dtype=object), n)
         ids, xy, speed, yaw = stack_nearby([s[2] for s in self._steps])
-        pid = np.array(ids, dtype=object)
         self._steps = []
+        return self._sector(t, pose, veh, np.array(ids, dtype=object), xy, speed, yaw)
+
+    def _sector(self, t: np.ndarray, pose: np.ndarray, veh: np.ndarray, pid: np.ndarray,
+                xy: np.ndarray, speed: np.ndarray, yaw: np.ndarray) -> tuple[np.ndarray, ...]:
+        """One row per (step, person near): the persons in the sector as (t, track id, xy,
+        vxy, vehicle); ids are given in first-seen order."""
         m = points_in_sector(pose, xy, self.cfg)
         if self.skip_prefix:  # not pedestrians (cyclists): a perfect detector ignores them
             m &= ~np.char.startswith(pid.astype(str), self.skip_prefix)

@@ -272,7 +272,8 @@ class SumoSession:
         self._cache: dict[str, Any] = {}
         self._contexts: dict[str, float] = {}
         self.time_s = 0.0
-        self.sumo_step_wall_s = 0.0
+        self._step_wall_s = 0.0
+        self._stepper: ModuleType | None = None
         self.sumo_start_wall_s = 0.0
 
     # -- lifecycle ------------------------------------------------------------------------
@@ -339,6 +340,10 @@ class SumoSession:
         """End the simulation (idempotent). Output files are complete after this."""
         global _LIVE
         if self._ls is not None:
+            if self._stepper is not None:  # its steps' time stays with this session
+                self._step_wall_s = self.sumo_step_wall_s
+                self._stepper.reset()
+                self._stepper = None
             try:
                 self._ls.close()
             finally:
@@ -367,14 +372,54 @@ class SumoSession:
         try:
             t0 = time.perf_counter()
             self._step(0.0)
-            self.sumo_step_wall_s += time.perf_counter() - t0
+            self._step_wall_s += time.perf_counter() - t0
         except Exception as exc:
-            raise SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
-                            f"{_sumo_message(exc)}") from None
+            raise self.failure(exc) from None
         if self._cache:
             self._cache.clear()
         t = self.time_s = float(self._time())
         return t
+
+    @property
+    def sumo_step_wall_s(self) -> float:
+        """Wall time spent inside SUMO's steps so far (s), through :meth:`step` and the
+        compiled stepper alike."""
+        return self._step_wall_s + (self._stepper.step_seconds() if self._stepper else 0.0)
+
+    def stepper(self) -> ModuleType | None:
+        """The compiled stepper (:mod:`sumo_net.stepper`) on this running session, or None
+        where it is off or cannot be built.
+
+        Its ``step()`` advances SUMO one step and returns ``(t, departed persons, arrived
+        persons, arrived vehicles, running vehicles, their route indices)``, keeping the
+        vehicles' poses and the persons near every vehicle given to ``watch(vid)`` (after
+        :meth:`subscribe_persons_near`) for ``drain_poses()`` / ``drain_near()``. Its errors
+        (``Error``) become :class:`SumoError` through :meth:`failure`; the time spent in its
+        steps counts in :attr:`sumo_step_wall_s`. Call :meth:`stepped` after each of its steps.
+        """
+        if self._ls is None:
+            raise RuntimeError("the SUMO session is not running")
+        if self._stepper is None:
+            from sumo_net import stepper
+
+            mod = stepper.load()
+            if mod is None:
+                return None
+            mod.reset()
+            self._stepper = mod
+        return self._stepper
+
+    def stepped(self, t_s: float) -> None:
+        """The compiled stepper advanced SUMO to ``t_s`` (s): this step's cached reads are
+        forgotten, as after :meth:`step`."""
+        self.time_s = t_s
+        if self._cache:
+            self._cache.clear()
+
+    def failure(self, exc: BaseException) -> SumoError:
+        """The error of a failed step, with SUMO's message and the time it failed at."""
+        return SumoError(f"{self.net}: SUMO failed at t={self.time_s:.1f} s: "
+                         f"{_sumo_message(exc)}")
 
     def _cached(self, key: str, fn: Any) -> Any:
         if key not in self._cache:

@@ -1,0 +1,315 @@
+// The co-simulation's per-step reads, compiled against SUMO's C++ API (libsumo).
+//
+// One call of step() advances SUMO one step and reads what the loop needs after every step:
+// the time, the persons that departed and arrived, the vehicles that arrived, the running
+// vehicles and the route index of each. The pose of every running vehicle and the persons
+// near every vehicle marked with watch() are kept in buffers here, handed over in bulk by
+// drain_poses() and drain_near(). The per-call API of libsumo's Python module costs a
+// conversion into Python objects per value (tuples, dicts of dicts); here the values are
+// read in C++ and stay plain doubles until a bulk hand-over.
+//
+// It calls the SUMO that libsumo's Python module (_libsumo.so) has loaded in this process:
+// the module is linked against that library, which the dynamic loader then shares. Values
+// are SUMO's doubles, unchanged: the Python code derives from them exactly what it would
+// derive from libsumo's own results.
+
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <chrono>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <libsumo/libsumo.h>
+
+namespace {
+
+// TraCI variable ids of the person context subscription (position, speed, angle).
+constexpr int VAR_POSITION = 0x42;
+constexpr int VAR_SPEED = 0x40;
+constexpr int VAR_ANGLE = 0x43;
+
+PyObject* g_error = nullptr;  // stepper.Error: SUMO's message of a failed call
+
+double g_step_s = 0.0;  // wall time inside SUMO's steps since reset() (s)
+std::set<std::string> g_watched;  // vehicles whose persons-near subscription is read
+
+// vehicle names, indexed by the buffers
+std::vector<std::string> g_names;
+
+int name_index(const std::string& name) {
+    for (size_t i = 0; i < g_names.size(); ++i) {
+        if (g_names[i] == name) {
+            return static_cast<int>(i);
+        }
+    }
+    g_names.push_back(name);
+    return static_cast<int>(g_names.size() - 1);
+}
+
+// poses: one row per running vehicle and step
+std::vector<double> g_pose_t, g_pose_x, g_pose_y, g_pose_angle;
+std::vector<int> g_pose_vehicle;
+
+// persons near a watched vehicle: one row per (vehicle, step) with somebody near, and one
+// per person of it (sorted by id, as std::map keeps them)
+std::vector<double> g_near_t, g_near_x, g_near_y, g_near_angle;
+std::vector<int> g_near_vehicle;
+std::vector<long long> g_near_count;
+std::vector<std::string> g_person_id;
+std::vector<double> g_person_x, g_person_y, g_person_speed, g_person_angle;
+
+// the last step's vehicle list, and its Python tuple (the same object while unchanged)
+std::vector<std::string> g_last_vehicles;
+PyObject* g_last_vehicle_tuple = nullptr;
+
+PyObject* str_tuple(const std::vector<std::string>& v) {
+    PyObject* t = PyTuple_New(static_cast<Py_ssize_t>(v.size()));
+    if (t == nullptr) {
+        return nullptr;
+    }
+    for (size_t i = 0; i < v.size(); ++i) {
+        PyObject* s = PyUnicode_FromStringAndSize(v[i].data(), static_cast<Py_ssize_t>(v[i].size()));
+        if (s == nullptr) {
+            Py_DECREF(t);
+            return nullptr;
+        }
+        PyTuple_SET_ITEM(t, static_cast<Py_ssize_t>(i), s);
+    }
+    return t;
+}
+
+template <typename T>
+PyObject* as_bytes(const std::vector<T>& v) {
+    return PyBytes_FromStringAndSize(reinterpret_cast<const char*>(v.data()),
+                                     static_cast<Py_ssize_t>(v.size() * sizeof(T)));
+}
+
+double scalar(const libsumo::TraCIResults& vars, int key) {
+    auto it = vars.find(key);
+    if (it == vars.end()) {
+        throw std::runtime_error("a context subscription result lacks a variable");
+    }
+    auto d = std::dynamic_pointer_cast<libsumo::TraCIDouble>(it->second);
+    if (!d) {
+        throw std::runtime_error("a context subscription variable is not a double");
+    }
+    return d->value;
+}
+
+void read_near(const std::string& vid, int vi, double t, double x, double y, double angle) {
+    const libsumo::SubscriptionResults res = libsumo::Vehicle::getContextSubscriptionResults(vid);
+    if (res.empty()) {
+        return;
+    }
+    g_near_t.push_back(t);
+    g_near_vehicle.push_back(vi);
+    g_near_x.push_back(x);
+    g_near_y.push_back(y);
+    g_near_angle.push_back(angle);
+    g_near_count.push_back(static_cast<long long>(res.size()));
+    for (const auto& kv : res) {
+        auto it = kv.second.find(VAR_POSITION);
+        auto pos = it == kv.second.end()
+                       ? nullptr
+                       : std::dynamic_pointer_cast<libsumo::TraCIPosition>(it->second);
+        if (!pos) {
+            throw std::runtime_error("a context subscription result lacks the position");
+        }
+        g_person_id.push_back(kv.first);
+        g_person_x.push_back(pos->x);
+        g_person_y.push_back(pos->y);
+        g_person_speed.push_back(scalar(kv.second, VAR_SPEED));
+        g_person_angle.push_back(scalar(kv.second, VAR_ANGLE));
+    }
+}
+
+PyObject* fail(const char* what) {
+    PyErr_SetString(g_error, what);
+    return nullptr;
+}
+
+PyObject* step(PyObject*, PyObject*) {
+    try {
+        const auto t0 = std::chrono::steady_clock::now();
+        libsumo::Simulation::step(0.0);
+        g_step_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double t = libsumo::Simulation::getTime();
+        const std::vector<std::string> departed = libsumo::Simulation::getDepartedPersonIDList();
+        const std::vector<std::string> arrived = libsumo::Simulation::getArrivedPersonIDList();
+        const std::vector<std::string> left = libsumo::Simulation::getArrivedIDList();
+        std::vector<std::string> vehicles = libsumo::Vehicle::getIDList();
+        std::vector<int> index(vehicles.size());
+        for (size_t k = 0; k < vehicles.size(); ++k) {
+            const std::string& vid = vehicles[k];
+            const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(vid);
+            const double angle = libsumo::Vehicle::getAngle(vid);
+            index[k] = libsumo::Vehicle::getRouteIndex(vid);
+            const int vi = name_index(vid);
+            g_pose_t.push_back(t);
+            g_pose_vehicle.push_back(vi);
+            g_pose_x.push_back(p.x);
+            g_pose_y.push_back(p.y);
+            g_pose_angle.push_back(angle);
+            if (g_watched.count(vid) != 0) {
+                read_near(vid, vi, t, p.x, p.y, angle);
+            }
+        }
+        if (g_last_vehicle_tuple == nullptr || vehicles != g_last_vehicles) {
+            PyObject* tup = str_tuple(vehicles);
+            if (tup == nullptr) {
+                return nullptr;
+            }
+            Py_XDECREF(g_last_vehicle_tuple);
+            g_last_vehicle_tuple = tup;
+            g_last_vehicles.swap(vehicles);
+        }
+        PyObject* idx = PyTuple_New(static_cast<Py_ssize_t>(index.size()));
+        if (idx == nullptr) {
+            return nullptr;
+        }
+        for (size_t k = 0; k < index.size(); ++k) {
+            PyTuple_SET_ITEM(idx, static_cast<Py_ssize_t>(k), PyLong_FromLong(index[k]));
+        }
+        PyObject* dep = str_tuple(departed);
+        PyObject* arr = str_tuple(arrived);
+        PyObject* lft = str_tuple(left);
+        if (dep == nullptr || arr == nullptr || lft == nullptr) {
+            Py_XDECREF(dep);
+            Py_XDECREF(arr);
+            Py_XDECREF(lft);
+            Py_DECREF(idx);
+            return nullptr;
+        }
+        Py_INCREF(g_last_vehicle_tuple);
+        return Py_BuildValue("(dNNNNN)", t, dep, arr, lft, g_last_vehicle_tuple, idx);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    } catch (...) {
+        return fail("SUMO failed (an unknown C++ exception)");
+    }
+}
+
+void clear_buffers() {
+    g_pose_t.clear();
+    g_pose_x.clear();
+    g_pose_y.clear();
+    g_pose_angle.clear();
+    g_pose_vehicle.clear();
+    g_near_t.clear();
+    g_near_x.clear();
+    g_near_y.clear();
+    g_near_angle.clear();
+    g_near_vehicle.clear();
+    g_near_count.clear();
+    g_person_id.clear();
+    g_person_x.clear();
+    g_person_y.clear();
+    g_person_speed.clear();
+    g_person_angle.clear();
+}
+
+PyObject* reset(PyObject*, PyObject*) {
+    g_step_s = 0.0;
+    g_watched.clear();
+    g_names.clear();
+    g_last_vehicles.clear();
+    Py_CLEAR(g_last_vehicle_tuple);
+    clear_buffers();
+    Py_RETURN_NONE;
+}
+
+PyObject* watch(PyObject*, PyObject* args) {
+    const char* vid = nullptr;
+    if (!PyArg_ParseTuple(args, "s", &vid)) {
+        return nullptr;
+    }
+    g_watched.insert(vid);
+    Py_RETURN_NONE;
+}
+
+PyObject* step_seconds(PyObject*, PyObject*) {
+    return PyFloat_FromDouble(g_step_s);
+}
+
+PyObject* pending_near(PyObject*, PyObject*) {
+    return PyLong_FromSize_t(g_near_t.size());
+}
+
+PyObject* names() {
+    return str_tuple(g_names);
+}
+
+PyObject* drain_poses(PyObject*, PyObject*) {
+    PyObject* out = Py_BuildValue("(NNNNNN)", names(), as_bytes(g_pose_t), as_bytes(g_pose_vehicle),
+                                  as_bytes(g_pose_x), as_bytes(g_pose_y), as_bytes(g_pose_angle));
+    if (out != nullptr) {
+        g_pose_t.clear();
+        g_pose_x.clear();
+        g_pose_y.clear();
+        g_pose_angle.clear();
+        g_pose_vehicle.clear();
+    }
+    return out;
+}
+
+PyObject* drain_near(PyObject*, PyObject*) {
+    PyObject* ids = str_tuple(g_person_id);
+    if (ids == nullptr) {
+        return nullptr;
+    }
+    PyObject* out = Py_BuildValue(
+        "(NNNNNNNNNNNN)", names(), as_bytes(g_near_t), as_bytes(g_near_vehicle),
+        as_bytes(g_near_x), as_bytes(g_near_y), as_bytes(g_near_angle), as_bytes(g_near_count),
+        ids, as_bytes(g_person_x), as_bytes(g_person_y), as_bytes(g_person_speed),
+        as_bytes(g_person_angle));
+    if (out != nullptr) {
+        g_near_t.clear();
+        g_near_x.clear();
+        g_near_y.clear();
+        g_near_angle.clear();
+        g_near_vehicle.clear();
+        g_near_count.clear();
+        g_person_id.clear();
+        g_person_x.clear();
+        g_person_y.clear();
+        g_person_speed.clear();
+        g_person_angle.clear();
+    }
+    return out;
+}
+
+PyMethodDef METHODS[] = {
+    {"step", step, METH_NOARGS,
+     "Advance SUMO one step: (t, departed, arrived, arrived vehicles, vehicles, route indices)."},
+    {"reset", reset, METH_NOARGS, "Forget the buffers, the watched vehicles and the step time."},
+    {"watch", watch, METH_VARARGS, "Read the persons-near subscription of this vehicle."},
+    {"step_seconds", step_seconds, METH_NOARGS, "Wall time inside SUMO's steps (s)."},
+    {"pending_near", pending_near, METH_NOARGS, "Buffered (vehicle, step) rows with persons near."},
+    {"drain_poses", drain_poses, METH_NOARGS,
+     "(names, t, vehicle, x, y, angle) of the buffered poses, as bytes; emptied."},
+    {"drain_near", drain_near, METH_NOARGS,
+     "(names, t, vehicle, x, y, angle, count, ids, px, py, speed, person angle); emptied."},
+    {nullptr, nullptr, 0, nullptr},
+};
+
+PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_stepper", nullptr, -1, METHODS};
+
+}  // namespace
+
+PyMODINIT_FUNC PyInit__stepper(void) {
+    PyObject* m = PyModule_Create(&MODULE);
+    if (m == nullptr) {
+        return nullptr;
+    }
+    g_error = PyErr_NewException("_stepper.Error", PyExc_RuntimeError, nullptr);
+    if (g_error == nullptr || PyModule_AddObjectRef(m, "Error", g_error) < 0) {
+        Py_DECREF(m);
+        return nullptr;
+    }
+    return m;
+}
