@@ -6,9 +6,12 @@ perception) split into SUMO's steps (``simulationStep`` alone), the loop's Pytho
 batches). CPU time rather than wall time: on a machine shared with other jobs wall times
 swing by a factor of two, CPU times by a few percent. Variants, alternating:
 
-- ``full``: the run as it is;
-- ``no-perception``: no context subscription and no perception (what the persons near the
-  shuttle cost: SUMO computing the subscription, libsumo converting it, the oracle keeping it);
+- ``full``: the run as it is, stepping through the compiled stepper (:mod:`sumo_net.stepper`;
+  SUMO's share is the thread's CPU time inside its steps, measured by the stepper itself);
+- ``python reads``: the run with the stepper off, every read through libsumo's Python API;
+- ``no-perception``: the Python reads without the context subscription and perception (what
+  the persons near the shuttle cost there: SUMO computing the subscription, libsumo
+  converting it, the oracle keeping it);
 - ``stepping``: the same SUMO inputs stepped alone (no shuttle, no controller), the baseline
   of ``bench_run.py``.
 
@@ -18,6 +21,7 @@ swing by a factor of two, CPU times by a few percent. Variants, alternating:
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import tempfile
 import time
@@ -30,6 +34,7 @@ import sumo_net.session as session
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.pipeline import run_pipeline
+from sumo_net import stepper
 from sumo_net.network import load_network
 
 
@@ -85,15 +90,28 @@ class _Meter:
 
 
 def measure(cfg, net, variant: str, workdir: Path) -> dict:
+    compiled = variant == "full"
+    os.environ[stepper.SWITCH] = "on" if compiled else "off"
+    mod = stepper.load() if compiled else None
+    if compiled and mod is None:
+        raise SystemExit(f"the compiled stepper is not available: {stepper.why_not}")
     m = _Meter()
     undo = m.install(perception=variant != "no-perception")
+    if mod is not None:
+        mod.measure_cpu(True)
     try:
         c0 = time.thread_time()
-        run_pipeline(cfg, workdir, net=net, observer_configs={})
+        sim = run_pipeline(cfg, workdir, net=net, observer_configs={}).sim
         total = time.thread_time() - c0
     finally:
         for obj, name, fn in undo:
             setattr(obj, name, fn)
+        if mod is not None:
+            mod.measure_cpu(False)
+    assert sim.compiled_stepper == compiled
+    if compiled:  # the stepper's own count of SUMO's steps (the session's reset it at start)
+        m.step = mod.cpu_seconds()
+        m.steps = round((cfg.warmup_s + cfg.duration_s) / cfg.step_s)
     return {"total": total, "step": m.step, "loop_py": m.loop - m.step,
             "outside": total - m.loop, "steps": m.steps}
 
@@ -122,7 +140,7 @@ def main() -> None:
     cfg, base = load_scenario()
     cfg = replace(cfg, duration_s=a.duration)
     net = load_network(cfg.map_path(base))
-    variants = ("full", "no-perception", "stepping")
+    variants = ("full", "python reads", "no-perception", "stepping")
     res: dict[str, list[dict]] = {v: [] for v in variants}
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(a.repeats):

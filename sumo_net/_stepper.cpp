@@ -17,6 +17,7 @@
 #include <Python.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -36,6 +37,14 @@ constexpr int VAR_ANGLE = 0x43;
 PyObject* g_error = nullptr;  // stepper.Error: SUMO's message of a failed call
 
 double g_step_s = 0.0;  // wall time inside SUMO's steps since reset() (s)
+bool g_cpu_on = false;  // measure_cpu(): also the thread's CPU time inside SUMO's steps
+double g_cpu_s = 0.0;
+
+double thread_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 std::set<std::string> g_watched;  // vehicles whose persons-near subscription is read
 
 // vehicle names, indexed by the buffers
@@ -135,9 +144,13 @@ PyObject* fail(const char* what) {
 
 PyObject* step(PyObject*, PyObject*) {
     try {
+        const double c0 = g_cpu_on ? thread_cpu_s() : 0.0;
         const auto t0 = std::chrono::steady_clock::now();
         libsumo::Simulation::step(0.0);
         g_step_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (g_cpu_on) {
+            g_cpu_s += thread_cpu_s() - c0;
+        }
         const double t = libsumo::Simulation::getTime();
         const std::vector<std::string> departed = libsumo::Simulation::getDepartedPersonIDList();
         const std::vector<std::string> arrived = libsumo::Simulation::getArrivedPersonIDList();
@@ -215,6 +228,7 @@ void clear_buffers() {
 
 PyObject* reset(PyObject*, PyObject*) {
     g_step_s = 0.0;
+    g_cpu_s = 0.0;
     g_watched.clear();
     g_names.clear();
     g_last_vehicles.clear();
@@ -236,8 +250,17 @@ PyObject* step_seconds(PyObject*, PyObject*) {
     return PyFloat_FromDouble(g_step_s);
 }
 
-PyObject* pending_near(PyObject*, PyObject*) {
-    return PyLong_FromSize_t(g_near_t.size());
+PyObject* measure_cpu(PyObject*, PyObject* args) {
+    int on = 0;
+    if (!PyArg_ParseTuple(args, "p", &on)) {
+        return nullptr;
+    }
+    g_cpu_on = on != 0;
+    Py_RETURN_NONE;
+}
+
+PyObject* cpu_seconds(PyObject*, PyObject*) {
+    return PyFloat_FromDouble(g_cpu_s);
 }
 
 PyObject* names() {
@@ -289,7 +312,9 @@ PyMethodDef METHODS[] = {
     {"reset", reset, METH_NOARGS, "Forget the buffers, the watched vehicles and the step time."},
     {"watch", watch, METH_VARARGS, "Read the persons-near subscription of this vehicle."},
     {"step_seconds", step_seconds, METH_NOARGS, "Wall time inside SUMO's steps (s)."},
-    {"pending_near", pending_near, METH_NOARGS, "Buffered (vehicle, step) rows with persons near."},
+    {"measure_cpu", measure_cpu, METH_VARARGS,
+     "measure_cpu(on): also sum the thread's CPU time inside SUMO's steps (for benchmarks)."},
+    {"cpu_seconds", cpu_seconds, METH_NOARGS, "CPU time inside SUMO's steps (s), if measured."},
     {"drain_poses", drain_poses, METH_NOARGS,
      "(names, t, vehicle, x, y, angle) of the buffered poses, as bytes; emptied."},
     {"drain_near", drain_near, METH_NOARGS,

@@ -342,8 +342,7 @@ class SumoSession:
         if self._ls is not None:
             if self._stepper is not None:  # its steps' time stays with this session
                 self._step_wall_s = self.sumo_step_wall_s
-                self._stepper.reset()
-                self._stepper = None
+                self._stepper = None  # (the next session's start resets it)
             try:
                 self._ls.close()
             finally:
