@@ -46,6 +46,7 @@ from campus_scenario.pipeline import estimator_config, measure_detection, run_pi
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
+from sumo_net import stepper
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, load_network
 
 
@@ -467,6 +468,9 @@ def run_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")
+    if stepper.why_not and stepper.enabled():
+        print(f"campus-mod: note: stepped through libsumo's Python API, not the compiled "
+              f"stepper ({stepper.why_not}); the same results, slower", file=sys.stderr)
     if not res.sim.completed:
         how = stop.name or "interrupt"
         print(f"campus-mod: stopped by {how} after {res.sim.measured_s:.0f} of "

@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import os
+import shlex
+import shutil
+import subprocess
+import sys
 
 import numpy as np
 import pandas as pd
@@ -16,8 +21,17 @@ from sumo_net.session import SumoError, SumoSession
 pytestmark = pytest.mark.sumo
 
 
+def _compiler() -> str | None:
+    return shutil.which(shlex.split(os.environ.get("CXX") or "g++")[0])
+
+
+needs_compiler = pytest.mark.skipif(_compiler() is None, reason="no C++ compiler here: the "
+                                    "runs step through libsumo's Python API")
+
+
+@needs_compiler
 def test_it_builds_once_and_loads():
-    # this machine has what the build needs (a C++ compiler, SUMO's headers): it must load
+    # with a compiler (and SUMO's headers, which eclipse-sumo ships) it must build and load
     mod = stepper.load()
     assert mod is not None, stepper.why_not
     assert stepper.why_not == ""
@@ -73,6 +87,7 @@ def _world(case: str):
     return cfg, base
 
 
+@needs_compiler
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["fleet", "realistic", "tracker"])
 def test_the_compiled_stepper_gives_the_same_run(case, tmp_path, monkeypatch):
@@ -97,6 +112,7 @@ def test_the_compiled_stepper_gives_the_same_run(case, tmp_path, monkeypatch):
     assert on.sumo_step_wall_s > 0.0
 
 
+@needs_compiler
 def test_a_stopped_run_keeps_what_the_stepper_held(tmp_path, monkeypatch):
     # stopped mid-run, the poses and tracks the stepper held are in the result
     from campus_scenario.signals import StopRequest
@@ -141,3 +157,23 @@ def test_a_live_view_or_fusion_uses_the_python_reads():
         is None
     loop.perception = object()  # per-step perception (fusion)
     assert loop._stepper(Session(), tick=None) is None
+
+
+def test_a_run_without_the_stepper_says_so_and_is_the_same(tmp_path):
+    env = dict(os.environ, CXX=str(tmp_path / "no-such-compiler"),
+               CAMPUS_MOD_CACHE=str(tmp_path / "cache"))
+    env.pop(stepper.SWITCH, None)
+    cmd = [sys.executable, "-m", "campus_scenario.cli", "run", "--duration", "60", "--seed",
+           "2", "--quiet", "--out"]
+    slow = subprocess.run([*cmd, str(tmp_path / "slow")], env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert slow.returncode == 0, slow.stderr
+    assert "not the compiled stepper (no C++ compiler" in slow.stderr
+    assert slow.stderr.count("\n") == 1  # one line
+    if _compiler() is not None:
+        fast = subprocess.run([*cmd, str(tmp_path / "fast")], capture_output=True, text=True,
+                              timeout=300)
+        assert fast.returncode == 0 and "stepper" not in fast.stderr, fast.stderr
+        for name in ("tracks.csv", "poses.csv", "truth.csv", "estimates.csv"):
+            assert (tmp_path / "slow" / name).read_bytes() == \
+                (tmp_path / "fast" / name).read_bytes(), name
