@@ -9,6 +9,7 @@ every step.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -67,8 +68,10 @@ class OraclePerception:
 
     @property
     def candidate_radius_m(self) -> float:
-        """Sensing range + the mount offset's largest component + the margin (m)."""
-        return (self.cfg.range_m + max(abs(x) for x in self.cfg.mount_offset_m)
+        """Sensing range + the mount offset's distance from the reference point + the margin
+        (m): SUMO's context subscription returns the persons within this distance of the
+        shuttle's position (its front bumper), and the sector lies within it."""
+        return (self.cfg.range_m + math.hypot(*self.cfg.mount_offset_m)
                 + self.candidate_margin_m)
 
     #: Kept steps are processed in batches of this many (the same tracks as one batch over

@@ -573,3 +573,19 @@ def test_oracle_batches_and_live_flushes_give_the_tracks_of_one_batch(identity) 
             seen = pd.concat([d for d in live if len(d)], ignore_index=True)
             pd.testing.assert_frame_equal(seen, whole.iloc[:len(seen)].reset_index(drop=True),
                                           check_exact=True)
+
+
+@pytest.mark.parametrize("offset", [(0.0, 0.0), (3.0, 4.0), (-2.5, 1.0)])
+def test_the_oracles_subscription_reaches_its_whole_sector(offset) -> None:
+    # SUMO returns the persons within the radius of the shuttle's position: every point of
+    # the sector (sensor at the mount offset) must lie within it, with no margin at all
+    from observer.geometry import points_in_sector
+
+    cfg = ObserverConfig(mount_offset_m=offset)
+    radius = OraclePerception(cfg, candidate_margin_m=0.0).candidate_radius_m
+    g = np.linspace(-30.0, 30.0, 601)
+    xy = np.column_stack([a.ravel() for a in np.meshgrid(g, g)])
+    for yaw in np.linspace(-np.pi, np.pi, 13):
+        inside = points_in_sector(np.array([0.0, 0.0, yaw]), xy, cfg)
+        assert inside.any()
+        assert np.hypot(*xy[inside].T).max() <= radius + 1e-9
