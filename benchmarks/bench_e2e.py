@@ -90,6 +90,13 @@ def main() -> None:
           f"ratio {rc / sc:.2f}")
     print(f"inside the run: simulation {sim:.2f} s, of which SUMO's own steps {step:.2f} s "
           f"(loop / stepping {sim / step:.2f}); the rest is start-up, estimation, outputs")
+    start = statistics.median(t["sumo_start"] for t in inner)
+    floor = start + step
+    print(f"SUMO's own part of the run (its start {start:.2f} s + its steps, with the shuttle, "
+          f"its subscription and the tripinfo output that sumo -c has not): {floor:.2f} s = "
+          f"{floor / s:.2f} x sumo -c; everything of Python's (interpreter start, imports, the "
+          f"loop's Python, estimation, outputs) is the other {r - floor:.2f} s "
+          f"= {(r - floor) / s:.2f} x sumo -c")
 
 
 if __name__ == "__main__":

@@ -5,9 +5,14 @@ Per SUMO step the loop (1) records ground-truth link entries (event-driven, see
 (its route always reaches beyond the drive link it is on, so it never arrives; if SUMO still
 removes it, the run fails), (3) logs each shuttle's pose and
 (4) asks perception for the tracks it sees, from a SUMO context subscription of the persons
-near the shuttle. Stationary counters are SUMO's own E1 loops, read after the run. What the
-loop writes for SUMO (routes, detectors, a ``.sumocfg``) lands in ``workdir`` so that the same
-scenario (without the online shuttle control) opens in sumo-gui or runs with ``sumo -c``.
+near the shuttle. Where the session has the compiled stepper (:mod:`sumo_net.stepper`) and
+perception takes steps in bulk (the oracle), a step is one call into C++ that steps SUMO and
+reads what (1)-(4) need; the poses and the persons near each shuttle stay there until they are
+handed over in bulk (:meth:`CoSimulation.drain`): the same values, so the same outputs, at a
+fraction of the cost of libsumo's per-call Python API. Stationary counters are SUMO's own E1
+loops, read after the run. What the loop writes for SUMO (routes, detectors, a ``.sumocfg``)
+lands in ``workdir`` so that the same scenario (without the online shuttle control) opens in
+sumo-gui or runs with ``sumo -c``.
 """
 
 from __future__ import annotations
@@ -44,7 +49,7 @@ from campus_scenario.signals import StopRequest
 from sumo_net.errors import InputError
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge, natural_key
 from sumo_net.outputs import attributes
-from sumo_net.session import NearbyPersons, SumoSession
+from sumo_net.session import NearbyPersons, SumoSession, angle_to_yaw
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without
 #: dawdling, so the configured walking-speed distribution is what walkers realise.
@@ -455,22 +460,24 @@ class CoSimulation:
 
     def drain(self, stepper: Any) -> None:
         """Hand what the stepper kept to perception (persons near) and :attr:`pose_chunks`."""
+        # SUMO's doubles as they were, and their yaws as libsumo's reads give them
+        # (sumo_net.session.angle_to_yaw)
         names, t, veh, x, y, angle, count, ids, px, py, speed, pangle = stepper.drain_near()
         if t:
-            vehicles = np.array(names, dtype=object)[np.frombuffer(veh, np.int32)]
-            yaw = np.radians(90.0 - np.frombuffer(angle))
-            poses = np.column_stack([np.frombuffer(x), np.frombuffer(y), yaw])
+            poses = np.column_stack([np.frombuffer(x), np.frombuffer(y),
+                                     angle_to_yaw(np.frombuffer(angle))])
             self.perception.observe_many(
-                np.frombuffer(t), vehicles, poses, np.frombuffer(count, np.int64), ids,
+                np.frombuffer(t), np.array(names, dtype=object)[np.frombuffer(veh, np.int32)],
+                poses, np.frombuffer(count, np.int64), ids,
                 np.column_stack([np.frombuffer(px), np.frombuffer(py)]), np.frombuffer(speed),
-                np.radians(90.0 - np.frombuffer(pangle)))
+                angle_to_yaw(np.frombuffer(pangle)))
         names, t, veh, x, y, angle = stepper.drain_poses()
         if t:
             self.pose_chunks.append(pd.DataFrame({
                 "time_s": np.frombuffer(t),
                 "vehicle_id": np.array(names, dtype=object)[np.frombuffer(veh, np.int32)],
                 "x_m": np.frombuffer(x), "y_m": np.frombuffer(y),
-                "yaw_rad": np.radians(90.0 - np.frombuffer(angle))}))
+                "yaw_rad": angle_to_yaw(np.frombuffer(angle))}))
 
     def poses_frame(self) -> pd.DataFrame:
         """poses.csv: time_s, vehicle_id, x_m, y_m, yaw_rad of every shuttle and step."""
