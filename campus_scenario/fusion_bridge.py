@@ -12,6 +12,7 @@ shuttle's windows.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,7 @@ from campus_scenario.sensing import Pose
 from fusion import FusionPerception, place_clutter
 from fusion.camera import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
 from sumo_net.network import PedestrianNetwork
-from sumo_net.session import NearbyPersons, stack_nearby
+from sumo_net.session import NOBODY, NearbyPersons, stack_nearby
 
 #: Track ids of shuttle k are k * TRACK_ID_STRIDE + the cluster id.
 TRACK_ID_STRIDE = 1_000_000
@@ -89,6 +90,20 @@ class FusionBridge:
         buf.append((t_s, pose, persons))
         if t_s - buf[0][0] >= self.batch_s:
             self._flush(vehicle)
+
+    def observe_many(self, t_s: np.ndarray, vehicles: np.ndarray, poses: np.ndarray,
+                     counts: np.ndarray, ids: Sequence[str], xy: np.ndarray, speed: np.ndarray,
+                     yaw: np.ndarray) -> None:
+        """:meth:`observe` of many snapshots at once, in step order (the arrays of
+        :meth:`campus_scenario.oracle.OraclePerception.observe_many`, a row for every step
+        of every shuttle, also with nobody near): the same buffers and hand-overs."""
+        end = np.cumsum(counts)
+        ids = list(ids)
+        for k, (t, vid) in enumerate(zip(t_s.tolist(), vehicles.tolist(), strict=True)):
+            b, e = int(end[k]) - int(counts[k]), int(end[k])
+            self.observe(t, vid, tuple(poses[k].tolist()),
+                         NearbyPersons(ids[b:e], xy[b:e], speed[b:e], yaw[b:e]) if e > b
+                         else NOBODY)
 
     def _flush(self, vid: str) -> None:
         """Hand the buffered snapshots over, their persons converted in one go (the same

@@ -122,12 +122,14 @@ class OraclePerception:
         Parameters
         ----------
         t_s, vehicles, poses, counts : ndarray, shapes (k,), (k,), (k, 3), (k,)
-            Per (shuttle, step) with somebody near: time (s), shuttle id, pose (x m, y m,
-            yaw rad) and how many persons were near.
+            Per (shuttle, step): time (s), shuttle id, pose (x m, y m, yaw rad) and how many
+            persons were near (0 allowed).
         ids, xy, speed, yaw : shapes (n,), (n, 2), (n,), (n,)
             Those persons, ``counts[0]`` of the first step first (ids sorted in each step):
             ids, positions (m), speeds (m/s), walking directions (rad).
         """
+        seen = np.asarray(counts) > 0  # as observe(): steps with nobody near are not kept
+        t_s, vehicles, poses, counts = t_s[seen], vehicles[seen], poses[seen], counts[seen]
         if len(t_s):
             self._flush_steps()
             self._rows.append(self._sector(

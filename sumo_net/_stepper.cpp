@@ -3,7 +3,7 @@
 // One call of step() advances SUMO one step and reads what the loop needs after every step:
 // the time, the persons that departed and arrived, the vehicles that arrived, the running
 // vehicles and the route index of each. The pose of every running vehicle and the persons
-// near every vehicle marked with watch() are kept in buffers here, handed over in bulk by
+// near every vehicle marked with watch() (every step, also with nobody near) are kept here, handed over in bulk by
 // drain_poses() and drain_near(). The per-call API of libsumo's Python module costs a
 // conversion into Python objects per value (tuples, dicts of dicts); here the values are
 // read in C++ and stay plain doubles until a bulk hand-over.
@@ -64,8 +64,8 @@ int name_index(const std::string& name) {
 std::vector<double> g_pose_t, g_pose_x, g_pose_y, g_pose_angle;
 std::vector<int> g_pose_vehicle;
 
-// persons near a watched vehicle: one row per (vehicle, step) with somebody near, and one
-// per person of it (sorted by id, as std::map keeps them)
+// persons near a watched vehicle: one row per (vehicle, step), also with nobody near (a
+// sensor frame all the same), and one per person of it (sorted by id, as std::map keeps them)
 std::vector<double> g_near_t, g_near_x, g_near_y, g_near_angle;
 std::vector<int> g_near_vehicle;
 std::vector<long long> g_near_count;
@@ -112,9 +112,6 @@ double scalar(const libsumo::TraCIResults& vars, int key) {
 
 void read_near(const std::string& vid, int vi, double t, double x, double y, double angle) {
     const libsumo::SubscriptionResults res = libsumo::Vehicle::getContextSubscriptionResults(vid);
-    if (res.empty()) {
-        return;
-    }
     g_near_t.push_back(t);
     g_near_vehicle.push_back(vi);
     g_near_x.push_back(x);

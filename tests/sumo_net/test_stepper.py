@@ -84,12 +84,16 @@ def _world(case: str):
                       perception=replace(cfg.perception, mode="oracle",
                                          oracle_identity="tracker"),
                       shuttle=replace(cfg.shuttle, count=2))
+    elif case == "fusion":  # LIDAR + cameras, cyclists, two shuttles: every frame counts
+        cfg, base = load_scenario(base / "realistic_fusion_cyclists.toml")
+        cfg = replace(cfg, duration_s=120.0, warmup_s=60.0, seed=14,
+                      shuttle=replace(cfg.shuttle, count=2))
     return cfg, base
 
 
 @needs_compiler
 @pytest.mark.slow
-@pytest.mark.parametrize("case", ["fleet", "realistic", "tracker"])
+@pytest.mark.parametrize("case", ["fleet", "realistic", "tracker", "fusion"])
 def test_the_compiled_stepper_gives_the_same_run(case, tmp_path, monkeypatch):
     cfg, base = _world(case)
     runs = {}
@@ -137,7 +141,7 @@ def test_a_stopped_run_keeps_what_the_stepper_held(tmp_path, monkeypatch):
     pd.testing.assert_frame_equal(off.poses, on.poses, check_exact=True)
 
 
-def test_a_live_view_or_fusion_uses_the_python_reads():
+def test_a_live_view_or_a_per_step_perception_uses_the_python_reads():
     from campus_scenario.cosim import CoSimulation
 
     class Bulk:
@@ -155,7 +159,7 @@ def test_a_live_view_or_fusion_uses_the_python_reads():
     assert loop._stepper(Session(), tick=None) == "compiled"
     assert loop._stepper(Session(), tick=dataclasses.make_dataclass("T", ["every_s"])(1.0)) \
         is None
-    loop.perception = object()  # per-step perception (fusion)
+    loop.perception = object()  # a perception that takes steps one by one
     assert loop._stepper(Session(), tick=None) is None
 
 
