@@ -5,7 +5,11 @@ of that shuttle's context subscription (everyone within :attr:`Perception.candid
 of it), and returns the whole run's tracks once, at the end. Perception does not feed back
 into SUMO, so implementations may buffer and process in batches. Two implement it: the oracle
 (:mod:`campus_scenario.oracle`, true persons in the sensing sector) and the LIDAR + camera
-pipeline (:mod:`campus_scenario.fusion_bridge`).
+pipeline (:mod:`campus_scenario.fusion_bridge`). Both also take many steps at once
+(``observe_many``, the arrays of :meth:`OraclePerception.observe_many
+<campus_scenario.oracle.OraclePerception.observe_many>`), which lets the loop step through the
+compiled stepper (:mod:`sumo_net.stepper`); a perception without it gets every step through
+:meth:`Perception.observe`.
 """
 
 from __future__ import annotations

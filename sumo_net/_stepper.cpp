@@ -204,12 +204,15 @@ PyObject* step(PyObject*, PyObject*) {
     }
 }
 
-void clear_buffers() {
+void clear_poses() {
     g_pose_t.clear();
     g_pose_x.clear();
     g_pose_y.clear();
     g_pose_angle.clear();
     g_pose_vehicle.clear();
+}
+
+void clear_near() {
     g_near_t.clear();
     g_near_x.clear();
     g_near_y.clear();
@@ -230,7 +233,8 @@ PyObject* reset(PyObject*, PyObject*) {
     g_names.clear();
     g_last_vehicles.clear();
     Py_CLEAR(g_last_vehicle_tuple);
-    clear_buffers();
+    clear_poses();
+    clear_near();
     Py_RETURN_NONE;
 }
 
@@ -268,11 +272,7 @@ PyObject* drain_poses(PyObject*, PyObject*) {
     PyObject* out = Py_BuildValue("(NNNNNN)", names(), as_bytes(g_pose_t), as_bytes(g_pose_vehicle),
                                   as_bytes(g_pose_x), as_bytes(g_pose_y), as_bytes(g_pose_angle));
     if (out != nullptr) {
-        g_pose_t.clear();
-        g_pose_x.clear();
-        g_pose_y.clear();
-        g_pose_angle.clear();
-        g_pose_vehicle.clear();
+        clear_poses();
     }
     return out;
 }
@@ -288,17 +288,7 @@ PyObject* drain_near(PyObject*, PyObject*) {
         ids, as_bytes(g_person_x), as_bytes(g_person_y), as_bytes(g_person_speed),
         as_bytes(g_person_angle));
     if (out != nullptr) {
-        g_near_t.clear();
-        g_near_x.clear();
-        g_near_y.clear();
-        g_near_angle.clear();
-        g_near_vehicle.clear();
-        g_near_count.clear();
-        g_person_id.clear();
-        g_person_x.clear();
-        g_person_y.clear();
-        g_person_speed.clear();
-        g_person_angle.clear();
+        clear_near();
     }
     return out;
 }
