@@ -431,7 +431,7 @@ class CoSimulation:
             self.perception.observe(t, vid, pose, s.persons_near(vid))
         return t
 
-    def step_compiled(self, s: Session, stepper: Any) -> float:
+    def step_compiled(self, s: SumoSession, stepper: Any) -> float:
         """:meth:`step` through the compiled stepper (:meth:`SumoSession.stepper
         <sumo_net.session.SumoSession.stepper>`): the same work on the same values, with the
         poses and the persons near each shuttle kept in the stepper until :meth:`drain`."""
@@ -560,7 +560,7 @@ class CoSimulation:
             return None
         return get()
 
-    def _run_compiled(self, s: Session, stepper: Any, n_steps: int,
+    def _run_compiled(self, s: SumoSession, stepper: Any, n_steps: int,
                       progress: Callable[[float, float], None] | None, t_end_s: float,
                       stop: StopRequest | None, report_every: int) -> bool:
         for k in range(n_steps):
