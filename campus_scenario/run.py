@@ -468,7 +468,7 @@ def run_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")
-    if stepper.why_not and stepper.enabled():
+    if not res.sim.compiled_stepper and stepper.why_not and stepper.enabled():
         print(f"campus-mod: note: stepped through libsumo's Python API, not the compiled "
               f"stepper ({stepper.why_not}); the same results, slower", file=sys.stderr)
     if not res.sim.completed:

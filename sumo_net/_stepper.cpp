@@ -18,7 +18,6 @@
 
 #include <chrono>
 #include <ctime>
-#include <cstring>
 #include <exception>
 #include <memory>
 #include <set>

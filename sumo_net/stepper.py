@@ -38,7 +38,8 @@ SWITCH = "CAMPUS_MOD_STEPPER"
 #: Seconds a compilation may take before it is given up (then the Python reads are used).
 COMPILE_TIMEOUT_S = 120.0
 
-_LOADED: dict[str, ModuleType | None] = {}
+#: This process's attempt: the module (None if it could not be had) and why not.
+_LOADED: dict[str, tuple[ModuleType | None, str]] = {}
 #: Why the stepper is not in use (empty while it is, or before :func:`load` was called).
 why_not: str = ""
 
@@ -142,7 +143,8 @@ def load() -> ModuleType | None:
         why_not = f"turned off by {SWITCH}"
         return None
     if "module" in _LOADED:
-        return _LOADED["module"]
+        module, why_not = _LOADED["module"]
+        return module
     module = None
     try:
         # called by a running SumoSession, with libsumo's module loaded: the dynamic loader
@@ -157,5 +159,5 @@ def load() -> ModuleType | None:
     except (RuntimeError, OSError, ImportError, subprocess.SubprocessError) as exc:
         why_not = str(exc) or type(exc).__name__
         module = None
-    _LOADED["module"] = module
+    _LOADED["module"] = (module, why_not)
     return module

@@ -41,9 +41,13 @@ def test_it_builds_once_and_loads():
 
 
 def test_it_can_be_turned_off(monkeypatch):
+    loaded = stepper.load() is not None
     monkeypatch.setenv(stepper.SWITCH, "off")
     assert stepper.load() is None
     assert stepper.SWITCH in stepper.why_not
+    if loaded:  # on again: in use, and no reason left saying otherwise
+        monkeypatch.setenv(stepper.SWITCH, "on")
+        assert stepper.load() is not None and stepper.why_not == ""
 
 
 def test_without_a_compiler_it_says_why(monkeypatch, tmp_path):
