@@ -84,7 +84,9 @@ def main() -> None:
           f"({', '.join(f'{x:.2f}' for x in runs)})")
     print(f"sumo -c of its exported scenario:            median {s:.2f} s "
           f"({', '.join(f'{x:.2f}' for x in sumos)})")
-    print(f"ratio end to end: {r / s:.2f}")
+    print(f"ratio end to end: {r / s:.2f}; median of the paired ratios (each run against the "
+          f"sumo -c right after it): "
+          f"{statistics.median(x / y for x, y in zip(runs, sumos, strict=True)):.2f}")
     rc, sc = statistics.median(run_cpu), statistics.median(sumo_cpu)
     print(f"CPU time (user + system, children included): run {rc:.2f} s, sumo -c {sc:.2f} s, "
           f"ratio {rc / sc:.2f}")

@@ -3,7 +3,8 @@
 Baseline: the same generated SUMO inputs (net, Poisson demand, E1 counters) stepped by libsumo
 with no controller work. Measured: ``simulate()`` of the same scenario, i.e. shuttle control,
 event-driven ground truth, poses and oracle perception from a context subscription. Runs
-alternate (baseline, run, baseline, run, ...) so machine noise hits both; medians are quoted.
+alternate (baseline, run, baseline, run, ...) so machine noise hits both; medians are quoted,
+and the median of the per-repeat ratios (each run against the baseline right before it).
 
     python benchmarks/bench_run.py --duration 3600 --repeats 3
     python benchmarks/bench_run.py --duration 3600 --repeats 3 --perception fusion
@@ -72,7 +73,8 @@ def bench_net(cfg, net, repeats: int, tmp: Path, label: str) -> dict:
               f"stepping {base_c[-1]:.2f} s, run {run_c[-1]:.2f} s", flush=True)
     return {"stepping": statistics.median(base_t), "bare": statistics.median(bare_t),
             "run": statistics.median(run_t), "stepping_cpu": statistics.median(base_c),
-            "run_cpu": statistics.median(run_c)}
+            "run_cpu": statistics.median(run_c),
+            "paired": statistics.median(r / b for r, b in zip(run_t, base_t, strict=True))}
 
 
 def main() -> None:
@@ -107,6 +109,8 @@ def main() -> None:
                   f"{m['run']:7.2f} s")
             print(f"  ratio run / stepping: {m['run'] / m['stepping']:.2f}   (vs no detectors: "
                   f"{m['run'] / m['bare']:.2f})")
+            print(f"  median of the paired ratios (each run against the stepping just before "
+                  f"it, which the machine's slow and fast minutes hit alike): {m['paired']:.2f}")
             print(f"  CPU time (what other jobs on the machine disturb less): stepping "
                   f"{m['stepping_cpu']:.2f} s, run {m['run_cpu']:.2f} s, ratio "
                   f"{m['run_cpu'] / m['stepping_cpu']:.2f}")
