@@ -282,6 +282,16 @@ def _walk_lane(net: PedestrianNetwork, lid: str, lane_lengths: dict[str, float]
     return lane, j
 
 
+def shuttle_vtype(vtype_id: str, length_m: float, max_speed_mps: float) -> str:
+    """The shuttle's ``<vType>`` line: a vehicle of :data:`SHUTTLE_VCLASS`, ``length_m`` long
+    (m), at most ``max_speed_mps`` (m/s), with :data:`SHUTTLE_ACCEL_MPS2` and
+    :data:`SHUTTLE_DECEL_MPS2`, and no driver imperfection (``sigma="0"``)."""
+    return (f'    <vType id="{vtype_id}" vClass="{SHUTTLE_VCLASS}" length="{length_m:.6g}" '
+            f'maxSpeed="{max_speed_mps:.6g}" accel="{SHUTTLE_ACCEL_MPS2:g}" '
+            f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
+            'guiShape="passenger/hatchback" color="0,120,255"/>')
+
+
 def write_routes_file(
     path, net: PedestrianNetwork, routes: list[Route], demand: DemandConfig,
     walkers: WalkerConfig, duration_s: float, shuttle_length_m: float,
@@ -306,10 +316,7 @@ def write_routes_file(
         f'desiredMaxSpeed="{m:.6g}" '
         f'speedFactor="normc(1,{w.speed_sd_mps / m:.6g},{w.speed_min_mps / m:.6g},'
         f'{w.speed_max_mps / m:.6g})" maxSpeed="{w.speed_max_mps * 1.01:.6g}"/>',
-        f'    <vType id="gem" vClass="{SHUTTLE_VCLASS}" length="{shuttle_length_m:.6g}" '
-        f'maxSpeed="{max(shuttle_speed_mps, 1.0):.6g}" accel="{SHUTTLE_ACCEL_MPS2:g}" '
-        f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
-        'guiShape="passenger/hatchback" color="0,120,255"/>',
+        shuttle_vtype("gem", shuttle_length_m, max(shuttle_speed_mps, 1.0)),
     ]
     # cyclists first: their flows begin at 0, before any walker
     lines += cyclist_lines(net, routes, demand, walkers, duration_s, lane_lengths, warmup_s)

@@ -530,6 +530,15 @@ class SumoSession:
         front of the route, also after :meth:`set_route`; inside a junction: the edge before)."""
         return int(self._vehicle_route_index(vid))
 
+    def vehicle_route(self, vid: str) -> tuple[str, ...]:
+        """The vehicle's whole route (SUMO edge ids): the edges it has passed, its current one
+        and those ahead (:meth:`vehicle_route_index` indexes it)."""
+        try:
+            return tuple(self._sumo.vehicle.getRoute(vid))
+        except Exception as exc:
+            raise SumoError(f"{self.net}: no route of vehicle {vid!r}: "
+                            f"{_sumo_message(exc)}") from None
+
     def arrived_vehicle_ids(self) -> tuple[str, ...]:
         """Vehicles that arrived (or were removed) in the last step (SUMO's tuple)."""
         return self._arrived_vehicles()

@@ -17,7 +17,8 @@ pytestmark = pytest.mark.sumo
 
 OUTPUTS = ("estimates.csv", "truth.csv", "observations.csv", "tracks.csv", "poses.csv",
            "profile.csv", "counters.csv", "summary.json", "rates.png", "map.png",
-           "sumo/scenario.sumocfg", "sumo/demand.rou.xml", "sumo/counters.add.xml")
+           "sumo/scenario.sumocfg", "sumo/demand.rou.xml", "sumo/counters.add.xml",
+           "sumo/shuttles.rou.xml")
 
 
 @pytest.fixture(scope="module")
@@ -97,6 +98,59 @@ def test_sumocfg_runs_in_plain_sumo(run600, tmp_path):
                         "--end", "60", "--no-step-log"], capture_output=True, text=True,
                        env=sumo_env(), check=False)
     assert r.returncode == 0, r.stderr
+
+
+def _replayed(out: Path, work: Path) -> tuple[pd.DataFrame, list[str], list[str]]:
+    """``sumo -c`` of a run's exported scenario (copied to ``work``): the shuttles' positions
+    (FCD output) merged with the run's poses, and the walkers' tripinfo lines of the run and of
+    the replay."""
+    import shutil
+    import subprocess
+    import xml.etree.ElementTree as ET
+
+    from sumo_net.build import sumo_binary, sumo_env
+
+    shutil.copytree(out / "sumo", work)
+    poses = pd.read_csv(out / "poses.csv")
+    vids = sorted(set(poses["vehicle_id"]))
+    r = subprocess.run([str(sumo_binary("sumo")), "-c", "scenario.sumocfg", "--no-step-log",
+                        "true", "--tripinfo-output", "replay.tripinfo.xml", "--fcd-output",
+                        "fcd.xml", "--device.fcd.probability", "0", "--device.fcd.explicit",
+                        ",".join(vids)], cwd=work, capture_output=True, text=True,
+                       env=sumo_env(), check=False)
+    assert r.returncode == 0, r.stderr
+    fcd = pd.DataFrame([(round(float(ts.get("time")), 1), v.get("id"), float(v.get("x")),
+                         float(v.get("y")))
+                        for ts in ET.parse(work / "fcd.xml").getroot() for v in ts],
+                       columns=["time_s", "vehicle_id", "fx", "fy"])
+    poses["time_s"] = poses["time_s"].round(1)
+
+    def walks(path: Path) -> list[str]:
+        return [ln.strip() for ln in path.read_text().splitlines()
+                if "<personinfo" in ln or "<walk " in ln]
+
+    return (poses.merge(fcd, on=["time_s", "vehicle_id"], how="left"),
+            walks(out / "sumo" / "tripinfo.out.xml"), walks(work / "replay.tripinfo.xml"))
+
+
+@pytest.mark.parametrize("fleet", [False, True], ids=["one shuttle", "two shuttles"])
+def test_the_exported_scenario_replays_the_run(fleet, run600, tmp_path):
+    """``sumo -c`` of ``sumo/`` (the walkers, the counters and the shuttles on the routes they
+    drove) moves every shuttle and every walker as the run did: the shuttles to within the FCD
+    output's two decimals (0.005 m per coordinate), every walker's tripinfo to the character."""
+    out = run600
+    if fleet:
+        out = tmp_path / "fleet"
+        assert main(["run", "--duration", "240", "--seed", "4", "--vehicles", "2", "--out",
+                     str(out), "--quiet"]) == 0
+    m, run_walks, replay_walks = _replayed(out, tmp_path / "replay")
+    assert m["vehicle_id"].nunique() == (2 if fleet else 1)
+    # the run also has the pose after its last step, which sumo -c ends before
+    last = m["time_s"] == m["time_s"].max()
+    assert m.loc[~last, "fx"].notna().all()
+    d = np.hypot(m["x_m"] - m["fx"], m["y_m"] - m["fy"])[~last]
+    assert d.max() <= 0.005 * np.sqrt(2) + 1e-9, d.max()
+    assert len(run_walks) > 1000 and replay_walks == run_walks
 
 
 @pytest.mark.slow
