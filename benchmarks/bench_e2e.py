@@ -1,8 +1,9 @@
 """``campus-mod run`` end to end vs plain ``sumo -c`` of the scenario it exported.
 
 Both are whole processes timed from outside (start-up, imports, simulation, outputs): the run
-(oracle perception, default campus) and SUMO itself running the exported ``.sumocfg`` (the same
-walkers, detectors and duration, without the online shuttle). Runs alternate, and the ratio of
+(oracle perception, default campus) and SUMO itself running the exported ``.sumocfg``: the
+run replayed, with the same walkers, detectors and duration and the shuttle on the route it
+drove (SUMO moves both as the run did). Runs alternate, and the ratio of
 medians is printed with both medians beside it.
 
 The tree's modules are byte-compiled first (``compileall``), as an installed package's are and
@@ -94,8 +95,8 @@ def main() -> None:
           f"(loop / stepping {sim / step:.2f}); the rest is start-up, estimation, outputs")
     start = statistics.median(t["sumo_start"] for t in inner)
     floor = start + step
-    print(f"SUMO's own part of the run (its start {start:.2f} s + its steps, with the shuttle, "
-          f"its subscription and the tripinfo output that sumo -c has not): {floor:.2f} s = "
+    print(f"SUMO's own part of the run (its start {start:.2f} s + its steps, with the context "
+          f"subscription and the tripinfo output that sumo -c has not): {floor:.2f} s = "
           f"{floor / s:.2f} x sumo -c; everything of Python's (interpreter start, imports, the "
           f"loop's Python, estimation, outputs) is the other {r - floor:.2f} s "
           f"= {(r - floor) / s:.2f} x sumo -c")

@@ -20,7 +20,8 @@ Outputs in ``--out DIR``:
   ``perception.detection``;
 - ``summary.json``: resolved config, seeds, versions, headline metrics, ``completed``, and
   ``detection`` (the calibration applied, if any, and the one measured);
-- ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` for sumo-gui / ``sumo -c``.
+- ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` that replays the run (its
+  walkers, counters and the shuttles on the routes they drove) for sumo-gui / ``sumo -c``.
 """
 
 from __future__ import annotations
