@@ -214,8 +214,9 @@ def write_replay(workdir: Path, cfg: ScenarioConfig, net_name: str, sumo_seed: i
     """Add the shuttles as they drove to the scenario in ``workdir``, so that ``sumo -c`` (or
     ``sumo-gui -c``) replays the run up to ``end_s`` (s, where it ended).
 
-    Each shuttle becomes a vehicle of :data:`SHUTTLES_FILE` that departs at the step SUMO
-    inserted it (``departs_s``: the time of that step, s) on the whole route it had at the end
+    Each shuttle becomes a vehicle of :data:`SHUTTLES_FILE` that departs when the run added it
+    (``departs_s``, s: SUMO inserts both in the step that begins then) on the whole route it had
+    at the end
     (``routes``: SUMO's route, the edges passed and those ahead; the policy's online choices
     are all in it). Its vType is the demand's shuttle at the run's speed, which the run held
     with ``setSpeed``. With the same seed SUMO then moves the shuttles and the walkers as in
@@ -421,7 +422,7 @@ class CoSimulation:
         self.pose_chunks: list[pd.DataFrame] = []
         #: :meth:`run` steps through the compiled stepper.
         self.compiled = False
-        #: When SUMO inserted each shuttle (s): the step after it was added.
+        #: When each shuttle was added (s): SUMO inserted it in the step that began then.
         self.departs_s: dict[str, float] = {}
 
     def _choose_after(self, vid: str, did: str) -> str:
@@ -455,8 +456,9 @@ class CoSimulation:
             self._extend(vid, plan)
             self.plans[vid] = plan
             s.add_vehicle(vid, self._route(plan, 0), type_id="gem", speed_mps=self.speed_mps)
-            # added now, SUMO inserts it in the next step
-            self.departs_s[vid] = round(s.time_s + self.truth.step_s, 9)
+            # SUMO inserts it in the step that begins now, as it inserts a vehicle of a route
+            # file that departs at this time
+            self.departs_s[vid] = s.time_s
 
     def begin_measurement(self, s: Session) -> None:
         """The warm-up is over: note who has passed each counter, start the shuttles."""

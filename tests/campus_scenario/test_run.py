@@ -119,8 +119,11 @@ def _replayed(out: Path, work: Path) -> tuple[pd.DataFrame, list[str], list[str]
                         ",".join(vids)], cwd=work, capture_output=True, text=True,
                        env=sumo_env(), check=False)
     assert r.returncode == 0, r.stderr
-    fcd = pd.DataFrame([(round(float(ts.get("time")), 1), v.get("id"), float(v.get("x")),
-                         float(v.get("y")))
+    # FCD labels a position with the time at which its step began; the run (libsumo) with the
+    # time after that step
+    step_s = load_scenario()[0].step_s
+    fcd = pd.DataFrame([(round(float(ts.get("time")) + step_s, 1), v.get("id"),
+                         float(v.get("x")), float(v.get("y")))
                         for ts in ET.parse(work / "fcd.xml").getroot() for v in ts],
                        columns=["time_s", "vehicle_id", "fx", "fy"])
     poses["time_s"] = poses["time_s"].round(1)
@@ -145,10 +148,8 @@ def test_the_exported_scenario_replays_the_run(fleet, run600, tmp_path):
                      str(out), "--quiet"]) == 0
     m, run_walks, replay_walks = _replayed(out, tmp_path / "replay")
     assert m["vehicle_id"].nunique() == (2 if fleet else 1)
-    # the run also has the pose after its last step, which sumo -c ends before
-    last = m["time_s"] == m["time_s"].max()
-    assert m.loc[~last, "fx"].notna().all()
-    d = np.hypot(m["x_m"] - m["fx"], m["y_m"] - m["fy"])[~last]
+    assert m["fx"].notna().all()  # every pose of the run has its replayed one
+    d = np.hypot(m["x_m"] - m["fx"], m["y_m"] - m["fy"])
     assert d.max() <= 0.005 * np.sqrt(2) + 1e-9, d.max()
     assert len(run_walks) > 1000 and replay_walks == run_walks
 
