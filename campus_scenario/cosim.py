@@ -194,7 +194,7 @@ def write_sumocfg(workdir: Path, net_name: str, route_names: Sequence[str], add_
     </input>
     <time>
         <begin value="0"/>
-        <end value="{end_s:g}"/>
+        <end value="{end_s:.10g}"/>
         <step-length value="{step_s:g}"/>
     </time>
     <random_number>
@@ -230,7 +230,7 @@ def write_replay(workdir: Path, cfg: ScenarioConfig, net_name: str, sumo_seed: i
              shuttle_vtype(REPLAY_VTYPE, cfg.shuttle.length_m, cfg.shuttle.speed_mps)]
     for vid, depart in sorted(departs_s.items(), key=lambda kv: (kv[1], natural_key(kv[0]))):
         if vid in routes:
-            lines.append(f'    <vehicle id="{vid}" type="{REPLAY_VTYPE}" depart="{depart:.6g}" '
+            lines.append(f'    <vehicle id="{vid}" type="{REPLAY_VTYPE}" depart="{depart:.10g}" '
                          f'departPos="0" departSpeed="0">')
             lines.append(f'        <route edges="{" ".join(routes[vid])}"/>')
             lines.append("    </vehicle>")
