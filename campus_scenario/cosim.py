@@ -11,8 +11,8 @@ reads what (1)-(4) need; the poses and the persons near each shuttle stay there 
 handed over in bulk (:meth:`CoSimulation.drain`): the same values, so the same outputs, at a
 fraction of the cost of libsumo's per-call Python API. Stationary counters are SUMO's own E1
 loops, read after the run. What the loop writes for SUMO (routes, detectors, a ``.sumocfg``)
-lands in ``workdir`` so that the same scenario (without the online shuttle control) opens in
-sumo-gui or runs with ``sumo -c``.
+lands in ``workdir``, and when the run ends the shuttles are added on the routes they drove
+(:func:`write_replay`), so that the run opens in sumo-gui or replays with ``sumo -c``.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -593,14 +594,16 @@ class CoSimulation:
         tick_every = max(1, round(tick.every_s / self.truth.step_s)) if tick else 0
         stepper = self._stepper(s, tick)
         self.compiled = stepper is not None
+        advance = (partial(self.step_compiled, s, stepper) if stepper is not None
+                   else partial(self.step, s))
+        drain_every = DRAIN_EVERY_STEPS if stepper is not None else 0
         try:
-            if stepper is not None:
-                return self._run_compiled(s, stepper, n_steps, progress, t_end_s, stop,
-                                          report_every)
             for k in range(n_steps):
                 if stop is not None and stop.signum:
                     return False
-                t = self.step(s)
+                t = advance()
+                if drain_every and (k + 1) % drain_every == 0:
+                    self.drain(stepper)
                 if progress is not None and (k + 1) % report_every == 0:
                     progress(t, t_end_s)
                 if tick is not None and (k + 1) % tick_every == 0:
@@ -620,19 +623,6 @@ class CoSimulation:
         if get is None or tick is not None or not hasattr(self.perception, "observe_many"):
             return None
         return get()
-
-    def _run_compiled(self, s: SumoSession, stepper: Any, n_steps: int,
-                      progress: Callable[[float, float], None] | None, t_end_s: float,
-                      stop: StopRequest | None, report_every: int) -> bool:
-        for k in range(n_steps):
-            if stop is not None and stop.signum:
-                return False
-            t = self.step_compiled(s, stepper)
-            if (k + 1) % DRAIN_EVERY_STEPS == 0:
-                self.drain(stepper)
-            if progress is not None and (k + 1) % report_every == 0:
-                progress(t, t_end_s)
-        return True
 
 
 #: Steps between two hand-overs of what the compiled stepper keeps (poses, persons near): what
