@@ -4,7 +4,9 @@ Both are whole processes timed from outside (start-up, imports, simulation, outp
 (oracle perception, default campus) and SUMO itself running the exported ``.sumocfg``: the
 run replayed, with the same walkers, detectors and duration and the shuttle on the route it
 drove (SUMO moves both as the run did). Runs alternate, and the ratio of
-medians is printed with both medians beside it.
+medians is printed with both medians beside it. A third process steps that scenario through
+libsumo with nothing between its steps, which tells how much slower SUMO's own steps are inside
+the run.
 
 The tree's modules are byte-compiled first (``compileall``), as an installed package's are and
 as Python does itself on a first run: where ``PYTHONDONTWRITEBYTECODE`` is set (as on this
@@ -23,6 +25,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import textwrap
 import time
 from pathlib import Path
 
@@ -33,6 +36,22 @@ from sumo_net.build import sumo_binary
 ROOT = Path(__file__).resolve().parents[1]
 #: The project's packages (byte-compiled before the runs, see above).
 PACKAGES = ("campus_scenario", "fusion", "observer", "sumo_net")
+#: libsumo stepping the exported scenario with nothing between its steps; prints their wall
+#: time (s): SUMO's own steps without the run's work between them.
+BARE = textwrap.dedent("""
+    import os, re, sys, time
+    import libsumo
+    cfg = open("scenario.sumocfg").read()
+    end = float(re.search(r'<end value="([^"]+)"', cfg).group(1))
+    step_s = float(re.search(r'<step-length value="([^"]+)"', cfg).group(1))
+    libsumo.start(["sumo", "-c", "scenario.sumocfg", "--no-step-log", "true"])
+    step = libsumo._libsumo.simulation_step
+    t0 = time.perf_counter()
+    for _ in range(round(end / step_s)):
+        step(0.0)
+    print(time.perf_counter() - t0)
+    libsumo.close()
+""")
 
 
 def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
@@ -64,7 +83,7 @@ def main() -> None:
     print(f"the tree's bytecode: {'not ' if a.no_compile else ''}compiled before the runs "
           f"(PYTHONDONTWRITEBYTECODE {'set' if sys.flags.dont_write_bytecode else 'not set'} "
           "here)")
-    runs, sumos, inner, run_cpu, sumo_cpu = [], [], [], [], []
+    runs, sumos, inner, run_cpu, sumo_cpu, bare = [], [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out"
         for _ in range(a.repeats):
@@ -78,6 +97,9 @@ def main() -> None:
                           "--no-step-log", "true"], out / "sumo")
             sumos.append(w)
             sumo_cpu.append(c)
+            bare.append(float(subprocess.run([sys.executable, "-c", BARE], cwd=out / "sumo",
+                                             check=True, capture_output=True,
+                                             text=True).stdout))
     r, s = statistics.median(runs), statistics.median(sumos)
     sim = statistics.median(t["simulation"] for t in inner)
     step = statistics.median(t["sumo_stepping"] for t in inner)
@@ -93,6 +115,11 @@ def main() -> None:
           f"ratio {rc / sc:.2f}")
     print(f"inside the run: simulation {sim:.2f} s, of which SUMO's own steps {step:.2f} s "
           f"(loop / stepping {sim / step:.2f}); the rest is start-up, estimation, outputs")
+    b = statistics.median(bare)
+    paired = statistics.median(t["sumo_stepping"] / x for t, x in zip(inner, bare, strict=True))
+    print(f"SUMO's steps in the run {step:.2f} s vs the same scenario stepped by libsumo with "
+          f"nothing between its steps {b:.2f} s: {step / b:.2f}; median of the paired ratios "
+          f"{paired:.2f}")
     start = statistics.median(t["sumo_start"] for t in inner)
     floor = start + step
     print(f"SUMO's own part of the run (its start {start:.2f} s + its steps, with the context "
