@@ -17,7 +17,7 @@ the real ones are, not what they cost.
 
     python benchmarks/bench_cache.py [--duration 300]
 
-Needs valgrind (Debian's ``valgrind``); takes about 5 minutes for 300 s.
+Needs valgrind (Debian's ``valgrind``); takes about 7 minutes for 300 s on 2 cores.
 """
 
 from __future__ import annotations
@@ -28,7 +28,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import textwrap
 from pathlib import Path
 
 import _tree  # noqa: F401  (this tree's code first on sys.path)
@@ -39,16 +38,8 @@ EVENTS = ("Ir", "I1mr", "D1mr")
 #: The function whose inclusive cost is SUMO's step.
 STEP = "libsumo::Simulation::step(double)"
 
-BARE = textwrap.dedent("""
-    import os, sys
-    import libsumo
-    os.chdir(sys.argv[1])
-    libsumo.start(["sumo", "-c", "scenario.sumocfg", "--no-step-log", "true"])
-    step = libsumo._libsumo.simulation_step
-    for _ in range(int(sys.argv[2])):
-        step(0.0)
-    libsumo.close()
-""")
+#: libsumo stepping the exported scenario with nothing between its steps.
+BARE = Path(__file__).with_name("_bare_step.py")
 
 
 def step_costs(profile: Path) -> dict[str, int]:
@@ -79,10 +70,6 @@ def main() -> None:
         t = Path(tmp)
         subprocess.run([*run, "--out", str(t / "export")], cwd=ROOT, check=True,
                        stdout=subprocess.DEVNULL)
-        cfg = (t / "export" / "sumo" / "scenario.sumocfg").read_text()
-        end = float(re.search(r'<end value="([^"]+)"', cfg).group(1))
-        step_s = float(re.search(r'<step-length value="([^"]+)"', cfg).group(1))
-        (t / "bare.py").write_text(BARE)
         grind = ["valgrind", "--tool=callgrind", "--cache-sim=yes"]
         procs = {
             "the run": subprocess.Popen(
@@ -90,8 +77,8 @@ def main() -> None:
                  str(t / "again")], cwd=ROOT, stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL),
             "libsumo stepping alone": subprocess.Popen(
-                [*grind, f"--callgrind-out-file={t / 'bare.cg'}", sys.executable,
-                 str(t / "bare.py"), str(t / "export" / "sumo"), str(round(end / step_s))],
+                [*grind, f"--callgrind-out-file={t / 'bare.cg'}", sys.executable, str(BARE),
+                 str(t / "export" / "sumo")],
                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL),
         }
         for name, p in procs.items():

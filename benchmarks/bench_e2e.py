@@ -25,7 +25,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import textwrap
 import time
 from pathlib import Path
 
@@ -36,22 +35,9 @@ from sumo_net.build import sumo_binary
 ROOT = Path(__file__).resolve().parents[1]
 #: The project's packages (byte-compiled before the runs, see above).
 PACKAGES = ("campus_scenario", "fusion", "observer", "sumo_net")
-#: libsumo stepping the exported scenario with nothing between its steps; prints their wall
-#: time (s): SUMO's own steps without the run's work between them.
-BARE = textwrap.dedent("""
-    import os, re, sys, time
-    import libsumo
-    cfg = open("scenario.sumocfg").read()
-    end = float(re.search(r'<end value="([^"]+)"', cfg).group(1))
-    step_s = float(re.search(r'<step-length value="([^"]+)"', cfg).group(1))
-    libsumo.start(["sumo", "-c", "scenario.sumocfg", "--no-step-log", "true"])
-    step = libsumo._libsumo.simulation_step
-    t0 = time.perf_counter()
-    for _ in range(round(end / step_s)):
-        step(0.0)
-    print(time.perf_counter() - t0)
-    libsumo.close()
-""")
+#: libsumo stepping the exported scenario with nothing between its steps (prints their wall
+#: time, s).
+BARE = Path(__file__).with_name("_bare_step.py")
 
 
 def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
@@ -97,7 +83,7 @@ def main() -> None:
                           "--no-step-log", "true"], out / "sumo")
             sumos.append(w)
             sumo_cpu.append(c)
-            bare.append(float(subprocess.run([sys.executable, "-c", BARE], cwd=out / "sumo",
+            bare.append(float(subprocess.run([sys.executable, str(BARE), str(out / "sumo")],
                                              check=True, capture_output=True,
                                              text=True).stdout))
     r, s = statistics.median(runs), statistics.median(sumos)
