@@ -18,7 +18,7 @@ import _tree  # noqa: F401  (this tree's code first on sys.path)
 
 from campus_scenario.experiments.core import experiment_task
 from campus_scenario.experiments.network import network_tasks
-from campus_scenario.runner import run_tasks
+from campus_scenario.task_batch import run_tasks
 
 
 def batch(workers: int, runs: int, duration_s: float) -> float:

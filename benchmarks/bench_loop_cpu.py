@@ -33,7 +33,7 @@ import campus_scenario.cosim as cosim
 import sumo_net.session as session
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.oracle import OraclePerception
-from campus_scenario.pipeline import run_pipeline
+from campus_scenario.scenario_pipeline import run_pipeline
 from sumo_net import stepper
 from sumo_net.network import load_network
 

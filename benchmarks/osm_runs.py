@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import load_scenario, replace
-from campus_scenario.run import MIN_HEADLINE_EXPOSURE_S, run_scenario
+from campus_scenario.run_command import MIN_HEADLINE_EXPOSURE_S, run_scenario
 
 
 def seeds(text: str) -> list[int]:

@@ -80,7 +80,7 @@ def _positive_int(text: str) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from campus_scenario.run import run_command
+    from campus_scenario.run_command import run_command
 
     return run_command(args)
 

@@ -397,7 +397,7 @@ def _figure_child(net: PedestrianNetwork, conn: Any, parent_end: Any, parent_pid
     import signal
 
     from campus_scenario.outdir import close_inherited_locks
-    from campus_scenario.runner import _die_with_parent
+    from campus_scenario.task_batch import _die_with_parent
 
     parent_end.close()
     close_inherited_locks()

@@ -14,7 +14,7 @@ its estimated arrival rate, with
   :data:`TRAIL_STEP_S`, and their positions at the slider's time.
 
 The same page, fed by server-sent events instead of embedded estimates, is the live view of
-:mod:`campus_scenario.live` (:func:`live_page`).
+:mod:`campus_scenario.live_server` (:func:`live_page`).
 
 Colour scale (an assumption of this view, stated in the page's legend): viridis from 0 to the
 :data:`CLIP_QUANTILE` quantile of every finite whole-window rate of every method, so that one

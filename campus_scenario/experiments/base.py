@@ -15,8 +15,8 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.outputs import atomic_write, estimate_stats
-from campus_scenario.pipeline import estimator_config, run_pipeline
-from campus_scenario.runner import Task
+from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
+from campus_scenario.task_batch import Task
 from observer.detection import Detection
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net.network import PedestrianNetwork, load_network

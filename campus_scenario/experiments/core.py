@@ -18,7 +18,7 @@ from campus_scenario.config import ScenarioConfig, load_scenario
 from campus_scenario.experiments.base import Experiment
 from campus_scenario.experiments.registry import STUDIES
 from campus_scenario.outputs import write_csv
-from campus_scenario.runner import Task, collect, run_tasks
+from campus_scenario.task_batch import Task, collect, run_tasks
 from sumo_net.errors import InputError
 
 

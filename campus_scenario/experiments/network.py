@@ -21,7 +21,7 @@ from campus_scenario.experiments.base import (
     simulate_and_estimate,
     world_text,
 )
-from campus_scenario.runner import Task
+from campus_scenario.task_batch import Task
 
 
 def network_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None

@@ -26,8 +26,8 @@ from campus_scenario.experiments.base import (
     save_figure,
     world_text,
 )
-from campus_scenario.pipeline import run_pipeline
-from campus_scenario.runner import Task
+from campus_scenario.scenario_pipeline import run_pipeline
+from campus_scenario.task_batch import Task
 from observer.estimate import estimate_from_logs
 from observer.geometry import link_geometry
 

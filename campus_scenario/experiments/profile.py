@@ -28,7 +28,7 @@ from campus_scenario.experiments.base import (
     save_figure,
     simulate_and_estimate,
 )
-from campus_scenario.runner import Task
+from campus_scenario.task_batch import Task
 
 #: Noon peak: factor on the base rate per 10-minute piece (1.5 h).
 NOON_PEAK = (0.6, 0.8, 1.0, 1.6, 2.4, 1.6, 1.0, 0.8, 0.6)

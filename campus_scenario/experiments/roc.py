@@ -26,8 +26,8 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.experiments.base import Experiment, md_table, pyplot, save_figure
-from campus_scenario.pipeline import run_pipeline
-from campus_scenario.runner import Task
+from campus_scenario.scenario_pipeline import run_pipeline
+from campus_scenario.task_batch import Task
 from fusion.config import FusionPerceptionConfig
 
 SETTINGS = ("calibrated", "yaw2deg", "yaw2deg_wide_mlf")

@@ -23,7 +23,7 @@ from campus_scenario.experiments.base import (
     save_figure,
     simulate_and_estimate,
 )
-from campus_scenario.runner import Task
+from campus_scenario.task_batch import Task
 from sumo_net.drive import cycle_length_m
 
 #: The studied link of the loop map and its reverse.

@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from campus_scenario.experiments import get_experiment, run_experiment
-from campus_scenario.runner import SCRATCH_PREFIX, _scratch, run_tasks
+from campus_scenario.task_batch import SCRATCH_PREFIX, _scratch, run_tasks
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
@@ -194,7 +194,7 @@ import sys
 from pathlib import Path
 from campus_scenario.experiments import experiment_task
 from campus_scenario.experiments.base import base_cfg, make_task
-from campus_scenario.runner import run_tasks
+from campus_scenario.task_batch import run_tasks
 # two day-long runs: a worker left behind would still be simulating long after the test
 tasks = [make_task("network", i, base_cfg(duration_s=86400.0, seed=i)) for i in range(2)]
 run_tasks(experiment_task, tasks, Path(sys.argv[1]), workers=2, progress=False)

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from campus_scenario.config import load_scenario, replace
-from campus_scenario.pipeline import estimator_config, run_pipeline
+from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from observer.estimate import estimate_from_logs
 from observer.io import reads_back_unchanged, write_csv
 from observer.logs import read_table

@@ -371,7 +371,7 @@ def test_three_thousand_links_are_drawn_and_hoverable(tmp_path, page):
 
 # -- live page ------------------------------------------------------------------------------------
 def _snapshots(n_links: int, k: int) -> dict:
-    from campus_scenario.live import build_snapshot
+    from campus_scenario.live_server import build_snapshot
 
     rate = np.full(n_links, np.nan)
     rate[: k % n_links + 1] = np.linspace(0.5, 3.0, k % n_links + 1)
@@ -384,7 +384,7 @@ def _snapshots(n_links: int, k: int) -> dict:
 
 def test_live_page_updates_while_published_and_survives_the_browser_closing(
         browser, campus_net):
-    from campus_scenario.live import LiveServer
+    from campus_scenario.live_server import LiveServer
 
     n = len(campus_net.links)
     stop = threading.Event()

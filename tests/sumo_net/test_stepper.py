@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from campus_scenario.config import load_scenario, replace
-from campus_scenario.pipeline import run_pipeline
+from campus_scenario.scenario_pipeline import run_pipeline
 from sumo_net import stepper
 from sumo_net.session import SumoError, SumoSession
 

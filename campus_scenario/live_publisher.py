@@ -5,7 +5,7 @@ takes the tracks perception has produced since the last tick (the oracle's
 :meth:`~campus_scenario.oracle.OraclePerception.flush`), the poses logged since then, feeds
 them to the online moving observer (:class:`observer.MovingObserver`, whose estimates equal
 the batch ones on the same rows), reads the stationary counters' counts so far from SUMO's E1
-loops, and publishes one snapshot to :class:`campus_scenario.live.LiveServer`. It only reads
+loops, and publishes one snapshot to :class:`campus_scenario.live_server.LiveServer`. It only reads
 the loop's state, so the run's outputs are the same with and without ``--live``.
 
 With fusion perception, tracks are confirmed retroactively at the end of the run, so the live
@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from campus_scenario.live import LiveServer, build_snapshot
+from campus_scenario.live_server import LiveServer, build_snapshot
 from observer.config import ObserverConfig
 from observer.poisson import poisson_rate_interval
 from sumo_net.network import PedestrianNetwork

@@ -43,7 +43,7 @@ from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
-from campus_scenario.pipeline import estimator_config, measure_detection, run_pipeline
+from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
@@ -116,7 +116,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         folder that will replace it.
     live_port : int, optional
         Serve the live page on this localhost port while the run simulates (0: any free
-        port); see :mod:`campus_scenario.live_run`.
+        port); see :mod:`campus_scenario.live_publisher`.
     """
     net = load_network(cfg.map_path(base))
     out.mkdir(parents=True, exist_ok=True)
@@ -150,8 +150,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
 
 def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
     """Start the live page's server (closed by ``stack``) and its publisher."""
-    from campus_scenario.live import LiveServer
-    from campus_scenario.live_run import LivePublisher
+    from campus_scenario.live_publisher import LivePublisher
+    from campus_scenario.live_server import LiveServer
     from campus_scenario.view import live_page
 
     server = LiveServer(live_page(net, title=f"{cfg.name} (live)",
@@ -169,8 +169,8 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
 def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None,
                    calibration=None) -> RunOutput:
     """Every output file of a finished (or stopped) run (``calibration``: the detection
-    measured on it, :func:`campus_scenario.pipeline.measure_detection`); ``figs`` (a started
-    :class:`~campus_scenario.figures.FigureProcess`, or None for no figures) draws the
+    measured on it, :func:`campus_scenario.scenario_pipeline.measure_detection`); ``figs``
+    (a started :class:`~campus_scenario.figures.FigureProcess`, or None for no figures) draws the
     figures while the tables are written."""
     sim, obs = run.sim, run.observers[""]
     if calibration is not None:

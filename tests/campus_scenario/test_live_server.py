@@ -1,4 +1,5 @@
-"""The live server (campus_scenario.live) over real localhost sockets, fed by a fake publisher."""
+"""The live server (campus_scenario.live_server) over real localhost sockets, fed by a fake
+publisher."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import urllib.request
 import numpy as np
 import pytest
 
-from campus_scenario.live import LiveServer, build_snapshot
+from campus_scenario.live_server import LiveServer, build_snapshot
 from sumo_net.errors import InputError
 
 PAGE = "<!doctype html><title>live</title><p>page</p>"
