@@ -1,5 +1,7 @@
 """The dependency rules of the four packages, checked on their source (an ``ast`` walk).
 
+- ``campus_core`` (registries, declarative config fields) imports none of the others, and
+  every package may import it;
 - ``campus_scenario`` may import ``fusion``, ``observer`` and ``sumo_net``;
 - ``fusion`` imports none of the project's other packages;
 - ``observer`` imports only ``sumo_net``'s network types (``sumo_net.network``);
@@ -14,13 +16,14 @@ import ast
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("campus_scenario", "fusion", "observer", "sumo_net")
+PACKAGES = ("campus_core", "campus_scenario", "fusion", "observer", "sumo_net")
 #: package -> the project modules (prefixes) it may import
 ALLOWED: dict[str, tuple[str, ...]] = {
-    "campus_scenario": ("campus_scenario", "fusion", "observer", "sumo_net"),
-    "fusion": ("fusion",),
-    "observer": ("observer", "sumo_net.network"),
-    "sumo_net": ("sumo_net",),
+    "campus_core": ("campus_core",),
+    "campus_scenario": ("campus_core", "campus_scenario", "fusion", "observer", "sumo_net"),
+    "fusion": ("campus_core", "fusion"),
+    "observer": ("campus_core", "observer", "sumo_net.network"),
+    "sumo_net": ("campus_core", "sumo_net"),
 }
 LIBSUMO_HOME = "sumo_net/session.py"
 
@@ -79,8 +82,8 @@ def test_the_check_catches_planted_violations(tmp_path: Path) -> None:
     found = violations(tmp_path)
     assert found == [
         "campus_scenario/bad.py:1: only sumo_net/session.py may import libsumo",
-        "fusion/bad.py:1: fusion must not import observer.geometry (allowed: fusion)",
+        "fusion/bad.py:1: fusion must not import observer.geometry (allowed: campus_core, fusion)",
         "observer/bad.py:2: observer must not import sumo_net.session "
-        "(allowed: observer, sumo_net.network)",
+        "(allowed: campus_core, observer, sumo_net.network)",
         "observer/bad.py:3: sumolib is imported only inside sumo_net",
     ]
