@@ -17,7 +17,7 @@ from pathlib import Path
 import _tree  # noqa: F401  (this tree's code first on sys.path)
 
 from campus_scenario.experiments.core import experiment_task
-from campus_scenario.experiments.network import network_tasks
+from campus_scenario.experiments.network_study import network_tasks
 from campus_scenario.task_batch import run_tasks
 
 

@@ -13,12 +13,19 @@ from it, so adding a component is one new class plus one registration line::
 
 or ``POLICIES.register("always_right", AlwaysRight)``. The order of registration is the order
 of :meth:`Registry.names` (built-ins first), so generated choices and docs are stable.
+
+A built-in may be registered by reference, ``"package.module:attribute"``, with its summary:
+its module is imported the first time the entry is asked for (:meth:`Registry.get`). The
+registry module then imports none of its entries, so a config module can read the names for
+its choices without importing (or forming an import cycle with) the code behind them, and
+``--help`` does not import the compiled perception kernels.
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Generic, TypeVar, overload
 
 T = TypeVar("T")
@@ -39,15 +46,15 @@ class Entry(Generic[T]):
     ----------
     name : str
         The name users give.
-    obj : T
-        The class or factory.
+    obj : T or str
+        The class or factory, or a ``"module:attribute"`` reference not yet imported.
     summary : str
         One line for ``--help`` and the docs (default: the first line of the entry's
         docstring).
     """
 
     name: str
-    obj: T
+    obj: T | str
     summary: str
 
 
@@ -72,15 +79,21 @@ class Registry(Generic[T]):
     def register(self, name: str, obj: T, *, summary: str = "",
                  replace: bool = False) -> T: ...
 
-    def register(self, name: str, obj: T | None = None, *, summary: str = "",
-                 replace: bool = False) -> T | Callable[[T], T]:
+    @overload
+    def register(self, name: str, obj: str, *, summary: str = "",
+                 replace: bool = False) -> str: ...
+
+    def register(self, name: str, obj: T | str | None = None, *, summary: str = "",
+                 replace: bool = False) -> T | str | Callable[[T], T]:
         """Register ``obj`` under ``name`` (as a decorator when ``obj`` is omitted).
 
         Parameters
         ----------
         name : str
             A non-empty name without whitespace.
-        obj : T, optional
+        obj : T or str, optional
+            The entry, or a ``"module:attribute"`` reference (attribute may be dotted) that
+            is imported on first use.
         summary : str
             One line for help texts; default the first line of ``obj``'s docstring.
         replace : bool
@@ -95,12 +108,16 @@ class Registry(Generic[T]):
         if not name or any(c.isspace() for c in name):
             raise ValueError(f"{self.kind} name must be non-empty without spaces, got {name!r}")
 
-        def add(o: T) -> T:
+        if isinstance(obj, str) and ":" not in obj:
+            raise ValueError(f"a reference must be 'module:attribute', got {obj!r}")
+
+        def add(o: T | str) -> T | str:
             if name in self._entries and not replace and self._entries[name].obj is not o:
                 raise ValueError(f"a {self.kind} named {name!r} is already registered "
                                  f"({self._entries[name].obj!r}); pass replace=True to "
                                  "replace it")
-            doc = (getattr(o, "__doc__", None) or "").strip().splitlines()
+            doc = ("" if isinstance(o, str)
+                   else (getattr(o, "__doc__", None) or "")).strip().splitlines()
             self._entries[name] = Entry(name, o, summary or (doc[0] if doc else ""))
             return o
 
@@ -119,17 +136,25 @@ class Registry(Generic[T]):
             Naming the unknown name and every known one.
         """
         try:
-            return self._entries[name].obj
+            entry = self._entries[name]
         except KeyError:
             raise UnknownNameError(f"unknown {self.kind} {name!r}; known: "
                                    f"{', '.join(self._entries)}") from None
+        if isinstance(entry.obj, str):
+            module, attr = entry.obj.split(":", 1)
+            obj: object = importlib.import_module(module)
+            for part in attr.split("."):
+                obj = getattr(obj, part)
+            entry = replace(entry, obj=obj)
+            self._entries[name] = entry
+        return entry.obj  # type: ignore[return-value]
 
     def names(self) -> tuple[str, ...]:
         """Every registered name, in registration order."""
         return tuple(self._entries)
 
     def entries(self) -> tuple[Entry[T], ...]:
-        """Every entry (name, object, summary), in registration order."""
+        """Every entry (name, object or reference, summary), in registration order."""
         return tuple(self._entries.values())
 
     def __contains__(self, name: object) -> bool:

@@ -14,7 +14,7 @@ import sys
 import typing
 from collections.abc import Sequence
 
-from campus_scenario.experiments.registry import STUDIES
+from campus_scenario.experiments.studies import STUDIES
 from sumo_net.errors import InputError
 
 
@@ -86,7 +86,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 
 def _cmd_estimate(args: argparse.Namespace) -> int:
-    from observer.cli import run_estimate
+    from observer.estimate_command import run_estimate
 
     return run_estimate(args)
 
@@ -180,7 +180,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
     e.add_argument("--obs-rate-hz", type=_positive_float, default=2.0,
                    help="observation instants per second (default 2)")
-    from observer.cli import add_estimator_arguments
+    from observer.estimate_command import add_estimator_arguments
 
     add_estimator_arguments(e)
     e.add_argument("--occlusion", action="store_true",

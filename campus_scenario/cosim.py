@@ -50,7 +50,7 @@ from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from sumo_net.errors import InputError
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge, natural_key
-from sumo_net.outputs import attributes
+from sumo_net.output_reader import attributes
 from sumo_net.session import NearbyPersons, SumoSession, angle_to_yaw
 
 #: SUMO options of every run: the striping model (E1 loops count persons only with it) without

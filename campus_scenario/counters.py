@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_net.network import Link, PedestrianNetwork
-from sumo_net.outputs import attributes
+from sumo_net.output_reader import attributes
 
 #: Shortest lane (m) that gets an E1 loop; see the module notes for the measurement.
 MIN_E1_LANE_M = 1.0

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from campus_scenario.outputs import atomic_write
+from campus_scenario.run_files import atomic_write
 from sumo_net.network import PedestrianNetwork
 
 COLORS = {"moving_observer": "tab:blue", "stationary_counter": "tab:red",

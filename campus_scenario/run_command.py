@@ -42,7 +42,7 @@ import shapely
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
-from campus_scenario.outputs import Progress, estimate_stats, write_csv, write_json
+from campus_scenario.run_files import Progress, estimate_stats, write_csv, write_json
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult

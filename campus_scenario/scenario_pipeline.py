@@ -26,7 +26,7 @@ from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
 from campus_scenario.demand import CYCLIST_PREFIX, cyclist_mask
 from campus_scenario.oracle import OraclePerception
-from campus_scenario.outputs import method_rows, write_csv
+from campus_scenario.run_files import method_rows, write_csv
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from observer.config import ObserverConfig

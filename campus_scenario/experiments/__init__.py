@@ -2,7 +2,7 @@
 
 One module per study (``network``, ``single_link`` for ``visits`` and ``rates``, ``roc``,
 ``profile``), each defining an :class:`~campus_scenario.experiments.base.Experiment`; the
-:mod:`~campus_scenario.experiments.registry` names them, and :mod:`.base` holds what they
+:mod:`~campus_scenario.experiments.studies` names them, and :mod:`.base` holds what they
 share (one run -> rows through :mod:`campus_scenario.scenario_pipeline`, metrics, tables, figures).
 
 Every experiment writes ``OUT/runs/`` (one file per run, resumable), ``OUT/results.csv``,

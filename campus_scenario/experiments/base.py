@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
-from campus_scenario.outputs import atomic_write, estimate_stats
+from campus_scenario.run_files import atomic_write, estimate_stats
 from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from campus_scenario.task_batch import Task
 from observer.detection import Detection

@@ -16,14 +16,14 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario
 from campus_scenario.experiments.base import Experiment
-from campus_scenario.experiments.registry import STUDIES
-from campus_scenario.outputs import write_csv
+from campus_scenario.experiments.studies import STUDIES
+from campus_scenario.run_files import write_csv
 from campus_scenario.task_batch import Task, collect, run_tasks
 from sumo_net.errors import InputError
 
 
 def get_experiment(name: str) -> Experiment:
-    """The study called ``name`` (see :data:`~campus_scenario.experiments.registry.STUDIES`)."""
+    """The study called ``name`` (see :data:`~campus_scenario.experiments.studies.STUDIES`)."""
     if name not in STUDIES:
         raise InputError(f"unknown experiment {name!r}; known: {', '.join(STUDIES)}")
     module, attr = STUDIES[name].split(":")

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from sumo_net.outputs import attributes
+from sumo_net.output_reader import attributes
 
 TEXT = """<?xml version="1.0" encoding="UTF-8"?>
 

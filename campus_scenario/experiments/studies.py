@@ -7,10 +7,10 @@ Each entry is ``module:ATTRIBUTE``, an :class:`campus_scenario.experiments.base.
 from __future__ import annotations
 
 STUDIES: dict[str, str] = {
-    "network": "campus_scenario.experiments.network:EXPERIMENT",
+    "network": "campus_scenario.experiments.network_study:EXPERIMENT",
     "visits": "campus_scenario.experiments.single_link:VISITS_EXPERIMENT",
     "rates": "campus_scenario.experiments.single_link:RATES_EXPERIMENT",
     "roc": "campus_scenario.experiments.roc:EXPERIMENT",
-    "profile": "campus_scenario.experiments.profile:EXPERIMENT",
-    "policy": "campus_scenario.experiments.policy:EXPERIMENT",
+    "profile": "campus_scenario.experiments.profile_study:EXPERIMENT",
+    "policy": "campus_scenario.experiments.policy_study:EXPERIMENT",
 }
