@@ -112,7 +112,7 @@ def study(world_name: str, runs: int, seed: int, duration_s: float, out: Path | 
 
 
 def bench(duration_s: float, vehicles: int, repeat: int) -> None:
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     net = load_network(CAMPUS)
     t = time.perf_counter()
@@ -143,7 +143,7 @@ def bench(duration_s: float, vehicles: int, repeat: int) -> None:
 
 def online(duration_s: float, chunk_s: float, repeat: int) -> None:
     """Median cost of one update() after t seconds of log, against a batch re-estimate."""
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     net = load_network(CAMPUS)
     logs = network_logs(np.random.default_rng(0), net, duration_s, vehicles=1)

@@ -35,7 +35,7 @@ from campus_scenario.config import load_scenario, replace
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.scenario_pipeline import run_pipeline
 from sumo_net import stepper
-from sumo_net.network import load_network
+from sumo_net.net_reader import load_network
 
 
 class _Meter:

@@ -30,7 +30,7 @@ from campus_scenario.config import load_scenario, replace
 from campus_scenario.cosim import SUMO_OPTIONS, write_sumo_files
 from campus_scenario.demand import resolve_routes
 from campus_scenario.scenario_pipeline import run_pipeline
-from sumo_net.network import load_network
+from sumo_net.net_reader import load_network
 from sumo_net.session import SumoSession
 
 

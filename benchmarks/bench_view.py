@@ -40,7 +40,7 @@ if str(ROOT) not in sys.path:
 from campus_scenario.view import write_view  # noqa: E402
 from observer.poisson import poisson_rate_interval  # noqa: E402
 from sumo_net.build import sumo_binary  # noqa: E402
-from sumo_net.network import load_network  # noqa: E402
+from sumo_net.net_reader import load_network  # noqa: E402
 
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu"]
 

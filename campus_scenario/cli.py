@@ -111,7 +111,7 @@ def _cmd_net_info(args: argparse.Namespace) -> int:
 
 def _cmd_net_build(args: argparse.Namespace) -> int:
     from sumo_net.build import build_network
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     out = build_network(args.sources, args.output)
     net = load_network(out)

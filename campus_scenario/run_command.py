@@ -48,7 +48,8 @@ from campus_scenario.signals import StopRequest, graceful_stop
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net import stepper
-from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
 
 
 @dataclass

@@ -42,7 +42,8 @@ from observer.geometry import link_geometry
 from observer.io import reads_back_unchanged
 from observer.logs import read_table
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import PedestrianNetwork
 
 
 def generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:

@@ -39,7 +39,8 @@ import pandas as pd
 from observer.io import atomic_write
 from observer.poisson import poisson_rate_interval
 from sumo_net.errors import InputError
-from sumo_net.network import PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import PedestrianNetwork
 
 __all__ = ["CLIP_QUANTILE", "METHODS", "VIEW_FORMAT", "build_view_data", "colour_scale",
            "counter_profile", "live_page", "load_run_network", "network_payload",

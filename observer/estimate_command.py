@@ -78,7 +78,7 @@ def _run(args: argparse.Namespace) -> int:
         write_profile_csv,
     )
     from observer.logs import read_table
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     cfg = config_from_args(args)
     quiet = bool(getattr(args, "quiet", False))

@@ -149,7 +149,7 @@ def build_network(sources: Sequence[str | Path], out: str | Path) -> Path:
             ) or (res.stderr.strip().splitlines() or ["netconvert failed"])[-1]
             raise InputError(f"{src.edges.parent}: netconvert failed: {msg}")
         if src.polygons is not None:
-            from sumo_net.network import read_buildings
+            from sumo_net.buildings import read_buildings
 
             read_buildings(src.polygons)  # validate before anything is written
         # netconvert records its output path in the file's header: name the real one

@@ -8,7 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from sumo_net.network import PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import PedestrianNetwork
 
 
 def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
@@ -23,7 +24,7 @@ def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
     dict
         ``nodes``, ``links``, ``paths``, ``total_path_length_m``, ``path_length_m``
         (min/median/max), ``short_links`` (< 50 m), ``node_rule`` (which junctions are
-        nodes, see :mod:`sumo_net.network`), ``junction_clusters`` (nodes standing for
+        nodes, see :mod:`sumo_net.net_reader`), ``junction_clusters`` (nodes standing for
         several junctions), ``drive_links`` (the shuttle's links, in its largest strongly
         connected component), ``drivable_links`` (walking links it can drive along),
         ``walker_components``, ``shuttle_components``, ``buildings``, ``warnings``.

@@ -21,7 +21,7 @@ Steps (each a function, :func:`import_osm` runs them all):
    parks, land use and water are never sensor occluders; outlines with fewer than 3 distinct
    points or zero area (clipped or broken buildings) are dropped and counted.
 
-The drive network is not cut: :func:`sumo_net.network.load_network` restricts the shuttle to
+The drive network is not cut: :func:`sumo_net.net_reader.load_network` restricts the shuttle to
 the largest strongly connected component of the drivable links and ``net info`` reports it.
 """
 
@@ -440,7 +440,7 @@ def import_osm(src: str | Path, out: str | Path, bbox: BBox | None = None,
         Bad input, pbf without pyosmium, netconvert/polyconvert errors (one line each).
         Nothing is left behind on failure.
     """
-    from sumo_net.network import clean_buildings
+    from sumo_net.buildings import clean_buildings
 
     src, out = Path(src), Path(out)
     _osm_kind(src)
@@ -503,7 +503,7 @@ def format_import(result: ImportResult) -> str:
 def net_import_command(args: Any) -> int:
     """Handler of ``campus-mod net import``."""
     from sumo_net.info import format_summary, network_summary
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     bbox = BBox.parse(args.bbox) if args.bbox else None
     result = import_osm(args.map, args.output, bbox=bbox)

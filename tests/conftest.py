@@ -24,14 +24,14 @@ def campus_net_path() -> Path:
 
 @pytest.fixture(scope="session")
 def mini_net():
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     return load_network(MINI_NET)
 
 
 @pytest.fixture(scope="session")
 def campus_net():
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     return load_network(CAMPUS_NET)
 

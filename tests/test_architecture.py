@@ -4,7 +4,8 @@
   every package may import it;
 - ``campus_scenario`` may import ``fusion``, ``observer`` and ``sumo_net``;
 - ``fusion`` imports none of the project's other packages;
-- ``observer`` imports only ``sumo_net``'s network types (``sumo_net.network``);
+- ``observer`` imports only ``sumo_net``'s network types (``sumo_net.network``) and the
+  reader of SUMO networks (``sumo_net.net_reader``: ``estimate`` loads the map a log is on);
 - ``sumo_net`` imports none of the others;
 - no import cycle between the project's modules, module-level or function-local (imports
   under ``if TYPE_CHECKING:`` are for type checkers and never run, so they do not count);
@@ -30,7 +31,7 @@ ALLOWED: dict[str, tuple[str, ...]] = {
     "campus_core": ("campus_core",),
     "campus_scenario": ("campus_core", "campus_scenario", "fusion", "observer", "sumo_net"),
     "fusion": ("campus_core", "fusion"),
-    "observer": ("campus_core", "observer", "sumo_net.network"),
+    "observer": ("campus_core", "observer", "sumo_net.network", "sumo_net.net_reader"),
     "sumo_net": ("campus_core", "sumo_net"),
 }
 LIBSUMO_HOME = "sumo_net/session.py"
@@ -220,6 +221,6 @@ def test_the_check_catches_planted_violations(tmp_path: Path) -> None:
         "campus_scenario/bad.py:1: only sumo_net/session.py may import libsumo",
         "fusion/bad.py:1: fusion must not import observer.geometry (allowed: campus_core, fusion)",
         "observer/bad.py:2: observer must not import sumo_net.session "
-        "(allowed: campus_core, observer, sumo_net.network)",
+        "(allowed: campus_core, observer, sumo_net.network, sumo_net.net_reader)",
         "observer/bad.py:3: sumolib is imported only inside sumo_net",
     ]

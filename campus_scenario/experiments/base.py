@@ -19,7 +19,8 @@ from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from campus_scenario.task_batch import Task
 from observer.detection import Detection
 from observer.rows import UNCORRECTED_COLUMNS
-from sumo_net.network import PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import PedestrianNetwork
 
 #: The moving observer's exposure rules every rate study reports side by side: each link's own
 #: speed (the default), one pooled speed, and the paper's harmonic mean of each window.

@@ -66,7 +66,7 @@ def test_fusion_bridge_tells_the_perception_who_cycles() -> None:
     from campus_scenario.config import load_scenario
     from campus_scenario.fusion_bridge import FusionBridge
     from fusion.camera import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
     from sumo_net.session import NearbyPersons
 
     cfg, base = load_scenario(SCENARIOS / "realistic_fusion.toml")

@@ -12,7 +12,7 @@ import pytest
 
 from campus_scenario.cli import main
 from sumo_net.build import build_network
-from sumo_net.network import load_network
+from sumo_net.net_reader import load_network
 
 pytestmark = pytest.mark.sumo
 

@@ -224,7 +224,7 @@ def test_a_worker_loads_each_network_once_and_again_when_it_changes(tmp_path, mi
     import shutil
 
     from campus_scenario.experiments.base import base_cfg, worker_network
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     net_file = tmp_path / "m.net.xml"
     shutil.copyfile(mini_net_path, net_file)

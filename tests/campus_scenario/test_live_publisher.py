@@ -80,7 +80,7 @@ def test_live_estimates_use_the_runs_detection_calibration():
 
     from campus_scenario.config import load_scenario, replace
     from campus_scenario.run_command import _start_live
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     cfg, base = load_scenario(ROOT / "campus_scenario" / "scenarios" / "realistic_fusion.toml")
     net = load_network(cfg.map_path(base))

@@ -157,7 +157,7 @@ def test_the_exported_scenario_replays_the_run(fleet, run600, tmp_path):
 @pytest.mark.slow
 def test_hour_of_ground_truth_is_poisson_with_configured_speeds(tmp_path):
     cfg, base = load_scenario()
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     net = load_network(cfg.map_path(base))
     res = simulate(cfg, net, tmp_path / "sumo", np.random.default_rng(11))
@@ -186,7 +186,7 @@ def test_hour_of_ground_truth_is_poisson_with_configured_speeds(tmp_path):
 def test_interrupt_keeps_what_exists(tmp_path):
     cfg, base = load_scenario()
     cfg = replace(cfg, duration_s=300.0)
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     net = load_network(cfg.map_path(base))
 

@@ -64,4 +64,4 @@ def test_observer_uses_only_the_network_types_of_sumo_net():
                 mods = [a.name for a in node.names]
             for m in mods:
                 if m.split(".")[0] == "sumo_net":
-                    assert m == "sumo_net.network", (path.name, m)
+                    assert m in ("sumo_net.network", "sumo_net.net_reader"), (path.name, m)

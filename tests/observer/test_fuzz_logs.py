@@ -48,7 +48,7 @@ def _table(cols: list[str]):
 
 
 def _link_points() -> list[tuple[float, float]]:
-    from sumo_net.network import load_network
+    from sumo_net.net_reader import load_network
 
     line = load_network(MINI).link("1->2").geometry
     return [line.interpolate(f, normalized=True).coords[0] for f in (0.1, 0.3, 0.5, 0.7, 0.9)]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sumo_net.build import build_network, sumo_binary, write_plain
-from sumo_net.network import load_network
+from sumo_net.net_reader import load_network
 
 pytestmark = pytest.mark.sumo
 

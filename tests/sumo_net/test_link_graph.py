@@ -6,7 +6,8 @@ import pytest
 from shapely.geometry import LineString
 
 from sumo_net.build import build_network
-from sumo_net.network import clean_buildings, load_network, read_building_polygons
+from sumo_net.buildings import clean_buildings, read_building_polygons
+from sumo_net.net_reader import load_network
 
 
 def _write(tmp, nodes: str, edges: str, poly: str | None = None):

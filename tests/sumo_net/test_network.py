@@ -7,7 +7,8 @@ import pytest
 import sumolib
 from shapely.geometry import Point, Polygon
 
-from sumo_net.network import PedestrianNetwork, load_network
+from sumo_net.net_reader import load_network
+from sumo_net.network import PedestrianNetwork
 
 
 def test_mini_map_counts(mini_net):

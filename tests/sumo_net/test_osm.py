@@ -15,7 +15,7 @@ import pytest
 
 from campus_scenario.cli import main
 from sumo_net.errors import InputError
-from sumo_net.network import load_network
+from sumo_net.net_reader import load_network
 from sumo_net.osm import BBox, import_osm, osm_env, write_osm_xml
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "osm"
