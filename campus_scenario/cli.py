@@ -121,7 +121,7 @@ def _cmd_net_build(args: argparse.Namespace) -> int:
 
 
 def _cmd_net_import(args: argparse.Namespace) -> int:
-    from sumo_net.osm import net_import_command
+    from sumo_net.map_sources import net_import_command
 
     return net_import_command(args)
 
@@ -226,8 +226,14 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a directory of *.nod.xml/*.edg.xml[/*.poly.xml] or the files")
     nb.add_argument("-o", "--output", required=True, metavar="FILE.net.xml")
     nb.set_defaults(handler=_cmd_net_build)
-    nm = nsub.add_parser("import", help="OpenStreetMap extract -> pedestrian .net.xml + buildings")
-    nm.add_argument("map", metavar="MAP.osm|MAP.osm.gz|MAP.osm.pbf")
+    from sumo_net.map_sources import MAP_SOURCES, import_description
+
+    nm = nsub.add_parser(
+        "import", help="a map (OpenStreetMap, ...) -> pedestrian .net.xml + buildings",
+        description=import_description(), formatter_class=argparse.RawDescriptionHelpFormatter)
+    nm.add_argument("map", nargs="+", metavar="MAP",
+                    help=f"map file(s) of one source ({', '.join(MAP_SOURCES.names())}), "
+                    "e.g. MAP.osm, MAP.osm.gz, MAP.osm.pbf")
     nm.add_argument("--bbox", metavar="W,S,E,N", help="crop to this box (degrees)")
     nm.add_argument("-o", "--output", required=True, metavar="DIR|FILE.net.xml")
     nm.add_argument("--node-rule", choices=["auto", "junctions", "decisions"])

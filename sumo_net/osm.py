@@ -1,5 +1,6 @@
 """OpenStreetMap extract -> SUMO pedestrian network and building occluders (``net import``).
 
+The map source ``osm`` of :data:`sumo_net.map_sources.MAP_SOURCES` (:class:`OsmMapSource`).
 Steps (each a function, :func:`import_osm` runs them all):
 
 1. :func:`write_osm_xml` reads ``.osm``, ``.osm.gz`` or ``.osm.pbf`` (pbf through pyosmium,
@@ -32,14 +33,15 @@ import os
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any, ClassVar, TextIO
 from xml.sax.saxutils import quoteattr
 
 from sumo_net.build import sumo_binary
 from sumo_net.errors import InputError
+from sumo_net.map_sources import ConvertedMap, ImportOptions
 
 #: Input names the importer accepts.
 OSM_SUFFIXES: tuple[str, ...] = (".osm", ".osm.xml", ".osm.gz", ".osm.xml.gz", ".osm.pbf")
@@ -500,14 +502,21 @@ def format_import(result: ImportResult) -> str:
     return "\n".join(lines)
 
 
-def net_import_command(args: Any) -> int:
-    """Handler of ``campus-mod net import``."""
-    from sumo_net.info import format_summary, network_summary
-    from sumo_net.net_reader import load_network
+class OsmMapSource:
+    """OpenStreetMap extract (``.osm``, ``.osm.gz``, ``.osm.pbf``) -> pedestrian network and
+    buildings, by :func:`import_osm`."""
 
-    bbox = BBox.parse(args.bbox) if args.bbox else None
-    result = import_osm(args.map, args.output, bbox=bbox)
-    print(format_import(result))
-    net = load_network(result.net, node_rule=args.node_rule or "auto")
-    print(format_summary(network_summary(net)))
-    return 0
+    #: OSM_SUFFIXES, then the bare endings the reader also takes (OSM XML and pbf files are
+    #: often saved without ``.osm``; a source registered for a longer suffix wins over these).
+    suffixes: ClassVar[tuple[str, ...]] = (*OSM_SUFFIXES, ".xml", ".gz", ".pbf")
+
+    def convert(self, inputs: Sequence[Path], out: Path,
+                options: ImportOptions) -> ConvertedMap:
+        """Import the one extract of ``inputs`` (see :func:`import_osm`), cropped to
+        ``options.bbox`` when given."""
+        bbox = BBox.parse(options.bbox) if options.bbox else None
+        if len(inputs) != 1:
+            raise InputError(f"{', '.join(map(str, inputs))}: give one OpenStreetMap extract "
+                             f"(got {len(inputs)} files)")
+        result = import_osm(inputs[0], out, bbox=bbox, buildings=options.buildings)
+        return ConvertedMap(result.net, result.poly, format_import(result))
