@@ -5,6 +5,12 @@ attribute-only elements (``<interval .../>``, ``<personinfo ...>``/``<walk .../>
 parser builds an element object with every attribute for each of them; finding the elements
 by a regular expression and only the attributes asked for by string search reads the same
 values several times faster. Values are unescaped as XML attribute values are.
+
+sumolib's readers are not used here (``benchmarks/bench_output_reader.py``, on the outputs of
+a 1 h campus run: 2.7 MB of tripinfo, 1.7 MB of E1 intervals): ``sumolib.xml.parse`` (an
+ElementTree object per element) takes about 18 times as long, ``sumolib.xml.parse_fast``
+about twice as long, and the latter also needs the attributes in the file's order, one
+element per line, skips an element that lacks one and leaves ``&amp;`` and the like escaped.
 """
 
 from __future__ import annotations
