@@ -18,6 +18,7 @@ from sumo_net.map_sources import (
     MAP_SOURCES,
     ConvertedMap,
     ImportOptions,
+    import_map,
     output_paths,
     source_for,
 )
@@ -90,8 +91,6 @@ def test_unknown_suffix_lists_the_sources(toy_source, fails, tmp_path):
                 "x.txt", "no map source", ".osm.pbf", ".toy", "sources: osm, toy")
     assert "Traceback" not in err
     with pytest.raises(InputError, match="a toy file among osm inputs"):
-        from sumo_net.map_sources import import_map
-
         import_map([tmp_path / "a.osm", tmp_path / "b.toy"], tmp_path)
 
 
