@@ -124,7 +124,8 @@ def cycles(root: Path = ROOT) -> list[str]:
     for group in nx.strongly_connected_components(g):
         if len(group) < 2:
             continue
-        ring = nx.find_cycle(g.subgraph(group))
+        # start at the group's first module by name, so the message is the same every run
+        ring = nx.find_cycle(g.subgraph(group), source=min(group))
         path = " -> ".join([a for a, _ in ring] + [ring[0][0]])
         where = ", ".join(g.edges[a, b]["where"] for a, b in ring)
         out.append(f"import cycle: {path} ({where})")
