@@ -30,9 +30,10 @@ import _tree  # noqa: F401  (this tree's code first on sys.path)
 import numpy as np
 import pandas as pd
 
-from observer.config import INTERVAL_METHODS, ObserverConfig
+from observer.config import ObserverConfig
 from observer.estimate import MovingObserver, estimate_from_logs
 from observer.geometry import link_geometry
+from observer.interval_rules import INTERVAL_RULES
 from observer.logs import read_table
 from observer.synthetic import estimator_study, network_logs
 
@@ -69,7 +70,7 @@ def study_configs() -> dict[str, ObserverConfig]:
     """Every exposure rule x interval method (over-dispersion and groups on)."""
     out = {}
     for rule in ("paper", "pooled", "link"):
-        for ci in INTERVAL_METHODS:
+        for ci in INTERVAL_RULES.names():
             out[f"{rule}/{ci}"] = ObserverConfig(speed_average=rule, interval=ci)
     out["paper/garwood, no phi (the paper)"] = ObserverConfig(
         speed_average="paper", interval="garwood", ci_overdispersion=False, group_distance_m=0)

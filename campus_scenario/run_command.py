@@ -13,7 +13,7 @@ Outputs in ``--out DIR``:
   factor, stop) and every link's mean pace (:mod:`campus_scenario.crowd`);
 - ``detection.txt`` (fusion perception only): ``HITS/TOTAL`` of this run's tracks measured
   against its true walkers by the observer's own windows
-  (:func:`observer.detection.calibrate_detection`), the value for ``--detection`` or
+  (:func:`observer.detection_calibration.calibrate_detection`), the value for ``--detection`` or
   ``perception.detection`` of runs and logs of the same perception; ``detection.csv`` the
   same binned by the windows' stretch length (``min_length_m, hits, total``; the tables of
   several runs add up bin by bin), for ``--detection FILE`` or the inline table of

@@ -30,7 +30,7 @@ from campus_scenario.run_files import method_rows, write_csv
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from observer.config import ObserverConfig
-from observer.detection import CalibrationCounts, calibrate_detection
+from observer.detection_calibration import CalibrationCounts, calibrate_detection
 from observer.estimate import (
     METHOD,
     OBSERVATION_COLUMNS,
@@ -101,8 +101,8 @@ def truth_tracks(perception: object) -> pd.DataFrame:
 
 def measure_detection(run: PipelineRun, cfg: ScenarioConfig) -> CalibrationCounts | None:
     """HITS/TOTAL of a fusion run's tracks against its true walkers
-    (:func:`observer.detection.calibrate_detection`); None for other perceptions or when no
-    shuttle drove."""
+    (:func:`observer.detection_calibration.calibrate_detection`); None for other perceptions
+    or when no shuttle drove."""
     sim = run.sim
     truth = truth_tracks(sim.perception)
     if len(truth) == 0 or len(sim.poses) == 0:

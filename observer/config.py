@@ -2,23 +2,18 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar
 
 import numpy as np
 
+from campus_core.fields import NON_NEGATIVE, OPEN_UNIT, POSITIVE, Interval, check_fields, param
 from observer.detection import Detection
+from observer.dispersion_rules import DISPERSION_RULES
 from observer.errors import ObserverInputError
+from observer.interval_rules import INTERVAL_RULES
+from observer.speed_rules import SPEED_RULES
 
-SpeedAverage = Literal["link", "pooled", "paper"]
-IntervalMethod = Literal["garwood", "jeffreys", "midp", "score"]
-HalfwidthSource = Literal["link", "network"]
-ProfileTime = Literal["arrival", "observation"]
-DispersionScope = Literal["shrunk", "network", "link"]
-
-SPEED_AVERAGES: tuple[str, ...] = ("link", "pooled", "paper")
-INTERVAL_METHODS: tuple[str, ...] = ("garwood", "jeffreys", "midp", "score")
 #: Band and lateral tolerance used when a link does not know its walk half-width (m).
 UNKNOWN_BAND_M = 3.0
 UNKNOWN_TOLERANCE_M = 5.0
@@ -150,35 +145,119 @@ class ObserverConfig:
         None: tracks are taken to miss no walker.
     """
 
-    range_m: float = 20.0
-    fov_deg: float = 160.0
-    mount_offset_m: tuple[float, float] = (0.0, 0.0)
-    confidence: float = 0.9
-    obs_rate_hz: float = 2.0
-    lateral_tolerance_m: float | None = None
-    heading_tolerance_deg: float = 60.0
-    min_speed_mps: float = 0.2
-    max_speed_mps: float | None = None
-    visibility_halfwidth_m: float | None = None
-    halfwidth_source: HalfwidthSource = "link"
-    band_cap_m: float | None = None
-    speed_average: SpeedAverage = "link"
-    speed_credibility_k: float | None = 0.0
-    ci_speed: bool = True
-    prior_speed_mps: float = 1.4
-    interval: IntervalMethod = "jeffreys"
-    ci_overdispersion: bool = True
-    dispersion_scope: DispersionScope = "shrunk"
-    dispersion_prior_hits: float = 10.0
-    group_distance_m: float = 2.0
-    occlusion: bool = False
-    velocity_window_s: float = 1.0
-    max_pose_gap_s: float = 1.0
-    max_track_gap_s: float = 1.0
-    profile_window_s: float = 600.0
-    profile_step_s: float = 60.0
-    profile_time: ProfileTime = "arrival"
-    detection: Detection | None = None
+    range_m: float = param(
+        20.0, unit="m", range=POSITIVE, doc="Sensing radius R.",
+        source="paper: sec. V, 20 m radius, as determined from testing of the MOD sensors")
+    fov_deg: float = param(
+        160.0, unit="deg", range=Interval(0, 360, "right"),
+        doc="Sensing field of view F, centred on the heading.",
+        source="paper: sec. V, 160 deg field of view of the MOD sensors")
+    mount_offset_m: tuple[float, float] = param(
+        (0.0, 0.0), unit="m", doc="Sensor position (forward, left) in the vehicle frame.",
+        source="setting: the vehicle's sensor mount; default at the pose")
+    confidence: float = param(
+        0.9, unit="", range=OPEN_UNIT, doc="Two-sided confidence level of the intervals.",
+        source="paper: sec. V, 90 % confidence intervals (Figs. 5-7)")
+    obs_rate_hz: float = param(
+        2.0, unit="Hz", range=POSITIVE, doc="Observation instants per second.",
+        source="assumption: 2 instants per second; not derived here")
+    lateral_tolerance_m: float | None = param(
+        None, unit="m", range=POSITIVE,
+        doc="Map-matching distance to a link's centre line; none: per link.",
+        source="assumption: none = the link's walk half-width + 1 m (6.2 m on the campus), "
+        "5 m when unknown")
+    heading_tolerance_deg: float = param(
+        60.0, unit="deg", range=Interval(0, 90, "neither"),
+        doc="Map-matching angle between a point's velocity and the link.",
+        source="assumption: 60 deg; not derived here")
+    min_speed_mps: float = param(
+        0.2, unit="m/s", range=NON_NEGATIVE, doc="Stop threshold along the link.",
+        source="assumption: 0.2 m/s, below any walking pace and above the speed noise of "
+        "exact-velocity tracks")
+    max_speed_mps: float | None = param(
+        None, unit="m/s", range=POSITIVE, doc="Speed gate; none: no gate.",
+        source="setting: no gate by default; a gate of 3 m/s lies above fast gait "
+        "(Bohannon 1997, Age Ageing 26(1):15-19, 1.8-2.5 m/s) and below urban cycling")
+    visibility_halfwidth_m: float | None = param(
+        None, unit="m", range=NON_NEGATIVE,
+        doc="Half-width of the band that must be inside the sector; none: per link.",
+        source="measured: on the campus a 3 m band gave estimates 6 % low, the walk "
+        "half-width (5.2 m) none; none = each link's walk half-width, capped")
+    halfwidth_source: str = param(
+        "link", unit="", choices=("link", "network"),
+        doc="Whose walk half-width sets the default band and tolerance.",
+        source="measured: the network's largest half-width is 19-73 m on OpenStreetMap "
+        "imports, where no window is then accepted; hence each link's own")
+    band_cap_m: float | None = param(
+        None, unit="m", range=POSITIVE, doc="Largest default band; none: the sensing range.",
+        source="assumption: no sensor sees a walker farther than R from it")
+    speed_average: str = param(
+        "link", unit="", choices=SPEED_RULES, doc="Exposure speed rule.",
+        source="measured: benchmarks/bench_estimate.py --study, synthetic 1 h logs: link "
+        "within 1.1 % in every pace class, pooled +23 % / -22 %")
+    speed_credibility_k: float | None = param(
+        0.0, unit="", range=NON_NEGATIVE,
+        doc="Buhlmann credibility constant of the link rule (effective walkers); none: "
+        "estimated.",
+        source="measured: shrinking biased the realistic campus's rates by pace (1.07 / "
+        "1.01 / 0.87 of the truth); 0 = each seen link's own mean")
+    ci_speed: bool = param(
+        True, unit="", doc="Widen a link-rule interval by its speed's uncertainty.",
+        source="assumption: a link's exposure speed is nearly independent of its count "
+        "(delta method on the log scale)")
+    prior_speed_mps: float = param(
+        1.4, unit="m/s", range=POSITIVE, doc="Walking speed before any observed speed.",
+        source="assumption: 1.4 m/s, a typical free walking speed")
+    interval: str = param(
+        "jeffreys", unit="", choices=INTERVAL_RULES, doc="Interval of the Poisson rate.",
+        source="measured: synthetic study at nominal 0.90: jeffreys 0.907 (plain world 1 h) "
+        "and 0.909-0.914 (realistic), garwood 0.922 and 3 % wider")
+    ci_overdispersion: bool = param(
+        True, unit="", doc="Widen the interval by the counts' over-dispersion.",
+        source="assumption: walking groups and walkers counted in several windows "
+        "over-disperse the counts; false gives the paper's eqs. 5-6")
+    dispersion_scope: str = param(
+        "shrunk", unit="", choices=DISPERSION_RULES, doc="Whose walking units estimate phi.",
+        source="measured: coverage 0.917 / 0.917 with shrunk on synthetic logs with "
+        "group-heavy paths (network 0.879 / 0.944), 0.854 with link on the SUMO campus")
+    dispersion_prior_hits: float = param(
+        10.0, unit="", range=NON_NEGATIVE, doc="Pseudo-hits kappa of the shrunk scope.",
+        source="assumption: 10, chosen on synthetic logs (kappa 5: 0.920 / 0.907, 15: "
+        "0.917 / 0.917)")
+    group_distance_m: float = param(
+        2.0, unit="m", range=NON_NEGATIVE,
+        doc="Largest along-link distance of two tracks of one walking group; 0: no groups.",
+        source="assumption: 2 m, above the inter-member distances below 1 m that Moussaid "
+        "et al. 2010 (PLoS ONE 5(4) e10047) report")
+    occlusion: bool = param(
+        False, unit="", doc="Subtract what buildings hide from the sensing region.",
+        source="setting: off, matching an oracle perception that sees every person inside "
+        "the sector")
+    velocity_window_s: float = param(
+        1.0, unit="s", range=POSITIVE,
+        doc="Central-difference span of velocities for tracks without them.",
+        source="assumption: 1 s; not derived here")
+    max_pose_gap_s: float = param(
+        1.0, unit="s", range=POSITIVE, doc="Pose samples further apart are a gap.",
+        source="assumption: 1 s; not derived here")
+    max_track_gap_s: float = param(
+        1.0, unit="s", range=POSITIVE, doc="Track samples further apart are not interpolated.",
+        source="assumption: 1 s; not derived here")
+    profile_window_s: float = param(
+        600.0, unit="s", range=POSITIVE, doc="Width of the time profile's sliding window.",
+        source="paper: sec. V, Fig. 5, rates from data within a 10 minute interval")
+    profile_step_s: float = param(
+        60.0, unit="s", range=POSITIVE, doc="Spacing of the time profile's points.",
+        source="setting: one point a minute")
+    profile_time: str = param(
+        "arrival", unit="", choices=("arrival", "observation"),
+        doc="Which time a window has in the profile.",
+        source="assumption: the counted walkers entered the link in the middle of the "
+        "window's projected arrival window")
+    detection: Detection | None = param(  # noqa: RUF009 (a field specifier)
+        None, unit="", doc="Detection calibration HITS/TOTAL of the tracks' perception.",
+        source="setting: the calibration of the perception that made the tracks; none: "
+        "tracks miss no walker")
 
     #: Merge observed pieces with the old arithmetic (offset per (pose, link) group), which
     #: loses ~1e-10 m of a piece's end; only :meth:`legacy` configs do.
@@ -202,57 +281,12 @@ class ObserverConfig:
         return LegacyObserverConfig(**base)
 
     def __post_init__(self) -> None:
-        positive = ("range_m", "obs_rate_hz", "prior_speed_mps",
-                    "velocity_window_s", "max_pose_gap_s", "max_track_gap_s",
-                    "profile_window_s", "profile_step_s")
-        for name in positive:
-            v = getattr(self, name)
-            if not (_number(v) and v > 0):
-                raise ObserverInputError(f"observer config field {name!r}: expected a "
-                                         f"positive number, got {v!r}")
-        for name in ("lateral_tolerance_m", "band_cap_m", "max_speed_mps"):
-            v = getattr(self, name)
-            if v is not None and not (_number(v) and v > 0):
-                raise ObserverInputError(f"observer config field {name!r}: expected a "
-                                         f"positive number, got {v!r}")
-        for name in ("min_speed_mps", "visibility_halfwidth_m", "speed_credibility_k",
-                     "group_distance_m", "dispersion_prior_hits"):
-            v = getattr(self, name)
-            if v is None and name in ("visibility_halfwidth_m", "speed_credibility_k"):
-                continue
-            if not (_number(v) and v >= 0):
-                raise ObserverInputError(f"observer config field {name!r}: expected a number "
-                                         f">= 0, got {v!r}")
-        if not (_number(self.fov_deg) and 0 < self.fov_deg <= 360):
-            raise ObserverInputError("observer config field 'fov_deg': expected a number in "
-                                     f"(0, 360], got {self.fov_deg!r}")
-        if not (_number(self.heading_tolerance_deg) and 0 < self.heading_tolerance_deg < 90):
-            raise ObserverInputError("observer config field 'heading_tolerance_deg': expected "
-                                     f"a number in (0, 90), got {self.heading_tolerance_deg!r}")
-        if not (_number(self.confidence) and 0 < self.confidence < 1):
-            raise ObserverInputError("observer config field 'confidence': expected a number "
-                                     f"in (0, 1), got {self.confidence!r}")
-        for name, allowed in (("speed_average", SPEED_AVERAGES),
-                              ("interval", INTERVAL_METHODS),
-                              ("halfwidth_source", ("link", "network")),
-                              ("profile_time", ("arrival", "observation")),
-                              ("dispersion_scope", ("shrunk", "network", "link"))):
-            if getattr(self, name) not in allowed:
-                raise ObserverInputError(
-                    f"observer config field {name!r}: expected one of "
-                    f"{', '.join(repr(a) for a in allowed)}, got {getattr(self, name)!r}")
+        check_fields(self, "observer", ObserverInputError)
         off = self.mount_offset_m
-        if not (isinstance(off, tuple | list) and len(off) == 2 and all(_number(c) for c in off)):
-            raise ObserverInputError("observer config field 'mount_offset_m': expected "
-                                     f"(forward, left) in m, got {off!r}")
         object.__setattr__(self, "mount_offset_m", (float(off[0]), float(off[1])))
         if self.detection is not None:
             object.__setattr__(self, "detection", Detection.parse(
-                self.detection, "observer config field 'detection'"))
-        for name in ("occlusion", "ci_overdispersion", "ci_speed"):
-            if not isinstance(getattr(self, name), bool):
-                raise ObserverInputError(f"observer config field {name!r}: expected true or "
-                                         f"false, got {getattr(self, name)!r}")
+                self.detection, "observer.detection"))
 
     @property
     def band_cap(self) -> float:
@@ -310,10 +344,6 @@ class ObserverConfig:
         if lat is None:
             lat = big + 1.0 if big > 0 else UNKNOWN_TOLERANCE_M
         return replace(self, visibility_halfwidth_m=vis, lateral_tolerance_m=lat)
-
-
-def _number(v: Any) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
 
 
 @dataclass(frozen=True)

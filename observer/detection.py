@@ -19,38 +19,6 @@ Estimate
     ``lambda_hat = N / (T p_hat)`` with ``p_hat = h / n``: the maximum-likelihood estimate of
     ``lambda`` from the joint likelihood of ``N`` and ``h`` (invariance of the MLE).
 
-Interval
-    Each interval of :mod:`observer.poisson` inverts a *confidence distribution* of the mean
-    ``mu = lambda p T``, a function ``C(mu)`` increasing from 0 to 1 (``P(a, mu)`` the
-    regularised lower incomplete gamma, ``Phi`` the standard normal CDF):
-
-    - ``garwood``: ``C_lo(mu) = P(N, mu)`` (= Pr[X >= N]) for the lower bound and
-      ``C_hi(mu) = P(N + 1, mu)`` (= Pr[X > N]) for the upper;
-    - ``jeffreys``: ``P(N + 1/2, mu)`` for both (the posterior CDF of ``mu``);
-    - ``midp``: ``[P(N, mu) + P(N + 1, mu)] / 2`` for both;
-    - ``score``: ``Phi((mu - N) / sqrt(mu))`` for both.
-
-    With ``p`` known the bounds are ``mu_L / (p T)`` and ``mu_U / (p T)`` where
-    ``C_lo(mu_L) = alpha / 2`` and ``C_hi(mu_U) = 1 - alpha / 2``. With ``p`` uncertain, write
-    ``x = lambda T`` (so ``mu = x p``) and average the confidence distribution over the
-    posterior of ``p``:
-
-    .. math:: H(x) = \int_0^1 C(x p)\, \mathrm{Beta}(p; h + \tfrac12, n - h + \tfrac12)\, dp,
-
-    which increases in ``x``; the bounds are ``x_L / T`` and ``x_U / T`` with
-    ``H_lo(x_L) = alpha / 2`` and ``H_hi(x_U) = 1 - alpha / 2``. For ``jeffreys`` this is exact
-    Bayes: ``H`` is the posterior CDF of ``lambda T = mu / p`` under independent Jeffreys
-    priors on ``mu`` and ``p``, and the interval its equal-tailed credible interval. For the
-    other methods it integrates the nuisance ``p`` out over its posterior (a hybrid
-    Bayes-frequentist interval); its frequentist coverage is checked by simulation in the
-    tests (thinned Poisson counts and binomial calibrations).
-
-    Properties that follow: where ``p`` is a point mass at ``p0``, ``H(x) = C(x p0)`` and the
-    bounds are the known-``p`` ones; ``p0 = 1`` is the uncorrected interval. As ``n`` grows
-    with ``h / n -> p0`` the posterior concentrates at ``p0`` and the bounds converge to the
-    known-``p`` ones. Since ``p <= 1``, ``H(x) <= C(x)``, so ``x_L >= mu_L`` and
-    ``x_U >= mu_U``: the corrected bounds never fall below the uncorrected ones.
-
 Detection that depends on the window
     A walker seen only briefly is tracked less often: a window whose stretch is cut short by
     the sector's edge or by an occluder holds walkers the perception has seen for a fraction
@@ -72,13 +40,8 @@ Detection that depends on the window
     Assumption: ``p`` depends on the window through its stretch length alone (not the walker's
     pace or the link); a calibration of one bin is the pooled model above.
 
-Numerics
-    ``H(x) = E_z[C(x B^{-1}(Phi(z)))]`` with ``B^{-1}`` the Beta quantile function and ``z``
-    standard normal, by Gauss-Hermite quadrature in ``z`` (:data:`NODES` nodes;
-    deterministic, no sampling).
-    With quadrature nodes ``p_k`` the quadrature sum is at least ``C(x min p_k)``, so the root
-    lies in ``[mu_B, mu_B / min p_k]`` (``mu_B`` the uncorrected bound); bisection on
-    ``log x`` there to machine precision.
+The interval of a corrected rate is :mod:`observer.detected_interval`'s, and a calibration
+against the truth is measured by :mod:`observer.detection_calibration`.
 """
 
 from __future__ import annotations
@@ -94,13 +57,6 @@ from typing import Any
 import numpy as np
 
 from observer.errors import ObserverInputError
-
-#: Gauss-Hermite nodes of the integral over p. Relative error of the bounds against adaptive
-#: quadrature of the Jeffreys posterior: below 1e-13 for 214/237 and 5/5, 4e-10 / 6e-4 for
-#: 3/10 (lower / upper bound at 50 counts): calibrations of a handful of walkers only.
-NODES = 64
-#: Bisection steps on log x (the bracket's log-width halves each step).
-ITERATIONS = 64
 
 #: Lower edges (m) of the stretch-length bins a calibration counts in: a window's stretch
 #: is in bin b when ``LENGTH_EDGES_M[b] <= x1 - x2 < LENGTH_EDGES_M[b + 1]``. Assumption:
@@ -129,19 +85,19 @@ def length_bins(edges_m: Sequence[float], length_m: np.ndarray) -> np.ndarray:
                                       side="right") - 1, 0)
 
 
-def _beta_var(a: np.ndarray | float, b: np.ndarray | float) -> np.ndarray | float:
+def beta_var(a: np.ndarray | float, b: np.ndarray | float) -> np.ndarray | float:
     """Variance of Beta(a, b)."""
     return a * b / ((a + b) ** 2 * (a + b + 1.0))
 
 
-def _table_csv(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]) -> str:
+def table_csv(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]) -> str:
     """Bins as CSV of :data:`TABLE_COLUMNS`."""
     rows = [",".join(TABLE_COLUMNS)]
     rows += [f"{e:g},{h},{n}" for e, h, n in zip(edges_m, hits, total, strict=True)]
     return "\n".join(rows) + "\n"
 
 
-def _bins_list(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
+def bins_list(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
                ) -> list[dict[str, Any]]:
     """Bins as plain data (summary.json): min_length_m, hits, total, p (NaN without walkers)."""
     return [{"min_length_m": e, "hits": h, "total": n, "p": h / n if n else float("nan")}
@@ -260,7 +216,7 @@ class Detection:
         n = np.asarray(self.bin_total, float)
         a, b = h + 0.5, n - h + 0.5
         mean_b = a / (a + b)
-        var_b = _beta_var(a, b)
+        var_b = beta_var(a, b)
         tot = eb.sum(axis=1)
         seen = tot > 0
         w = eb[seen] / tot[seen, None]
@@ -275,7 +231,7 @@ class Detection:
 
     def table_text(self) -> str:
         """The bins as CSV (:data:`TABLE_COLUMNS`; one bin from 0 m when not binned)."""
-        return _table_csv(self.edges_m or (0.0,), self.bin_hits or (self.hits,),
+        return table_csv(self.edges_m or (0.0,), self.bin_hits or (self.hits,),
                           self.bin_total or (self.total,))
 
     def as_dict(self) -> dict[str, Any]:
@@ -283,7 +239,7 @@ class Detection:
         out: dict[str, Any] = {"hits": self.hits, "total": self.total, "p": self.p,
                                "text": self.text}
         if self.binned:
-            out["bins"] = _bins_list(self.edges_m, self.bin_hits, self.bin_total)
+            out["bins"] = bins_list(self.edges_m, self.bin_hits, self.bin_total)
         return out
 
     @classmethod
@@ -393,7 +349,7 @@ class Detection:
 
     def posterior_sd(self) -> float:
         """Posterior standard deviation of p."""
-        return math.sqrt(_beta_var(*self.posterior))
+        return math.sqrt(beta_var(*self.posterior))
 
 
 @dataclass(frozen=True)
@@ -427,231 +383,6 @@ def exposure_by_bin(link: np.ndarray, length_m: np.ndarray, tau_s: np.ndarray, n
                        minlength=n_links * nb)
     return flat.reshape(n_links, nb)
 
-
-def beta_nodes(a: np.ndarray | float, b: np.ndarray | float, nodes: int = NODES
-               ) -> tuple[np.ndarray, np.ndarray]:
-    """Quadrature of the Beta(a, b) distribution: nodes ``p`` and weights ``w``.
-
-    ``E[f(p)] ~ sum_k w_k f(p_k)`` with ``p = B^{-1}(Phi(z))``, ``z`` standard normal, by
-    Gauss-Hermite quadrature in ``z``: ``p(z)`` is nearly linear for a calibration of many
-    walkers (the Beta is nearly normal), so few nodes give machine precision there.
-    ``a``, ``b`` broadcast; the outputs have their shape + (nodes,).
-    """
-    from scipy import special  # here: the config that holds a Detection stays light to import
-
-    z, w = np.polynomial.hermite_e.hermegauss(nodes)
-    u = special.ndtr(z)
-    a = np.asarray(a, float)[..., None]
-    b = np.asarray(b, float)[..., None]
-    p = special.betaincinv(a, b, u)
-    return p, np.broadcast_to(w / w.sum(), p.shape)
-
-
-def _confidence_distribution(n: np.ndarray, mu: np.ndarray, method: str, upper: bool
-                             ) -> np.ndarray:
-    """``C(mu)`` of the module docstring for counts ``n`` (broadcast), lower or upper bound."""
-    from scipy import special
-
-    with np.errstate(divide="ignore", invalid="ignore"):
-        if method == "garwood":
-            a = n + 1.0 if upper else n
-            return special.gammainc(a, mu)
-        if method == "jeffreys":
-            return special.gammainc(n + 0.5, mu)
-        if method == "midp":
-            # P(0, mu) = 1 for mu > 0: Pr[X >= 0]
-            p0 = np.where(n > 0, special.gammainc(np.maximum(n, 1e-300), mu), 1.0)
-            return 0.5 * (p0 + special.gammainc(n + 1.0, mu))
-        if method == "score":
-            return special.ndtr((mu - n) / np.sqrt(mu))
-    raise ValueError(f"unknown interval method {method!r}")
-
-
-def _solve(n: np.ndarray, target: float, start: np.ndarray, p: np.ndarray, w: np.ndarray,
-           method: str, upper: bool, iterations: int) -> np.ndarray:
-    """x with sum_k w_k C(x p_k) = target, in [start, start / min p_k] (start > 0)."""
-    lo = np.log(start)
-    hi = lo - np.log(p.min(axis=-1))
-    nk = n[..., None]
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        h = (w * _confidence_distribution(nk, np.exp(mid)[..., None] * p, method,
-                                          upper)).sum(axis=-1)
-        below = h < target
-        lo = np.where(below, mid, lo)
-        hi = np.where(below, hi, mid)
-    return np.exp(0.5 * (lo + hi))
-
-
-def detected_mean_interval(n: np.ndarray, alpha: float, method: str, a: np.ndarray | float,
-                           b: np.ndarray | float, nodes: int = NODES,
-                           iterations: int = ITERATIONS) -> tuple[np.ndarray, np.ndarray]:
-    """Interval for ``x = lambda T`` given ``n`` thinned counts and a Beta(a, b) posterior of p.
-
-    Parameters
-    ----------
-    n : array_like of float
-        Counts (>= 0; non-integer for quasi-Poisson counts).
-    alpha : float
-        1 - confidence.
-    method : {"garwood", "jeffreys", "midp", "score"}
-    a, b : array_like of float
-        Posterior Beta parameters of p (broadcast with ``n``).
-    nodes, iterations : int
-        Quadrature nodes and bisection steps.
-
-    Returns
-    -------
-    lower, upper : ndarray
-        In counts (divide by the exposure for a rate).
-    """
-    from observer.poisson import mean_interval
-
-    n = np.asarray(n, float)
-    n, a, b = np.broadcast_arrays(n, np.asarray(a, float), np.asarray(b, float))
-    shape = n.shape
-    # each distinct (count, posterior) once: counts repeat across links and profile rows
-    key = np.stack([n.ravel(), a.ravel(), b.ravel()], axis=1)
-    uniq, inverse = np.unique(key, axis=0, return_inverse=True)
-    nu, au, bu = uniq[:, 0], uniq[:, 1], uniq[:, 2]
-    p, w = beta_nodes(au, bu, nodes)
-    lo0, hi0 = mean_interval(nu, alpha, method)
-    pos = lo0 > 0
-    lo = np.where(pos, _solve(nu, alpha / 2.0, np.where(pos, lo0, 1.0), p, w, method, False,
-                              iterations), 0.0)
-    hi = _solve(nu, 1.0 - alpha / 2.0, hi0, p, w, method, True, iterations)
-    inverse = inverse.ravel()
-    return lo[inverse].reshape(shape), hi[inverse].reshape(shape)
-
-
-def detected_rate_interval(
-    count: np.ndarray | float,
-    exposure_s: np.ndarray | float,
-    confidence: float = 0.9,
-    method: str = "garwood",
-    detection: Detection | RowDetection | float | None = None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rate and interval of thinned Poisson counts, corrected for detection (module docstring).
-
-    Parameters
-    ----------
-    count : array_like of float, shape (L,) or scalar
-        Counts of tracked walkers (>= 0).
-    exposure_s : array_like of float, same shape
-        Exposures (s, >= 0); where 0 the rate and bounds are NaN.
-    confidence : float
-        Two-sided level in (0, 1).
-    method : {"garwood", "jeffreys", "midp", "score"}
-        The Poisson interval whose confidence distribution is averaged over p.
-    detection : Detection, RowDetection, float or None
-        A calibration (p uncertain, Jeffreys posterior; a binned one counts as pooled here);
-        per-row detections (:meth:`Detection.link_posterior`); a float in (0, 1] is a known p
-        (bounds divided by it: 1.0 gives the uncorrected interval bit for bit); None: no
-        correction (:func:`observer.poisson.poisson_rate_interval`).
-
-    Returns
-    -------
-    rate, lower, upper : ndarray of float
-        In 1/s.
-
-    Examples
-    --------
-    Known p = 1 is the uncorrected interval; a calibration widens it:
-
-    >>> r, lo, hi = detected_rate_interval(50, 600.0, 0.9, "jeffreys", Detection(214, 237))
-    >>> round(float(r) * 60, 3), round(float(lo) * 60, 3), round(float(hi) * 60, 3)
-    (5.537, 4.362, 6.982)
-    """
-    from observer.poisson import poisson_rate_interval
-
-    rate, lower, upper = poisson_rate_interval(count, exposure_s, confidence, method)
-    if detection is None:
-        return rate, lower, upper
-    if not isinstance(detection, Detection | RowDetection):
-        p0 = float(detection)
-        if not 0.0 < p0 <= 1.0:
-            raise ValueError(f"known detection probability must be in (0, 1], got {p0}")
-        return rate / p0, lower / p0, upper / p0
-    n = np.asarray(count, float)
-    t = np.asarray(exposure_s, float)
-    n, t = np.broadcast_arrays(n, t)
-    if isinstance(detection, RowDetection):
-        a, b, p_hat = detection.a, detection.b, detection.p
-    else:
-        (a, b), p_hat = detection.posterior, detection.p
-    lo_x, hi_x = detected_mean_interval(n, 1.0 - confidence, method, a, b)
-    ok = t > 0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        safe_t = np.where(ok, t, 1.0)
-        lower = np.where(ok, lo_x / safe_t, np.nan)
-        upper = np.where(ok, hi_x / safe_t, np.nan)
-    return rate / p_hat, lower, upper
-
-
-@dataclass(frozen=True)
-class CalibrationCounts:
-    """What a calibration against the truth found, window by accepted window.
-
-    Attributes
-    ----------
-    hits : int
-        Sum over the accepted windows of ``min(tracked, true)`` walkers: true walkers the
-        tracks counted (HITS).
-    total : int
-        Sum over the accepted windows of the true walkers counted (TOTAL).
-    surplus : int
-        Sum of ``max(tracked - true, 0)``: counts the tracks made beyond the true walkers
-        (false tracks, or a walker's track displaced into a neighbouring window).
-    windows : int
-        Accepted windows compared.
-    edges_m : tuple of float
-        Lower edges of the stretch-length bins counted (m; :data:`LENGTH_EDGES_M`).
-    bin_hits, bin_total : tuple of int
-        HITS and TOTAL per bin (they sum to ``hits`` and ``total``).
-    """
-
-    hits: int
-    total: int
-    surplus: int
-    windows: int
-    edges_m: tuple[float, ...] = ()
-    bin_hits: tuple[int, ...] = ()
-    bin_total: tuple[int, ...] = ()
-
-    @property
-    def detection(self) -> Detection:
-        """The calibration as a pooled :class:`Detection` (error when no true walker was
-        counted)."""
-        if self.total < 1 or self.hits < 1:
-            raise ObserverInputError(f"detection calibration: {self.hits} of {self.total} "
-                                     "true walkers tracked; expected at least one of each")
-        return Detection(self.hits, self.total)
-
-    @property
-    def table(self) -> Detection:
-        """The calibration binned by stretch length (bins without a hit merged into their
-        neighbour, :meth:`Detection.by_length`); pooled when no bins were counted."""
-        pooled = self.detection
-        if not self.edges_m:
-            return pooled
-        return Detection.by_length(self.edges_m, self.bin_hits, self.bin_total)
-
-    def table_text(self) -> str:
-        """The bins as counted, CSV of :data:`TABLE_COLUMNS` (``detection.csv``): every bin of
-        ``edges_m``, so the tables of runs with the same edges add up bin by bin."""
-        return _table_csv(self.edges_m, self.bin_hits, self.bin_total)
-
-    def as_dict(self) -> dict[str, Any]:
-        """Plain data (summary.json): hits, total, p, surplus, windows, text and the bins."""
-        p = self.hits / self.total if self.total else float("nan")
-        out: dict[str, Any] = {"hits": self.hits, "total": self.total, "p": p,
-                               "surplus": self.surplus, "windows": self.windows,
-                               "text": f"{self.hits}/{self.total}"}
-        if self.edges_m:
-            out["bins"] = _bins_list(self.edges_m, self.bin_hits, self.bin_total)
-        return out
-
-
 def merge_bins(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[int]
                ) -> tuple[list[float], list[int], list[int]]:
     """Stretch-length bins with at least one hit each: a bin without one is merged into the
@@ -675,66 +406,3 @@ def merge_bins(edges_m: Sequence[float], hits: Sequence[int], total: Sequence[in
         e[j] = lo
         k = 0
     return e, h, n
-
-
-def calibrate_detection(network: Any, tracks: Any, truth_tracks: Any, poses: Any,
-                        config: Any = None, geometry: Any = None,
-                        edges_m: Sequence[float] = LENGTH_EDGES_M) -> CalibrationCounts:
-    """HITS/TOTAL of a perception measured against the true walkers, by the observer's rule.
-
-    The moving observer counts walkers per window (a stretch of a link at an observation
-    instant), so its detection probability is the fraction of the true walkers it would count
-    there that the perception's tracks let it count. Both logs are put through the same
-    windows of the same poses: TOTAL is the true walkers of the windows the truth accepts
-    (its independence rule), HITS the part of them the tracks count (per window, at most the
-    true number). Tracks carry no person ids, so a window's hits are counts, not identities.
-
-    Parameters
-    ----------
-    network : PedestrianNetwork
-    tracks : DataFrame
-        The perception's tracks (the format of :func:`observer.estimate.estimate_from_logs`).
-    truth_tracks : DataFrame
-        The true walkers' positions in the same format (ids need not match the tracks').
-    poses : DataFrame
-    config : ObserverConfig, optional
-        The estimator's (its ``detection`` is ignored).
-    geometry : LinkGeometry, optional
-    edges_m : sequence of float
-        Lower edges of the stretch-length bins to count in (m).
-
-    Returns
-    -------
-    CalibrationCounts
-    """
-    import pandas as pd
-
-    from observer.estimate import MovingObserver
-
-    def solved(df: Any, name: str) -> tuple[Any, Any]:
-        obs = MovingObserver(network, config, geometry=geometry)
-        obs._feed(df, poses, np.inf, name, "poses", require_poses=True)
-        return obs._solve()
-
-    cand_t, sol_t = solved(truth_tracks, "truth tracks")
-    cand_f, _ = solved(tracks, "tracks")
-    wt, wf = cand_t.windows, cand_f.windows
-    vt = np.array(cand_t.vehicle_ids, dtype=object)
-    vf = np.array(cand_f.vehicle_ids, dtype=object)
-    acc = sol_t.accepted
-    left = pd.DataFrame({"t": wt.t_s[acc], "v": vt[wt.vehicle[acc]], "link": wt.link[acc],
-                         "x2": wt.x2_m[acc], "x1": wt.x1_m[acc], "n_true": wt.n[acc]})
-    right = pd.DataFrame({"t": wf.t_s, "v": vf[wf.vehicle] if len(wf) else vf[:0],
-                          "link": wf.link, "x2": wf.x2_m, "x1": wf.x1_m, "n_track": wf.n})
-    m = left.merge(right, on=["t", "v", "link", "x2", "x1"], how="left")
-    n_track = m["n_track"].fillna(0).to_numpy(np.int64)
-    n_true = m["n_true"].to_numpy(np.int64)
-    hit = np.minimum(n_track, n_true)
-    edges = tuple(float(e) for e in edges_m)
-    nb = len(edges)
-    b = length_bins(edges, (m["x1"] - m["x2"]).to_numpy(float))
-    bin_hits = np.bincount(b, weights=hit, minlength=nb).astype(np.int64)
-    bin_total = np.bincount(b, weights=n_true, minlength=nb).astype(np.int64)
-    return CalibrationCounts(int(hit.sum()), int(n_true.sum()),
-                             int(np.maximum(n_track - n_true, 0).sum()), len(m), edges,
-                             tuple(int(v) for v in bin_hits), tuple(int(v) for v in bin_total))

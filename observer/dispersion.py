@@ -42,6 +42,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from observer.dispersion_rules import DispersionRule, dispersion_rule
+
 
 @dataclass(frozen=True)
 class PairStats:
@@ -204,7 +206,7 @@ def _by_first(label: np.ndarray) -> np.ndarray:
 
 def dispersion(
     link: np.ndarray, hit_window: np.ndarray, hit_unit: np.ndarray, n_links: int,
-    scope: str = "link", prior_hits: float = 10.0,
+    scope: str | DispersionRule = "link", prior_hits: float = 10.0,
 ) -> np.ndarray:
     """Overdispersion phi = sum_c M_c^2 / sum_c M_c of every link (>= 1; 1 without counts).
 
@@ -215,12 +217,14 @@ def dispersion(
     hit_window, hit_unit : ndarray of int, shape (H,)
         (accepted window, walking unit) hits counted; a unit belongs to one link.
     n_links : int
-    scope : {"link", "network", "shrunk"}
-        ``"link"``: each link's own units. ``"network"``: one phi from the units of every
-        link, given to every link (the quasi-Poisson model's single dispersion parameter,
-        McCullagh & Nelder, Generalized Linear Models, 2nd ed. 1989, sec. 9.2).
-        ``"shrunk"``: the link's own sums with ``prior_hits`` pseudo-hits at the network's
-        ratio, (sum_c M_c^2 + kappa phi_net) / (sum_c M_c + kappa).
+    scope : str or DispersionRule
+        A name of :data:`observer.dispersion_rules.DISPERSION_RULES` or a rule object.
+        ``"link"`` (:class:`LinkScope`): each link's own units. ``"network"``
+        (:class:`NetworkScope`): one phi from the units of every link, given to every link
+        (the quasi-Poisson model's single dispersion parameter, McCullagh & Nelder,
+        Generalized Linear Models, 2nd ed. 1989, sec. 9.2). ``"shrunk"``
+        (:class:`ShrunkScope`): the link's own sums with ``prior_hits`` pseudo-hits at the
+        network's ratio, (sum_c M_c^2 + kappa phi_net) / (sum_c M_c + kappa).
     prior_hits : float
         kappa of ``"shrunk"`` (hits).
 
@@ -236,18 +240,49 @@ def dispersion(
     0.920 / 0.907, 15: 0.917 / 0.917) and 0.92-0.93 on the SUMO campus. kappa is an
     assumption chosen on the synthetic logs, not on the SUMO campus it is reported on.
     """
-    phi = np.ones(n_links)
+    rule = dispersion_rule(scope)
     if len(hit_window) == 0:
-        return phi
+        return np.ones(n_links)
     _, first, m = np.unique(hit_unit, return_index=True, return_counts=True)
     ul = link[hit_window[first]].astype(np.int64)
     s1 = np.bincount(ul, weights=m, minlength=n_links)
     s2 = np.bincount(ul, weights=m.astype(float) ** 2, minlength=n_links)
-    net = float(s2.sum() / s1.sum())
-    if scope == "network":
-        return np.full(n_links, net)
-    if scope == "shrunk":
-        return (s2 + prior_hits * net) / (s1 + prior_hits)
-    ok = s1 > 0
-    phi[ok] = s2[ok] / s1[ok]
-    return phi
+    return rule.link_phi(s1, s2, prior_hits)
+
+
+def _network_phi(s1: np.ndarray, s2: np.ndarray) -> float:
+    """sum_c M_c^2 / sum_c M_c over the units of every link."""
+    return float(s2.sum() / s1.sum())
+
+
+class LinkScope:
+    """Each link's own units alone (1 for a link without hits)."""
+
+    def link_phi(self, s1: np.ndarray, s2: np.ndarray, prior_hits: float) -> np.ndarray:
+        phi = np.ones(len(s1))
+        ok = s1 > 0
+        phi[ok] = s2[ok] / s1[ok]
+        return phi
+
+    def profile_phi(self, log_phi: np.ndarray, window_phi: np.ndarray) -> np.ndarray:
+        return window_phi  # a link's own units inside the sliding window
+
+
+class NetworkScope:
+    """One phi from the units of every link, given to every link."""
+
+    def link_phi(self, s1: np.ndarray, s2: np.ndarray, prior_hits: float) -> np.ndarray:
+        return np.full(len(s1), _network_phi(s1, s2))
+
+    def profile_phi(self, log_phi: np.ndarray, window_phi: np.ndarray) -> np.ndarray:
+        return log_phi  # a window's own units are fewer still than a link's
+
+
+class ShrunkScope:
+    """Each link's own sums with ``prior_hits`` pseudo-hits at the network's phi."""
+
+    def link_phi(self, s1: np.ndarray, s2: np.ndarray, prior_hits: float) -> np.ndarray:
+        return (s2 + prior_hits * _network_phi(s1, s2)) / (s1 + prior_hits)
+
+    def profile_phi(self, log_phi: np.ndarray, window_phi: np.ndarray) -> np.ndarray:
+        return log_phi  # a window's own units are fewer still than a link's

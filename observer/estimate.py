@@ -27,7 +27,8 @@ from observer._kernels import COMPILED_MIN_WINDOWS
 from observer.config import ObserverConfig
 from observer.detection import RowDetection, exposure_by_bin
 from observer.dispersion import dispersion, unit_labels
-from observer.exposure import SpeedUnits, exposure_speed, link_speeds, pooled_speed
+from observer.dispersion_rules import DISPERSION_FIELDS, dispersion_rule
+from observer.exposure import SpeedUnits, pooled_speed
 from observer.geometry import LinkGeometry, link_geometry
 from observer.profile import profile_centres, sliding_windows
 from observer.rows import (
@@ -38,6 +39,7 @@ from observer.rows import (
     estimate_rows,
     profile_rows,
 )
+from observer.speed_rules import SPEED_FIELDS, speed_rule
 from observer.stream import MAX_FAR_FRACTION, Candidates, WindowStream
 from observer.windows import accept_independent
 from sumo_net.network import PedestrianNetwork
@@ -49,7 +51,7 @@ __all__ = ["ESTIMATE_COLUMNS", "MAX_FAR_FRACTION", "METHOD", "OBSERVATION_COLUMN
 
 @dataclass(frozen=True)
 class EstimateResult:
-    """Output of :func:`estimate_from_logs` and :meth:`MovingObserver.result`.
+    """Output of :func:`estimate_from_logs` and :meth:`MovingObserver.result_so_far`.
 
     Attributes
     ----------
@@ -124,10 +126,12 @@ class Solution:
     detection: RowDetection | None = None
 
 
-#: Config fields that act only after the candidate windows (in :func:`solve` and the rows).
-SOLVE_FIELDS = ("speed_average", "speed_credibility_k", "prior_speed_mps", "interval",
-                "ci_overdispersion", "dispersion_scope", "dispersion_prior_hits", "ci_speed",
-                "confidence", "profile_window_s", "profile_step_s", "profile_time", "detection")
+#: Config fields that act only after the candidate windows (in :func:`solve` and the rows):
+#: those of the exposure speed and dispersion rules (each rule kind names the fields its
+#: rules read, :mod:`observer.speed_rules`, :mod:`observer.dispersion_rules`), the interval
+#: rule and its level, the time profile's and the detection calibration.
+SOLVE_FIELDS = (*SPEED_FIELDS, *DISPERSION_FIELDS, "interval", "confidence",
+                "profile_window_s", "profile_step_s", "profile_time", "detection")
 
 
 def _stage1(cfg: ObserverConfig) -> ObserverConfig:
@@ -154,16 +158,8 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
                        weight=np.bincount(unit, minlength=n_units),
                        sum_speed=np.bincount(unit, weights=cand.hit_speed, minlength=n_units))
     pool = pooled_speed(w, cfg)
-    log_var = np.zeros(n_links)
-    if cfg.speed_average == "link":
-        ls = link_speeds(w, units, n_links, cfg)
-        link_v = ls.speed_mps
-        v = link_v[w.link]
-        if cfg.ci_speed:
-            log_var = ls.log_var
-    else:
-        v = exposure_speed(w, cfg)
-        link_v = np.full(n_links, pool if cfg.speed_average == "pooled" else np.nan)
+    sp = speed_rule(cfg.speed_average).speeds(w, units, n_links, cfg)
+    v, link_v, log_var = sp.window_mps, sp.link_mps, sp.log_var
     d = w.x1_m - w.x2_m
     tau = d / v
     t1 = w.t_s - w.x1_m / v
@@ -178,7 +174,7 @@ def solve(cand: Candidates, cfg: ObserverConfig, n_links: int,
     if cfg.ci_overdispersion:
         acc_hit = keep[cand.hit_window] if len(keep) else np.zeros(0, bool)
         phi = dispersion(w.link, cand.hit_window[acc_hit], unit[acc_hit], n_links,
-                         cfg.dispersion_scope, cfg.dispersion_prior_hits)
+                         dispersion_rule(cfg.dispersion_scope), cfg.dispersion_prior_hits)
     else:
         phi = np.ones(n_links)
     det = None
@@ -280,7 +276,21 @@ class MovingObserver:
             finite = [x for x in times if np.isfinite(x)]
             horizon_s = max(finite) if finite else None
         self._feed(tracks, poses, horizon_s, tracks_name, poses_name)
-        return self.estimates()
+        return self.estimate_table()
+
+    def feed_log(self, tracks: pd.DataFrame, poses: pd.DataFrame, *,
+                 tracks_name: str = "tracks", poses_name: str = "poses") -> None:
+        """Add a whole log (or its last part): no later rows will come, and the poses must
+        not be empty (the rows :func:`estimate_from_logs` takes). Read the outcome with
+        :meth:`result_so_far`, :meth:`estimate_table`, :meth:`candidates` or
+        :meth:`solution`.
+
+        Raises
+        ------
+        observer.errors.ObserverInputError
+            Bad rows, no poses, or rows earlier than an earlier chunk's.
+        """
+        self._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
 
     def _feed(self, tracks: pd.DataFrame, poses: pd.DataFrame, horizon_s: float | None,
               tracks_name: str, poses_name: str, require_poses: bool = False) -> None:
@@ -300,15 +310,16 @@ class MovingObserver:
         assert self._cand is not None
         return self._cand, self._solution
 
-    def estimates(self, config: ObserverConfig | None = None) -> pd.DataFrame:
-        """Current estimates (:data:`ESTIMATE_COLUMNS`) of every row fed so far.
+    def estimate_table(self, config: ObserverConfig | None = None) -> pd.DataFrame:
+        """The estimates table (``estimates.csv`` rows, :data:`ESTIMATE_COLUMNS`) of every
+        row fed so far.
 
         ``config``: re-solve the same candidate windows under another exposure rule,
         interval or dispersion setting (fields of :data:`SOLVE_FIELDS` may differ; the
         others must equal this observer's).
         """
         if config is not None and config != self.config:
-            return self.under(config).estimates()
+            return self.under(config).estimate_table()
         s = self._solve()[1]
         cfg = self.config
         return estimate_rows(self.network, s.count, s.exposure_s, s.observations, s.phi, cfg,
@@ -317,6 +328,11 @@ class MovingObserver:
     def candidates(self) -> Candidates:
         """The candidate windows of every row fed so far."""
         return self._solve()[0]
+
+    def solution(self) -> Solution:
+        """What :func:`solve` derives from the candidate windows so far (exposures,
+        accepted windows, counts, phi)."""
+        return self._solve()[1]
 
     def observations(self) -> pd.DataFrame:
         """Accepted windows so far (:data:`OBSERVATION_COLUMNS`), in time order."""
@@ -350,8 +366,7 @@ class MovingObserver:
         ok = hw >= 0
         sw = sliding_windows(w.link[acc], t_bin, w.n[acc], s.tau[acc], n_links, centres,
                              cfg.profile_window_s, hw[ok], s.hit_unit[ok])
-        # the whole log's phi unless per link (a window's own units are fewer still)
-        phi = s.phi[sw.link] if cfg.dispersion_scope != "link" else sw.phi
+        phi = dispersion_rule(cfg.dispersion_scope).profile_phi(s.phi[sw.link], sw.phi)
         return profile_rows(self.geometry.link_ids, sw.link, sw.centre_s, sw.count,
                             sw.exposure_s, sw.observations, phi, cfg,
                             s.speed_log_var[sw.link],
@@ -390,16 +405,18 @@ class MovingObserver:
                                 self.compiled_min_windows)
         return other
 
-    def result(self) -> EstimateResult:
+    def result_so_far(self) -> EstimateResult:
         """Estimates, observations, profile and notes of every row fed so far."""
         cand, s = self._solve()
-        return EstimateResult(self.estimates(), self.observations(), self.profile(),
+        return EstimateResult(self.estimate_table(), self.observations(), self.profile(),
                               self.notes(), s.pooled_speed_mps, len(cand.windows),
                               s.link_speed_mps, s.phi)
 
-    def estimate(self, tracks: pd.DataFrame, poses: pd.DataFrame, **names: str
-                 ) -> EstimateResult:
-        """Estimate from a whole log, forgetting earlier rows (:func:`estimate_from_logs`)."""
+    def estimate_whole_log(self, tracks: pd.DataFrame, poses: pd.DataFrame, **names: str
+                           ) -> EstimateResult:
+        """The result of a whole log alone, under this observer's network and config
+        (:func:`estimate_from_logs`); the rows fed to this observer are neither used nor
+        changed."""
         return estimate_from_logs(self.network, tracks, poses, self.config,
                                   geometry=self.geometry, **names)
 
@@ -479,9 +496,9 @@ def estimate_many(
             # one solve per log: compile the independence loop only for a long log
             obs = MovingObserver(network, cfg, geometry=geometry,
                                  compiled_min_windows=COMPILED_MIN_WINDOWS)
-            obs._feed(tracks, poses, np.inf, tracks_name, poses_name, require_poses=True)
+            obs.feed_log(tracks, poses, tracks_name=tracks_name, poses_name=poses_name)
             fed.append(obs)
-            out[key] = obs.result()
+            out[key] = obs.result_so_far()
         else:
-            out[key] = obs.under(cfg).result()
+            out[key] = obs.under(cfg).result_so_far()
     return out

@@ -7,22 +7,35 @@ import sys
 import time
 from pathlib import Path
 
-from observer.config import INTERVAL_METHODS, SPEED_AVERAGES, ObserverConfig
+from campus_core.registry import Registry
+from observer.config import ObserverConfig
 from observer.detection import Detection
 from observer.errors import ObserverInputError
+from observer.interval_rules import INTERVAL_RULES
+from observer.speed_rules import SPEED_RULES
+
+
+def _choices_help(registry: Registry, default: str) -> str:
+    """``default D; NAME = SUMMARY, ...`` of every registered rule (``%`` escaped for
+    argparse)."""
+    rules = ", ".join(f"{e.name} = {e.summary.removesuffix(' (default)')}" if e.summary
+                      else e.name for e in registry.entries())
+    return f"default {default}; {rules}".replace("%", "%%")
 
 
 def add_estimator_arguments(parser: argparse.ArgumentParser) -> None:
     """The estimator's own flags (exposure rule, interval, old rules), for ``estimate``.
 
-    Their defaults are None: an absent flag keeps :class:`ObserverConfig`'s default.
+    Their defaults are None: an absent flag keeps :class:`ObserverConfig`'s default. The
+    rules' choices are the names registered when the parser is built
+    (:data:`observer.speed_rules.SPEED_RULES`, :data:`observer.interval_rules.INTERVAL_RULES`).
     """
-    parser.add_argument("--speed-average", choices=list(SPEED_AVERAGES), default=None,
-                        help="exposure rule: link (default: each link's own snapshot mean "
-                        "speed, shrunk toward the pooled one), pooled (one mean speed) or "
-                        "paper (harmonic mean of the window's speeds)")
-    parser.add_argument("--interval", choices=list(INTERVAL_METHODS), default=None,
-                        help="confidence interval (default jeffreys; garwood = the paper's)")
+    d = ObserverConfig()
+    parser.add_argument("--speed-average", choices=list(SPEED_RULES.names()), default=None,
+                        help="exposure rule: " + _choices_help(SPEED_RULES, d.speed_average))
+    parser.add_argument("--interval", choices=list(INTERVAL_RULES.names()), default=None,
+                        help="confidence interval: "
+                        + _choices_help(INTERVAL_RULES, d.interval))
     parser.add_argument("--detection", metavar="HITS/TOTAL|FILE.csv", default=None,
                         help="detection calibration of the tracks' perception (e.g. 214/237, "
                         "or a fusion run's detection.csv, binned by stretch length): rates "
@@ -71,12 +84,8 @@ def run_estimate(args: argparse.Namespace) -> int:
 def _run(args: argparse.Namespace) -> int:
     # the estimator's modules load scipy and pandas: only once there is work to do
     from observer.estimate import estimate_from_logs
-    from observer.io import (
-        write_estimates_csv,
-        write_figures,
-        write_observations_csv,
-        write_profile_csv,
-    )
+    from observer.estimate_figures import write_figures
+    from observer.io import write_estimates_csv, write_observations_csv, write_profile_csv
     from observer.logs import read_table
     from sumo_net.network import load_network
 

@@ -113,6 +113,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from observer.config import ObserverConfig
+from observer.speed_rules import ExposureSpeeds
 from observer.windows import Windows
 
 
@@ -232,21 +233,41 @@ def _all_units_var(units: SpeedUnits, pool: float) -> float:
     return float((w * (u - pool) ** 2).sum() / (big_w * (1.0 - 1.0 / m)))
 
 
-def exposure_speed(cand: Windows, cfg: ObserverConfig, units: SpeedUnits | None = None,
-                   n_links: int | None = None) -> np.ndarray:
-    """Speed that defines each candidate window's exposure and projection (m/s).
+class LinkSpeed:
+    """``"link"``: each link's own snapshot mean speed over the whole log, shrunk toward the
+    pooled speed by its credibility (:func:`link_speeds`); with ``ci_speed`` the interval
+    includes the speed's uncertainty."""
 
-    ``"pooled"``: the same :func:`pooled_speed` for every window. ``"link"``: the window's
-    link's :func:`link_speeds` (needs ``units``). ``"paper"``: the harmonic mean of the
-    window's own speeds; when n = 0 the expected speed, the arithmetic mean of all speeds
-    seen at earlier instants (prior speed before any).
-    """
-    if cfg.speed_average == "pooled":
-        return np.full(len(cand), pooled_speed(cand, cfg))
-    if cfg.speed_average == "link":
-        if units is None or n_links is None:
-            raise ValueError("the 'link' rule needs the walking units and the link count")
-        return link_speeds(cand, units, n_links, cfg).speed_mps[cand.link]
+    def speeds(self, windows: Windows, units: SpeedUnits, n_links: int,
+               cfg: ObserverConfig) -> ExposureSpeeds:
+        ls = link_speeds(windows, units, n_links, cfg)
+        log_var = ls.log_var if cfg.ci_speed else np.zeros(n_links)
+        return ExposureSpeeds(ls.speed_mps[windows.link], ls.speed_mps, log_var)
+
+
+class PooledSpeed:
+    """``"pooled"``: the same :func:`pooled_speed` for every window of every link."""
+
+    def speeds(self, windows: Windows, units: SpeedUnits, n_links: int,
+               cfg: ObserverConfig) -> ExposureSpeeds:
+        pool = pooled_speed(windows, cfg)
+        return ExposureSpeeds(np.full(len(windows), pool), np.full(n_links, pool),
+                              np.zeros(n_links))
+
+
+class PaperSpeed:
+    """``"paper"``: the harmonic mean of the window's own speeds; when n = 0 the expected
+    speed, the arithmetic mean of all speeds seen at earlier instants (prior speed before
+    any). No speed per link (NaN)."""
+
+    def speeds(self, windows: Windows, units: SpeedUnits, n_links: int,
+               cfg: ObserverConfig) -> ExposureSpeeds:
+        return ExposureSpeeds(paper_speed(windows, cfg), np.full(n_links, np.nan),
+                              np.zeros(n_links))
+
+
+def paper_speed(cand: Windows, cfg: ObserverConfig) -> np.ndarray:
+    """The paper's exposure speed of each candidate window (m/s; :class:`PaperSpeed`)."""
     order = np.argsort(cand.t_s, kind="stable")
     t = cand.t_s[order]
     cs_v = np.cumsum(cand.sum_speed[order])

@@ -33,14 +33,14 @@ from __future__ import annotations
 import numpy as np
 from scipy import special
 
-METHODS = ("garwood", "jeffreys", "midp", "score")
+from observer.interval_rules import IntervalRule, interval_rule
 
 
 def poisson_rate_interval(
     count: np.ndarray | float,
     exposure_s: np.ndarray | float,
     confidence: float = 0.9,
-    method: str = "garwood",
+    method: str | IntervalRule = "garwood",
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Poisson rate MLE ``N/T`` and a confidence interval, vectorised.
 
@@ -52,8 +52,10 @@ def poisson_rate_interval(
         Total exposures ``T_c`` (s, >= 0). Where it is 0 the rate and bounds are NaN.
     confidence : float
         Two-sided confidence level ``1 - alpha`` in (0, 1).
-    method : {"garwood", "jeffreys", "midp", "score"}
-        See the module docstring. ``"garwood"`` is the paper's eqs. 5-6.
+    method : str or IntervalRule
+        A name of :data:`observer.interval_rules.INTERVAL_RULES` (the built-ins
+        ``"garwood"``, ``"jeffreys"``, ``"midp"``, ``"score"``: see the module docstring;
+        ``"garwood"`` is the paper's eqs. 5-6) or a rule object.
 
     Returns
     -------
@@ -71,8 +73,7 @@ def poisson_rate_interval(
     """
     if not 0.0 < confidence < 1.0:
         raise ValueError(f"confidence must be in (0, 1), got {confidence}")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    rule = interval_rule(method)
     n = np.asarray(count, dtype=float)
     t = np.asarray(exposure_s, dtype=float)
     n, t = np.broadcast_arrays(n, t)
@@ -80,7 +81,7 @@ def poisson_rate_interval(
         raise ValueError("count and exposure_s must be >= 0")
     alpha = 1.0 - confidence
     ok = t > 0
-    lo_q, hi_q = mean_interval(n, alpha, method)
+    lo_q, hi_q = mean_interval(n, alpha, rule)
     with np.errstate(divide="ignore", invalid="ignore"):
         safe_t = np.where(ok, t, 1.0)
         rate = np.where(ok, n / safe_t, np.nan)
@@ -89,28 +90,67 @@ def poisson_rate_interval(
     return rate, lower, upper
 
 
-def mean_interval(n: np.ndarray, alpha: float, method: str) -> tuple[np.ndarray, np.ndarray]:
+def mean_interval(n: np.ndarray, alpha: float, method: str | IntervalRule
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """Interval for the Poisson mean given ``n`` counts (see the module docstring)."""
-    n = np.asarray(n, dtype=float)
-    pos = n > 0
-    safe = np.maximum(n, 1e-300)
-    if method == "garwood":
-        lo = np.where(pos, _gamma_ppf(alpha / 2.0, safe), 0.0)
-        hi = _gamma_ppf(1.0 - alpha / 2.0, n + 1.0)
-    elif method == "jeffreys":
-        lo = np.where(pos, _gamma_ppf(alpha / 2.0, n + 0.5), 0.0)
-        hi = _gamma_ppf(1.0 - alpha / 2.0, n + 0.5)
-    elif method == "midp":
+    lo, hi = interval_rule(method).mean_interval(np.asarray(n, dtype=float), alpha)
+    return np.asarray(lo, float), np.asarray(hi, float)
+
+
+class Garwood:
+    """The paper's exact central interval (eqs. 5-6)."""
+
+    def mean_interval(self, n: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:
+        pos = n > 0
+        lo = np.where(pos, _gamma_ppf(alpha / 2.0, np.maximum(n, 1e-300)), 0.0)
+        return lo, _gamma_ppf(1.0 - alpha / 2.0, n + 1.0)
+
+    def confidence_distribution(self, n: np.ndarray, mu: np.ndarray, upper: bool
+                                ) -> np.ndarray:
+        # P(N, mu) = Pr[X >= N] for the lower bound, P(N + 1, mu) = Pr[X > N] for the upper
+        return special.gammainc(n + 1.0 if upper else n, mu)
+
+
+class Jeffreys:
+    """Equal-tailed posterior interval under the Jeffreys prior mu^(-1/2)."""
+
+    def mean_interval(self, n: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:
+        lo = np.where(n > 0, _gamma_ppf(alpha / 2.0, n + 0.5), 0.0)
+        return lo, _gamma_ppf(1.0 - alpha / 2.0, n + 0.5)
+
+    def confidence_distribution(self, n: np.ndarray, mu: np.ndarray, upper: bool
+                                ) -> np.ndarray:
+        return special.gammainc(n + 0.5, mu)  # the posterior CDF of mu
+
+
+class MidP:
+    """Lancaster's mid-p exact interval."""
+
+    def mean_interval(self, n: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:
+        pos = n > 0
+        safe = np.maximum(n, 1e-300)
         lo = np.where(pos, _midp_root(safe, alpha / 2.0), 0.0)
         hi = np.where(pos, _midp_root(safe, 1.0 - alpha / 2.0), -np.log(alpha))
-    elif method == "score":
+        return lo, hi
+
+    def confidence_distribution(self, n: np.ndarray, mu: np.ndarray, upper: bool
+                                ) -> np.ndarray:
+        # P(0, mu) = 1 for mu > 0: Pr[X >= 0]
+        p0 = np.where(n > 0, special.gammainc(np.maximum(n, 1e-300), mu), 1.0)
+        return 0.5 * (p0 + special.gammainc(n + 1.0, mu))
+
+
+class Score:
+    """Wilson-type score interval."""
+
+    def mean_interval(self, n: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:
         z = float(special.ndtri(1.0 - alpha / 2.0))
         c = z * np.sqrt(n + z * z / 4.0)
-        lo = np.maximum(n + z * z / 2.0 - c, 0.0)
-        hi = n + z * z / 2.0 + c
-    else:
-        raise ValueError(f"unknown interval method {method!r}")
-    return np.asarray(lo, float), np.asarray(hi, float)
+        return np.maximum(n + z * z / 2.0 - c, 0.0), n + z * z / 2.0 + c
+
+    def confidence_distribution(self, n: np.ndarray, mu: np.ndarray, upper: bool
+                                ) -> np.ndarray:
+        return special.ndtr((mu - n) / np.sqrt(mu))
 
 
 def _gamma_ppf(p: float, a: np.ndarray) -> np.ndarray:

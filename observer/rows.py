@@ -14,7 +14,8 @@ import pandas as pd
 from scipy import special
 
 from observer.config import ObserverConfig
-from observer.detection import RowDetection, detected_rate_interval
+from observer.detected_interval import detected_rate_interval
+from observer.detection import RowDetection
 
 METHOD = "moving_observer"
 ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
@@ -42,7 +43,7 @@ def rate_columns(count: np.ndarray, exposure_s: np.ndarray, phi: np.ndarray,
     ``exposure_s / phi`` (quasi-Poisson, :mod:`observer.dispersion`); the rate is
     ``count / exposure_s`` either way. With ``cfg.detection`` the rate is divided by the
     detection probability and the interval widened for its uncertainty first
-    (:func:`observer.detection.detected_rate_interval`); ``detection`` (per row, from a
+    (:func:`observer.detected_interval.detected_rate_interval`); ``detection`` (per row, from a
     calibration binned by stretch length) takes the place of ``cfg.detection`` then.
 
     ``log_var`` (per row): variance of the log of a factor the rate is multiplied by

@@ -422,9 +422,9 @@ def estimator_study(
         lam = logs.link_rate_per_s * 60.0
         for names in groups.values():
             obs = MovingObserver(logs.network, configs[names[0]], geometry=geom)
-            obs._feed(logs.tracks, logs.poses, np.inf, "tracks", "poses")
+            obs.feed_log(logs.tracks, logs.poses)
             for name in names:
-                e = obs.estimates(configs[name])
+                e = obs.estimate_table(configs[name])
                 ok = e["exposure_s"].to_numpy() > 0
                 lo, hi = e["lower_per_min"].to_numpy(), e["upper_per_min"].to_numpy()
                 parts[name].append((e["rate_per_min"].to_numpy()[ok] / lam[ok],

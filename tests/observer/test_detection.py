@@ -6,9 +6,13 @@ import numpy as np
 import pytest
 from scipy import integrate, optimize, special, stats
 
-from observer.detection import Detection, detected_mean_interval, detected_rate_interval
+from observer.detected_interval import detected_mean_interval, detected_rate_interval
+from observer.detection import Detection
 from observer.errors import ObserverInputError
-from observer.poisson import METHODS, poisson_rate_interval
+from observer.poisson import poisson_rate_interval
+
+#: the built-in interval rules
+METHODS = ("garwood", "jeffreys", "midp", "score")
 
 COUNTS = np.array([0.0, 1.0, 3.0, 7.5, 50.0, 400.0])
 EXPO = np.array([600.0, 120.0, 0.0, 900.0, 3600.0, 7200.0])
@@ -132,7 +136,7 @@ def logs(mini_net):
 
 
 def test_calibration_of_perfect_tracks_is_all_hits(mini_net, logs) -> None:
-    from observer.detection import calibrate_detection
+    from observer.detection_calibration import calibrate_detection
     from observer.estimate import estimate_from_logs
 
     c = calibrate_detection(mini_net, logs.tracks, logs.tracks, logs.poses)
@@ -146,7 +150,7 @@ def test_calibration_finds_the_thinning(mini_net, logs) -> None:
     """Tracks of a random 70 % of the walkers: HITS/TOTAL is the kept share of the counted
     walkers, within 5 binomial sd (a walker is in one accepted window of a link, mostly).
     Dropping the truth side instead (calibrating truth against itself) would give 1."""
-    from observer.detection import calibrate_detection
+    from observer.detection_calibration import calibrate_detection
 
     ids = np.unique(logs.tracks["track_id"].to_numpy())
     keep = np.random.default_rng(5).random(len(ids)) < 0.7

@@ -9,14 +9,8 @@ import pytest
 from scipy import stats
 
 from observer.config import ObserverConfig
-from observer.detection import (
-    LENGTH_EDGES_M,
-    Detection,
-    RowDetection,
-    detected_mean_interval,
-    detected_rate_interval,
-    merge_bins,
-)
+from observer.detected_interval import detected_mean_interval, detected_rate_interval
+from observer.detection import LENGTH_EDGES_M, Detection, RowDetection, merge_bins
 from observer.errors import ObserverInputError
 
 
@@ -162,7 +156,7 @@ def test_row_detection_in_the_estimator(mini_net) -> None:
     cfg = replace(ObserverConfig(), detection=table)
     obs = MovingObserver(mini_net, cfg)
     obs.update(logs.tracks, logs.poses)
-    est = obs.estimates()
+    est = obs.estimate_table()
     ob = obs.observations()
     ob["short"] = (ob["x1_m"] - ob["x2_m"]) < 5.0
     seen = est[est["exposure_s"] > 0]
@@ -179,6 +173,6 @@ def test_row_detection_in_the_estimator(mini_net) -> None:
     one.update(logs.tracks, logs.poses)
     pooled = MovingObserver(mini_net, replace(cfg, detection=Detection(185, 220)))
     pooled.update(logs.tracks, logs.poses)
-    assert one.estimates().equals(pooled.estimates())
+    assert one.estimate_table().equals(pooled.estimate_table())
     assert one.profile().equals(pooled.profile())
-    assert isinstance(obs._solve()[1].detection, RowDetection)
+    assert isinstance(obs.solution().detection, RowDetection)

@@ -23,9 +23,12 @@ def logs(mini_net):
 
 def test_error_type_is_a_value_error():
     assert issubclass(ObserverInputError, ValueError)
-    with pytest.raises(ObserverInputError, match=r"'interval'.*'garwood'.*got 'wald'"):
+    with pytest.raises(ObserverInputError,
+                       match=r"^observer\.interval: expected one of 'garwood'.*got 'wald'$"):
         ObserverConfig(interval="wald")
-    with pytest.raises(ObserverInputError, match="'group_distance_m'"):
+    with pytest.raises(ObserverInputError,
+                       match=r"^observer\.group_distance_m: expected a number >= 0 \(m\), "
+                       r"got -1\.0$"):
         ObserverConfig(group_distance_m=-1.0)
 
 

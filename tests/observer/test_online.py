@@ -50,7 +50,7 @@ def test_chunks_equal_batch_after_every_chunk(mini_net, logs, cfg, velocities):
         pd.testing.assert_frame_equal(current, batch.estimates, check_exact=True)
         pd.testing.assert_frame_equal(obs.observations(), batch.observations,
                                       check_exact=True)
-    final = obs.result()
+    final = obs.result_so_far()
     pd.testing.assert_frame_equal(final.profile, batch.profile, check_exact=True)
     assert (final.estimates["count"] > 0).sum() >= 8
 
@@ -63,7 +63,7 @@ def test_many_small_chunks(mini_net, logs):
     for ct, cp, _ in _chunks(tr, po, edges):
         obs.update(ct, cp)
     batch = estimate_from_logs(mini_net, tr, po)
-    pd.testing.assert_frame_equal(obs.estimates(), batch.estimates, check_exact=True)
+    pd.testing.assert_frame_equal(obs.estimate_table(), batch.estimates, check_exact=True)
     pd.testing.assert_frame_equal(obs.observations(), batch.observations, check_exact=True)
 
 
@@ -80,10 +80,10 @@ def test_reestimating_the_same_windows_under_another_rule(mini_net, logs):
     obs = MovingObserver(mini_net)
     obs.update(tracks, poses)
     cfg = ObserverConfig(speed_average="paper", interval="garwood")
-    pd.testing.assert_frame_equal(obs.estimates(cfg),
+    pd.testing.assert_frame_equal(obs.estimate_table(cfg),
                                   estimate_from_logs(mini_net, tracks, poses, cfg).estimates)
     with pytest.raises(ValueError, match="shape the candidate windows"):
-        obs.estimates(ObserverConfig(range_m=10.0))
+        obs.estimate_table(ObserverConfig(range_m=10.0))
 
 
 def _assert_same_result(a, b):

@@ -2,7 +2,10 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from observer.poisson import METHODS, poisson_rate_interval
+from observer.poisson import poisson_rate_interval
+
+#: the built-in interval rules
+METHODS = ("garwood", "jeffreys", "midp", "score")
 
 
 @pytest.mark.parametrize(
