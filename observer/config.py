@@ -23,6 +23,10 @@ UNKNOWN_TOLERANCE_M = 5.0
 class ObserverConfig:
     """Parameters of the sensing region, map matching and the moving observer.
 
+    Every field declares its unit, range or choices and source (:func:`campus_core.fields.param`)
+    and is checked by :func:`campus_core.fields.check_fields`; the rule fields' choices are
+    the names registered at the time of the check.
+
     Attributes
     ----------
     range_m : float
@@ -70,8 +74,9 @@ class ObserverConfig:
     band_cap_m : float or None
         Largest default band (m). None (default): the sensing range, since no sensor sees a
         walker farther than R from it. Links whose half-width exceeds it are named in a note.
-    speed_average : {"link", "pooled", "paper"}
-        Exposure rule (:mod:`observer.exposure`). ``"link"`` (default): tau = d_obs / the
+    speed_average : str
+        Exposure rule, a name of :data:`observer.speed_rules.SPEED_RULES`; the built-ins
+        are derived in :mod:`observer.exposure`. ``"link"`` (default): tau = d_obs / the
         link's own snapshot mean speed over the whole log, shrunk toward the pooled speed by
         its credibility. ``"pooled"``: one arithmetic mean of all snapshot speeds.
         ``"paper"``: d_obs / harmonic mean of the window's own speeds (expected speed when
@@ -93,8 +98,9 @@ class ObserverConfig:
     prior_speed_mps : float
         Expected walking speed used before (or without) any observed speed (m/s); one
         pseudo-sample of the pooled mean. Assumption: 1.4 m/s, a typical free walking speed.
-    interval : {"garwood", "jeffreys", "midp", "score"}
-        Confidence interval of the Poisson rate (:func:`observer.poisson.poisson_rate_interval`).
+    interval : str
+        Confidence interval of the Poisson rate, a name of
+        :data:`observer.interval_rules.INTERVAL_RULES` (built-ins in :mod:`observer.poisson`).
         ``"garwood"`` is the paper's exact central interval (eqs. 5-6). Default
         ``"jeffreys"``: of the four the narrowest that holds 0.87-0.93 coverage at nominal
         0.90 in the synthetic study (plain world 1 h: 0.907, Garwood 0.922 and 3 % wider;
@@ -103,8 +109,10 @@ class ObserverConfig:
         Widen the interval by the observed overdispersion of N_c (a walker counted in several
         accepted windows, walkers arriving in groups; :mod:`observer.dispersion`). Default
         True; False gives the paper's eqs. 5-6 as they stand.
-    dispersion_scope : {"shrunk", "network", "link"}
-        Whose walking units estimate phi (:func:`observer.dispersion.dispersion`): default
+    dispersion_scope : str
+        Whose walking units estimate phi, a name of
+        :data:`observer.dispersion_rules.DISPERSION_RULES`
+        (:func:`observer.dispersion.dispersion`): default
         ``"shrunk"``, each link's own units with ``dispersion_prior_hits`` pseudo-hits at the
         network's phi; ``"network"`` one phi from every link's units; ``"link"`` each link's
         own alone (the rule before). The whole log's phi also widens the time profile
@@ -147,17 +155,17 @@ class ObserverConfig:
 
     range_m: float = param(
         20.0, unit="m", range=POSITIVE, doc="Sensing radius R.",
-        source="paper: sec. V, 20 m radius, as determined from testing of the MOD sensors")
+        source="paper: sec. V-B, 20 m radius, as determined from testing of the MOD sensors")
     fov_deg: float = param(
         160.0, unit="deg", range=Interval(0, 360, "right"),
         doc="Sensing field of view F, centred on the heading.",
-        source="paper: sec. V, 160 deg field of view of the MOD sensors")
+        source="paper: sec. V-B, 160 deg field of view of the MOD sensors")
     mount_offset_m: tuple[float, float] = param(
         (0.0, 0.0), unit="m", doc="Sensor position (forward, left) in the vehicle frame.",
         source="setting: the vehicle's sensor mount; default at the pose")
     confidence: float = param(
         0.9, unit="", range=OPEN_UNIT, doc="Two-sided confidence level of the intervals.",
-        source="paper: sec. V, 90 % confidence intervals (Figs. 5-7)")
+        source="paper: sec. V-B, 90 % confidence intervals (Figs. 5-7)")
     obs_rate_hz: float = param(
         2.0, unit="Hz", range=POSITIVE, doc="Observation instants per second.",
         source="assumption: 2 instants per second; not derived here")
@@ -245,7 +253,7 @@ class ObserverConfig:
         source="assumption: 1 s; not derived here")
     profile_window_s: float = param(
         600.0, unit="s", range=POSITIVE, doc="Width of the time profile's sliding window.",
-        source="paper: sec. V, Fig. 5, rates from data within a 10 minute interval")
+        source="paper: sec. V-B, Fig. 5, rates from data within a 10 minute interval")
     profile_step_s: float = param(
         60.0, unit="s", range=POSITIVE, doc="Spacing of the time profile's points.",
         source="setting: one point a minute")
