@@ -1,5 +1,9 @@
 r"""Exposure rules: which speed turns an observed stretch into a window's exposure tau.
 
+The rules are :class:`LinkSpeed` (``"link"``), :class:`PooledSpeed` (``"pooled"``) and
+:class:`PaperSpeed` (``"paper"``), registered by those names in
+:data:`observer.speed_rules.SPEED_RULES`; below is why they are what they are.
+
 Why the paper's exposure is biased, and the unbiased one
 --------------------------------------------------------
 Walkers enter a link as a Poisson process of rate lambda, each with an independent speed V

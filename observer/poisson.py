@@ -4,7 +4,9 @@ Rates are in 1/s inside the package; callers convert to per minute at the edge.
 
 With N counts in exposure T the MLE is N / T and an interval for the mean mu = lambda T,
 divided by T, is an interval for lambda. The methods (Brown, Cai & DasGupta 2003, Ann.
-Statist. 31(1) 160-201, and Garwood 1936, Biometrika 28 437-442):
+Statist. 31(1) 160-201, and Garwood 1936, Biometrika 28 437-442), each a rule class below
+(:class:`Garwood`, :class:`Jeffreys`, :class:`MidP`, :class:`Score`) registered by its name
+in :data:`observer.interval_rules.INTERVAL_RULES`:
 
 ``"garwood"`` (the paper's, exact central)
     lower = G^-1(alpha/2; N), upper = G^-1(1 - alpha/2; N + 1), G^-1(p; a) the quantile of
