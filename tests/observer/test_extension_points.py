@@ -4,6 +4,8 @@ contracts (each interval rule's bounds are the roots of its own confidence distr
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -218,3 +220,18 @@ def test_a_dispersion_rule_object_is_used_as_it_is():
     np.testing.assert_array_equal(dispersion(link, hit_window, hit_unit, 2, Twice()), 2.0)
     with pytest.raises(ValueError, match="unknown dispersion scope 'nope'; known: shrunk"):
         dispersion(link, hit_window, hit_unit, 2, "nope")
+
+
+def test_every_config_field_declares_unit_source_and_what_it_allows():
+    from campus_core.fields import SOURCE_KINDS, spec_of, walk
+
+    rows = list(walk(ObserverConfig))
+    assert len(rows) == len(dataclasses.fields(ObserverConfig))
+    for row in rows:
+        assert row.spec is not None and row.spec.source_kind in SOURCE_KINDS, row.key
+        if row.type.startswith("number"):
+            assert (row.spec.range is not None and row.spec.unit != "") or row.key in (
+                "confidence", "speed_credibility_k", "dispersion_prior_hits"), row.key
+    for name, reg in (("speed_average", SPEED_RULES), ("interval", INTERVAL_RULES),
+                      ("dispersion_scope", DISPERSION_RULES)):
+        assert spec_of(ObserverConfig, name).choices is reg
