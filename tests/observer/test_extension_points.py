@@ -230,8 +230,9 @@ def test_every_config_field_declares_unit_source_and_what_it_allows():
     for row in rows:
         assert row.spec is not None and row.spec.source_kind in SOURCE_KINDS, row.key
         if row.type.startswith("number"):
-            assert (row.spec.range is not None and row.spec.unit != "") or row.key in (
-                "confidence", "speed_credibility_k", "dispersion_prior_hits"), row.key
+            assert row.spec.range is not None, row.key
+            dimensionless = ("confidence", "speed_credibility_k", "dispersion_prior_hits")
+            assert (row.spec.unit == "") == (row.key in dimensionless), row.key
     for name, reg in (("speed_average", SPEED_RULES), ("interval", INTERVAL_RULES),
                       ("dispersion_scope", DISPERSION_RULES)):
         assert spec_of(ObserverConfig, name).choices is reg
