@@ -19,36 +19,29 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fusion.camera_constants import (
+    AGENT_NONPEDESTRIAN,
+    AGENT_PEDESTRIAN,
+    BOX_FALSE,
+    BOX_LOOKALIKE,
+    FALSE_BOX_RANGE_M,
+    MAX_EDGE_ANGLE_RAD,
+    MIN_TARGET_RANGE_M,
+    MIN_VISIBLE_RAYS,
+    TARGET_CLEARANCE_M,
+    VISIBILITY_RAY_FRACTIONS,
+)
 from fusion.config import CameraConfig
 from fusion.frames import mount_xy, wrap_angle
 from fusion.raycast import _circle_t, _segment_t
+from fusion.sensors import BearingBoxes, Measurement, SensorBuild, SensorFrames, WorldState
 
-#: Box truth codes besides person row indices (>= 0).
-BOX_FALSE = -1
-BOX_LOOKALIKE = -2
-#: Agent kinds a perception is given with its persons: walkers, and moving non-pedestrians
-#: (cyclists) that the LIDAR sees like a walker and the person detector mostly rejects.
-AGENT_PEDESTRIAN = 0
-AGENT_NONPEDESTRIAN = 1
-
-#: Targets closer to the camera centre than this are not imaged (m): the silhouette would
-#: fill the frame and the tangent construction degenerates (our choice).
-MIN_TARGET_RANGE_M = 0.5
-#: Visibility is tested along three rays per target, at these fractions of the silhouette's
-#: angular half-width (left part, centre, right part); a target is visible if at least
-#: ``MIN_VISIBLE_RAYS`` of them reach it (our choice: a half-occluded person is still detected).
-VISIBILITY_RAY_FRACTIONS = (-0.8, 0.0, 0.8)
-MIN_VISIBLE_RAYS = 2
-#: A visibility ray ends this far before the target point, so the target's own surface never
-#: counts as an occluder (m).
-TARGET_CLEARANCE_M = 0.05
-#: Box edges must lie within this angle of the optical axis (rad), just inside 90 deg, so that
-#: ``tan`` of the edge bearing stays finite.
-MAX_EDGE_ANGLE_RAD = np.pi / 2.05
-#: False-positive boxes get the width of a person at a range drawn uniformly from this interval
-#: (m) (our choice: spans the detector's working range).
-FALSE_BOX_RANGE_M = (4.0, 25.0)
-
+__all__ = [
+    "AGENT_NONPEDESTRIAN", "AGENT_PEDESTRIAN", "BOX_FALSE", "BOX_LOOKALIKE", "FALSE_BOX_RANGE_M",
+    "MAX_EDGE_ANGLE_RAD", "MIN_TARGET_RANGE_M", "MIN_VISIBLE_RAYS", "TARGET_CLEARANCE_M",
+    "VISIBILITY_RAY_FRACTIONS", "Boxes", "Calibration", "CameraRig", "CameraSensor",
+    "DetectorStreaks", "markov_states",
+]
 
 @dataclass(frozen=True)
 class Calibration:
@@ -338,8 +331,9 @@ class CameraRig:
         if self.compiled:
             from fusion.kernels.camera import detect
 
-            return detect(self, true_pose, believed_pose, person_frame, person_xy, segments,
-                          lookalike_xy, rng, noise, body_radius_m, person_scale, lookalike_p)
+            return Boxes(*detect(self, true_pose, believed_pose, person_frame, person_xy,
+                                 segments, lookalike_xy, rng, noise, body_radius_m,
+                                 person_scale, lookalike_p))
         cal = self.calibration
         true_pose = np.asarray(true_pose, float).reshape(-1, 3)
         believed_pose = np.asarray(believed_pose, float).reshape(-1, 3)
@@ -464,3 +458,78 @@ class CameraRig:
         b = np.arctan((c.width_px / 2.0 - u_px) / c.fx_px)
         bearing = wrap_angle(p[:, 2:3] + self._yaw[camera][:, None] + b)
         return origin, bearing
+
+
+class CameraSensor:
+    """The :class:`CameraRig` and its detector as a sensor of the pipeline
+    (:class:`fusion.sensors.Sensor`).
+
+    Boxes are made with the true pose and calibration and turned into bearings with the
+    believed pose and the nominal calibration; lookalike clutter fires, moving
+    non-pedestrians are mostly rejected, and agents may be missed in streaks
+    (:class:`DetectorStreaks`).
+
+    Parameters
+    ----------
+    rig : CameraRig
+        The cameras and detector (with their calibration and noise generator).
+    streaks : DetectorStreaks, optional
+        The detector's miss and false-positive streaks (default: none, whatever the camera
+        config says).
+    body_radius_m : float
+        Radius persons occlude with (m): the LIDAR's body circle.
+    """
+
+    def __init__(self, rig: CameraRig, streaks: DetectorStreaks | None = None,
+                 body_radius_m: float = 0.22) -> None:
+        self.rig = rig
+        self.streaks = streaks
+        self.body_radius_m = body_radius_m
+        c = rig.config
+        self.rate_hz = float(c.rate_hz)
+        self.reach_m = float(c.max_range_m)
+        self.mount_xy_m = (float(c.mount_x_m), float(c.mount_y_m))
+
+    @classmethod
+    def build(cls, build: SensorBuild) -> CameraSensor:
+        """The registry's ``"camera"``: ``[perception.fusion.camera]``; its calibration error
+        and streaks draw from two further children of the perception's root, in that order."""
+        config = build.config
+        r_cal, r_streak = build.spawn(2)
+        calibration = (Calibration.draw(config.camera, r_cal) if config.noise
+                       else Calibration.exact(len(config.camera.yaws_deg)))
+        return cls(CameraRig(config.camera, calibration, build.rng, compiled=build.compiled),
+                   DetectorStreaks(config.camera, r_streak) if config.noise else None,
+                   config.lidar.body_radius_m)
+
+    @property
+    def calibration(self) -> Calibration:
+        """The rig's true-minus-nominal calibration."""
+        return self.rig.calibration
+
+    def measure(self, state: WorldState, frames: SensorFrames) -> Measurement:
+        """Boxes of ``frames`` (none, and no draws, without frames)."""
+        if not len(frames.t_s):
+            return Measurement()
+        cc = self.rig.config
+        world = state.world
+        look = world.circles[world.lookalike, :2]
+        bld = world.segments[: world.n_building_segments]
+        scale, look_p = None, None
+        if state.noise:
+            nonped = state.person_kind != AGENT_PEDESTRIAN
+            if nonped.any():
+                scale = np.where(nonped[frames.person_row], cc.nonpedestrian_accept_prob, 1.0)
+            if self.streaks is not None:
+                if self.streaks.misses:
+                    miss = self.streaks.miss(state.person_id,
+                                             len(frames.t_s))[frames.person_row,
+                                                              frames.person_frame]
+                    scale = np.where(miss, 0.0, 1.0 if scale is None else scale)
+                look_p = self.streaks.fire_prob(world.circle_id[world.lookalike],
+                                                len(frames.t_s))
+        boxes = self.rig.detect(frames.pose, frames.pose + frames.pose_error,
+                                frames.person_frame, frames.person_xy, bld, look, None,
+                                state.noise, self.body_radius_m, scale, look_p)
+        return Measurement(boxes=BearingBoxes(frames.t_s, boxes.frame, boxes.origin_xy,
+                                              boxes.bearing_rad))

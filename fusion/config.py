@@ -1,15 +1,19 @@
 """Frozen dataclass configs of the perception pipeline.
 
-Every field carries its unit in its name and a one-line doc; ``__post_init__`` validates and
-raises :class:`fusion.errors.FusionConfigError` with one line naming the field and what was
-expected. The scenario loader (``campus_scenario.config``) builds the tree from the
-``[perception.fusion]`` TOML table like every other section: unknown keys and wrong types
-are refused there, naming the key and the allowed ones.
+Every field is declared with :func:`campus_core.fields.param`: its unit, its range or
+choices, where its value comes from and a one-line doc beside its default.
+``__post_init__`` checks the declarations with :func:`campus_core.fields.check_fields` and
+then the rules between fields; both raise :class:`fusion.errors.FusionConfigError` with one
+line naming the field and what was expected (``"lidar.rate_hz: expected a number > 0 (Hz),
+got -1"``) and the field's dotted path in ``field``. The scenario loader
+(``campus_scenario.config``) builds the tree from the ``[perception.fusion]`` TOML table
+like every other section: unknown keys and wrong types are refused there, naming the key and
+the allowed ones.
 
 Defaults follow the paper (section III-A: SICK LMS151 at 50 Hz, 270 deg, 0.5 deg, 50 m;
 three 640x360 cameras at 30 fps covering about 160 deg); values the paper does not give
 (noise levels, detector model, Dynamic Means parameters, DF sigma) are our choices and are
-marked as such.
+marked as such (source ``"assumption: ..."``).
 """
 
 from __future__ import annotations
@@ -17,63 +21,89 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from campus_core.fields import (
+    NON_NEGATIVE,
+    POSITIVE,
+    PROBABILITY,
+    Interval,
+    check_fields,
+    param,
+)
 from fusion.errors import FusionConfigError
+from fusion.sensors import SENSORS
+
+#: Any finite number (mount offsets may have either sign).
+ANY = Interval()
+#: A yaw angle (deg).
+YAW_DEG = Interval(-180.0, 180.0)
+
+
+def _error(message: str) -> FusionConfigError:
+    """The error of :func:`campus_core.fields.check_fields`'s message ``"<field>: expected
+    ..."``, with ``field`` set to the dotted path before the colon."""
+    return FusionConfigError(message, field=message.split(": ", 1)[0])
 
 
 def _bad(name: str, expected: str) -> FusionConfigError:
-    """The error for field ``name`` (dotted path): ``"<name> <expected>"``."""
-    return FusionConfigError(f"{name} {expected}", field=name)
-
-
-def _pos(name: str, value: float, allow_zero: bool = False) -> None:
-    ok = value >= 0 if allow_zero else value > 0
-    if not (ok and math.isfinite(value)):
-        want = ">= 0" if allow_zero else "> 0"
-        raise _bad(name, f"must be a finite number {want}, got {value!r}")
-
-
-def _prob(name: str, value: float) -> None:
-    if not (0.0 <= value <= 1.0):
-        raise _bad(name, f"must be a probability in [0, 1], got {value!r}")
+    """The error for a rule between fields of ``name`` (dotted path), worded like the
+    declared checks: ``"<name>: expected <expected>"``."""
+    return FusionConfigError(f"{name}: expected {expected}", field=name)
 
 
 @dataclass(frozen=True)
 class LidarConfig:
     """Hood-mounted 2D LIDAR (SICK LMS151-like)."""
 
-    rate_hz: float = 50.0
+    rate_hz: float = param(50.0, unit="Hz", range=POSITIVE,
+                           source="paper: section III-A, SICK LMS151 at 50 Hz",
+                           doc="Scan rate.")
     """Scan rate (Hz)."""
-    fov_deg: float = 270.0
+    fov_deg: float = param(270.0, unit="deg", range=Interval(0.0, 360.0, "right"),
+                           source="paper: section III-A, 270 deg field of view",
+                           doc="Field of view, centred on the vehicle heading.")
     """Field of view, centred on the vehicle heading (deg)."""
-    resolution_deg: float = 0.5
+    resolution_deg: float = param(0.5, unit="deg", range=POSITIVE,
+                                  source="paper: section III-A, 0.5 deg resolution",
+                                  doc="Beam spacing.")
     """Beam spacing (deg)."""
-    max_range_m: float = 50.0
+    max_range_m: float = param(50.0, unit="m", range=POSITIVE,
+                               source="paper: section III-A, 50 m range",
+                               doc="Maximum range.")
     """Maximum range (m)."""
-    range_sigma_m: float = 0.02
+    range_sigma_m: float = param(0.02, unit="m", range=NON_NEGATIVE,
+                                 source="assumption: our choice (LMS151 datasheet: 12 mm "
+                                        "typical)",
+                                 doc="Range noise standard deviation.")
     """Range noise standard deviation (m); our choice (LMS151 datasheet: 12 mm typical)."""
-    dropout_prob: float = 0.01
+    dropout_prob: float = param(0.01, unit="", range=PROBABILITY,
+                                source="assumption: our choice",
+                                doc="Probability that a beam returns nothing.")
     """Probability that a beam returns nothing (our choice)."""
-    mount_x_m: float = -0.2
+    mount_x_m: float = param(-0.2, unit="m", range=ANY,
+                             source="assumption: on the hood, just behind the front bumper",
+                             doc="Mount position along the vehicle axis from the front "
+                                 "bumper (+ forward).")
     """Mount position along the vehicle axis relative to the front bumper (m, + forward)."""
-    mount_y_m: float = 0.0
+    mount_y_m: float = param(0.0, unit="m", range=ANY,
+                             source="assumption: on the vehicle axis",
+                             doc="Mount position to the left of the vehicle axis.")
     """Mount position to the left of the vehicle axis (m)."""
-    body: str = "circle"
+    body: str = param("circle", unit="", choices=("circle", "legs"),
+                      source="assumption: the beam plane cuts a pedestrian at torso/hip "
+                             "height",
+                      doc="Pedestrian shape seen by the beam plane.")
     """Pedestrian shape seen by the beam plane: ``"circle"`` (torso/hips) or ``"legs"``."""
-    body_radius_m: float = 0.22
+    body_radius_m: float = param(0.22, unit="m", range=POSITIVE,
+                                 source="assumption: our choice, adult torso/hips",
+                                 doc="Radius of the pedestrian body circle.")
     """Radius of the pedestrian body circle (m)."""
-    leg_radius_m: float = 0.07
+    leg_radius_m: float = param(0.07, unit="m", range=POSITIVE,
+                                source="assumption: our choice, adult leg",
+                                doc="Radius of one leg (body = \"legs\").")
     """Radius of one leg (m), ``body = "legs"``."""
 
     def __post_init__(self) -> None:
-        for n in ("rate_hz", "fov_deg", "resolution_deg", "max_range_m", "body_radius_m",
-                  "leg_radius_m"):
-            _pos(f"lidar.{n}", getattr(self, n))
-        _pos("lidar.range_sigma_m", self.range_sigma_m, allow_zero=True)
-        _prob("lidar.dropout_prob", self.dropout_prob)
-        if self.fov_deg > 360:
-            raise _bad("lidar.fov_deg", f"must be <= 360, got {self.fov_deg}")
-        if self.body not in ("circle", "legs"):
-            raise _bad("lidar.body", f"must be 'circle' or 'legs', got {self.body!r}")
+        check_fields(self, "lidar", _error)
 
     @property
     def n_beams(self) -> int:
@@ -85,96 +115,157 @@ class LidarConfig:
 class CameraConfig:
     """The camera rig: identical pinhole cameras at different yaws (Logitech C920-like)."""
 
-    rate_hz: float = 30.0
+    rate_hz: float = param(30.0, unit="Hz", range=POSITIVE,
+                           source="paper: section III-A, cameras at 30 fps",
+                           doc="Frame rate.")
     """Frame rate (Hz)."""
-    width_px: int = 640
+    width_px: int = param(640, unit="px", range=POSITIVE,
+                          source="paper: section III-A, 640x360 images", doc="Image width.")
     """Image width (px)."""
-    height_px: int = 360
+    height_px: int = param(360, unit="px", range=POSITIVE,
+                           source="paper: section III-A, 640x360 images", doc="Image height.")
     """Image height (px)."""
-    hfov_deg: float = 70.0
+    hfov_deg: float = param(70.0, unit="deg", range=Interval(0.0, 180.0, "neither"),
+                            source="assumption: a Logitech C920-like lens",
+                            doc="Horizontal field of view of one camera.")
     """Horizontal field of view of one camera (deg); fx = (width/2) / tan(hfov/2)."""
-    yaws_deg: tuple[float, ...] = (55.0, 0.0, -55.0)
+    yaws_deg: tuple[float, ...] = param((55.0, 0.0, -55.0), unit="deg", range=YAW_DEG,
+                                        source="assumption: three cameras covering about "
+                                               "180 deg at the front and sides (the paper: "
+                                               "160 deg)",
+                                        doc="Mount yaw of each camera relative to the "
+                                            "vehicle heading (CCW).")
     """Mount yaw of each camera relative to the vehicle heading (deg, CCW); default covers
     about 180 deg at the front and sides (the paper: 160 deg)."""
-    mount_x_m: float = -1.0
+    mount_x_m: float = param(-1.0, unit="m", range=ANY,
+                             source="assumption: on the roof front edge",
+                             doc="Camera position along the axis from the front bumper "
+                                 "(+ forward).")
     """Camera position along the axis relative to the front bumper (m, + forward)."""
-    mount_y_m: float = 0.0
+    mount_y_m: float = param(0.0, unit="m", range=ANY,
+                             source="assumption: on the vehicle axis",
+                             doc="Camera position to the left of the axis.")
     """Camera position to the left of the axis (m)."""
-    person_height_m: float = 1.7
+    person_height_m: float = param(1.7, unit="m", range=POSITIVE,
+                                   source="assumption: our choice, adult height",
+                                   doc="Pedestrian height used for the box height.")
     """Pedestrian height used for the box height (m)."""
-    person_halfwidth_m: float = 0.25
+    person_halfwidth_m: float = param(0.25, unit="m", range=POSITIVE,
+                                      source="assumption: our choice, adult shoulder "
+                                             "half-width",
+                                      doc="Half-width of a pedestrian silhouette; also the "
+                                          "cluster half-width in eq. 1.")
     """Half-width of a pedestrian silhouette (m); also the cluster half-width in eq. 1."""
-    max_range_m: float = 30.0
+    max_range_m: float = param(30.0, unit="m", range=POSITIVE,
+                               source="assumption: our choice, the detector's working range",
+                               doc="Detections beyond this range never happen.")
     """Detections beyond this range never happen (m)."""
-    detect_prob_near: float = 0.9
+    detect_prob_near: float = param(0.9, unit="", range=PROBABILITY,
+                                    source="assumption: our choice",
+                                    doc="Detection probability of a visible pedestrian at "
+                                        "short range.")
     """Detection probability of a visible pedestrian at short range (our choice)."""
-    detect_range50_m: float = 18.0
+    detect_range50_m: float = param(18.0, unit="m", range=POSITIVE,
+                                    source="assumption: our choice",
+                                    doc="Range where the detection probability has fallen to "
+                                        "half of detect_prob_near.")
     """Range where the detection probability has fallen to half of ``detect_prob_near`` (m)."""
-    detect_range_scale_m: float = 3.0
+    detect_range_scale_m: float = param(3.0, unit="m", range=POSITIVE,
+                                        source="assumption: our choice",
+                                        doc="Width of the logistic fall-off of detection "
+                                            "probability with range.")
     """Width of the logistic fall-off of detection probability with range (m)."""
-    pixel_sigma_px: float = 3.0
+    pixel_sigma_px: float = param(3.0, unit="px", range=NON_NEGATIVE,
+                                  source="assumption: our choice",
+                                  doc="Noise on each box edge.")
     """Noise on each box edge (px)."""
-    false_boxes_per_frame: float = 0.1
+    false_boxes_per_frame: float = param(0.1, unit="1/frame", range=NON_NEGATIVE,
+                                         source="assumption: our choice",
+                                         doc="Mean number of false-positive boxes per camera "
+                                             "frame at random columns.")
     """Mean number of false-positive boxes per camera frame at random columns."""
-    lookalike_prob: float = 0.03
+    lookalike_prob: float = param(0.03, unit="", range=PROBABILITY,
+                                  source="assumption: our choice, VeryFast-style detectors "
+                                         "fire on pedestrian-like shapes",
+                                  doc="Fraction of camera frames in which a visible "
+                                      "pedestrian-like clutter object gives a false box.")
     """Fraction of camera frames in which a visible pedestrian-like clutter object (tree,
     pole) gives a false box (our choice: VeryFast-style detectors fire on such shapes)."""
-    lookalike_streak_frames: float = 0.0
+    lookalike_streak_frames: float = param(0.0, unit="frames", range=NON_NEGATIVE,
+                                           source="assumption: a detector's response to a "
+                                                  "fixed object changes only as the view "
+                                                  "changes",
+                                           doc="Mean length of a lookalike's firing streak "
+                                               "(0: independent frames; else >= 1).")
     """Mean length of a lookalike's firing streak (camera frames). 0: it fires independently
     in each frame with ``lookalike_prob``; >= 1: each lookalike is a two-state Markov chain
     (quiet/firing) with P(firing -> firing) = 1 - 1/L and P(quiet -> firing) chosen so that it
     fires in a fraction ``lookalike_prob`` of frames, the same in every camera that sees it
     (our assumption: a detector's response to a fixed object changes only as the view
     changes, so its false boxes come in runs)."""
-    miss_enter_prob: float = 0.0
+    miss_enter_prob: float = param(0.0, unit="", range=PROBABILITY,
+                                   source="assumption: off by default (misses independent "
+                                          "frame to frame)",
+                                   doc="P(hit -> miss) per camera frame of an agent's "
+                                       "detector chain.")
     """P(hit -> miss) per camera frame of a per-agent two-state Markov chain: in the miss
     state the detector does not see the agent at all (pose, clothing, contrast); in the hit
     state the range model applies. 0: no miss streaks (misses independent frame to frame)."""
-    miss_stay_prob: float = 0.0
+    miss_stay_prob: float = param(0.0, unit="", range=PROBABILITY,
+                                  source="assumption: off by default",
+                                  doc="P(miss -> miss) per camera frame.")
     """P(miss -> miss) per camera frame; mean miss streak 1 / (1 - p) frames."""
-    nonpedestrian_accept_prob: float = 0.2
+    nonpedestrian_accept_prob: float = param(0.2, unit="", range=PROBABILITY,
+                                             source="assumption: a rider is a person half "
+                                                    "hidden by the bicycle; detectors "
+                                                    "trained on walkers fire on some riders",
+                                             doc="Factor on the detection probability of a "
+                                                 "moving non-pedestrian (a cyclist).")
     """Factor on the detection probability of a moving non-pedestrian (a cyclist): the person
     detector rejects it in the other 1 - p of the frames (our assumption: a rider is a person
     half hidden by the bicycle; detectors trained on walkers fire on some riders)."""
-    calib_yaw_sigma_deg: float = 1.5
+    calib_yaw_sigma_deg: float = param(1.5, unit="deg", range=NON_NEGATIVE,
+                                       source="assumption: our choice",
+                                       doc="Standard deviation of each camera's extrinsic "
+                                           "yaw error, drawn once per run.")
     """Standard deviation of each camera's extrinsic yaw error, drawn once per run (deg)."""
-    calib_yaw_offset_deg: tuple[float, ...] = ()
+    calib_yaw_offset_deg: tuple[float, ...] = param((), unit="deg", range=YAW_DEG,
+                                                    source="setting: a fixed calibration "
+                                                           "error to study (none by "
+                                                           "default)",
+                                                    doc="Fixed extrinsic yaw error per camera "
+                                                        "added to the random one; empty: "
+                                                        "none.")
     """Fixed extrinsic yaw error per camera added to the random one (deg); empty: none."""
-    calib_xy_sigma_m: float = 0.05
+    calib_xy_sigma_m: float = param(0.05, unit="m", range=NON_NEGATIVE,
+                                    source="assumption: our choice",
+                                    doc="Standard deviation of each camera's extrinsic "
+                                        "position error, once per run.")
     """Standard deviation of each camera's extrinsic position error, once per run (m)."""
-    calib_focal_rel_sigma: float = 0.02
+    calib_focal_rel_sigma: float = param(0.02, unit="", range=NON_NEGATIVE,
+                                         source="assumption: our choice",
+                                         doc="Relative standard deviation of the intrinsic "
+                                             "focal-length error, once per run.")
     """Relative standard deviation of the intrinsic focal-length error, once per run."""
 
     def __post_init__(self) -> None:
-        for n in ("rate_hz", "hfov_deg", "person_height_m", "person_halfwidth_m",
-                  "max_range_m", "detect_range50_m", "detect_range_scale_m"):
-            _pos(f"camera.{n}", getattr(self, n))
-        for n in ("pixel_sigma_px", "false_boxes_per_frame", "calib_yaw_sigma_deg",
-                  "calib_xy_sigma_m", "calib_focal_rel_sigma"):
-            _pos(f"camera.{n}", getattr(self, n), allow_zero=True)
-        for n in ("detect_prob_near", "lookalike_prob", "miss_enter_prob", "miss_stay_prob",
-                  "nonpedestrian_accept_prob"):
-            _prob(f"camera.{n}", getattr(self, n))
+        check_fields(self, "camera", _error)
         L = self.lookalike_streak_frames
-        if not (L == 0 or (L >= 1 and math.isfinite(L))):
-            raise _bad("camera.lookalike_streak_frames", f"must be 0 or a number >= 1, got {L!r}")
+        if 0 < L < 1:
+            raise _bad("camera.lookalike_streak_frames", f"0 or a number >= 1, got {L!r}")
         if L and self.lookalike_quiet_to_fire_prob > 1:
             raise _bad("camera.lookalike_streak_frames",
-                       f"too short for lookalike_prob {self.lookalike_prob}: a chain firing that "
-                       f"often needs streaks of at least "
-                       f"{self.lookalike_prob / (1 - self.lookalike_prob):.3g} frames")
-        for n in ("width_px", "height_px"):
-            if getattr(self, n) <= 0:
-                raise _bad(f"camera.{n}", f"must be a positive integer, got {getattr(self, n)!r}")
+                       f"streaks of at least "
+                       f"{self.lookalike_prob / (1 - self.lookalike_prob):.3g} frames for "
+                       f"lookalike_prob {self.lookalike_prob} (too short for a chain firing "
+                       f"that often), got {L!r}")
         if not self.yaws_deg:
-            raise _bad("camera.yaws_deg", "must list at least one yaw (deg)")
-        if self.hfov_deg >= 180:
-            raise _bad("camera.hfov_deg", f"must be < 180, got {self.hfov_deg}")
+            raise _bad("camera.yaws_deg", "at least one yaw (deg), got []")
         object.__setattr__(self, "yaws_deg", tuple(float(y) for y in self.yaws_deg))
         off = tuple(float(y) for y in self.calib_yaw_offset_deg)
         if off and len(off) != len(self.yaws_deg):
             raise _bad("camera.calib_yaw_offset_deg",
-                       f"must list one value per camera ({len(self.yaws_deg)}), got {len(off)}")
+                       f"one value per camera ({len(self.yaws_deg)}), got {len(off)}")
         object.__setattr__(self, "calib_yaw_offset_deg", off)
 
     @property
@@ -196,75 +287,93 @@ class CameraConfig:
 class LocalizationConfig:
     """Localization error as a slowly varying pose error (AR(1) per component)."""
 
-    sigma_xy_m: float = 0.05
+    sigma_xy_m: float = param(0.05, unit="m", range=NON_NEGATIVE,
+                              source="assumption: AMCL-like (our choice)",
+                              doc="Stationary standard deviation of the x and y error.")
     """Stationary standard deviation of the x and y error (m); AMCL-like (our choice)."""
-    sigma_yaw_deg: float = 0.3
+    sigma_yaw_deg: float = param(0.3, unit="deg", range=NON_NEGATIVE,
+                                 source="assumption: AMCL-like (our choice)",
+                                 doc="Stationary standard deviation of the yaw error.")
     """Stationary standard deviation of the yaw error (deg)."""
-    correlation_s: float = 2.0
+    correlation_s: float = param(2.0, unit="s", range=POSITIVE,
+                                 source="assumption: our choice",
+                                 doc="Correlation time of the error.")
     """Correlation time of the error (s)."""
 
     def __post_init__(self) -> None:
-        _pos("localization.sigma_xy_m", self.sigma_xy_m, allow_zero=True)
-        _pos("localization.sigma_yaw_deg", self.sigma_yaw_deg, allow_zero=True)
-        _pos("localization.correlation_s", self.correlation_s)
+        check_fields(self, "localization", _error)
 
 
 @dataclass(frozen=True)
 class StaticMapConfig:
     """Occupancy grid of the static map (buildings) used to filter LIDAR points."""
 
-    resolution_m: float = 0.2
+    resolution_m: float = param(0.2, unit="m", range=POSITIVE,
+                                source="assumption: our choice", doc="Cell size.")
     """Cell size (m)."""
-    dilation_m: float = 0.35
+    dilation_m: float = param(0.35, unit="m", range=NON_NEGATIVE,
+                              source="assumption: our choice, covers range noise and "
+                                     "localization error at a wall",
+                              doc="Cells within this distance of a building are occupied.")
     """Cells within this distance of a building are occupied (m)."""
 
     def __post_init__(self) -> None:
-        _pos("static_map.resolution_m", self.resolution_m)
-        _pos("static_map.dilation_m", self.dilation_m, allow_zero=True)
+        check_fields(self, "static_map", _error)
 
 
 @dataclass(frozen=True)
 class DynamicMeansConfig:
     """Dynamic Means parameters (Campbell et al. 2013) and the cluster velocity filter."""
 
-    lambda_m2: float = 0.6
+    lambda_m2: float = param(0.6, unit="m^2", range=POSITIVE,
+                             source="assumption: our choice",
+                             doc="New-cluster cost: a point farther than sqrt(lambda) from "
+                                 "every cluster starts one.")
     """New-cluster cost (m^2): a point farther than sqrt(lambda) from every cluster starts one."""
-    t_q_frames: float = 25.0
+    t_q_frames: float = param(25.0, unit="frames", range=Interval(1.0, None, "neither"),
+                              source="assumption: our choice, 0.5 s at 50 Hz",
+                              doc="Frames a cluster may stay unobserved before it dies.")
     """Frames a cluster may stay unobserved before it dies (25 frames = 0.5 s at 50 Hz)."""
-    k_tau: float = 1.05
+    k_tau: float = param(1.05, unit="", range=Interval(1.0, None),
+                         source="assumption: our choice",
+                         doc="Old-cluster weight decay parameter.")
     """Old-cluster weight decay parameter (>= 1)."""
-    max_iterations: int = 5
+    max_iterations: int = param(5, unit="", range=Interval(1, None),
+                                source="assumption: our choice, labels settle in a few",
+                                doc="Assignment/update iterations per frame.")
     """Assignment/update iterations per frame (the loop stops earlier when labels settle)."""
-    max_range_m: float = 30.0
+    max_range_m: float = param(30.0, unit="m", range=POSITIVE,
+                               source="assumption: camera detections end at "
+                                      "camera.max_range_m, so no cluster farther can be "
+                                      "confirmed",
+                               doc="LIDAR returns farther than this from the sensor are not "
+                                   "clustered.")
     """LIDAR returns farther than this from the sensor are not clustered (m): a cluster there
     can never be confirmed, since camera detections end at ``camera.max_range_m``. The
     pipeline then casts its scans only this far; :class:`fusion.lidar.Lidar` itself emulates
     the full ``lidar.max_range_m``."""
-    use_blobs: bool = False
+    use_blobs: bool = param(False, unit="",
+                            source="setting: off gives the published algorithm",
+                            doc="Cluster blobs of consecutive scan points as weighted "
+                                "points instead of single points.")
     """Cluster blobs of consecutive scan points as weighted points instead of single points:
     fewer items per frame, but extended objects (benches, wall residue) split differently from
     the published algorithm (see :mod:`fusion.dynamic_means`)."""
-    blob_gap_m: float = 0.15
+    blob_gap_m: float = param(0.15, unit="m", range=NON_NEGATIVE,
+                              source="assumption: our choice",
+                              doc="Consecutive scan points closer than this are one blob.")
     """Consecutive scan points closer than this are one blob (``use_blobs``) (m)."""
-    alpha: float = 0.5
+    alpha: float = param(0.5, unit="", range=Interval(0.0, 1.0, "right"),
+                         source="assumption: our choice",
+                         doc="Alpha of the alpha-beta filter on cluster centres.")
     """Alpha of the alpha-beta filter on cluster centres."""
-    beta: float = 0.05
+    beta: float = param(0.05, unit="", range=Interval(0.0, 1.0, "right"),
+                        source="assumption: our choice",
+                        doc="Beta of the alpha-beta filter on cluster centres.")
     """Beta of the alpha-beta filter on cluster centres."""
 
     def __post_init__(self) -> None:
-        _pos("dynamic_means.lambda_m2", self.lambda_m2)
-        if not self.t_q_frames > 1:
-            raise _bad("dynamic_means.t_q_frames", f"must be > 1, got {self.t_q_frames}")
-        if not self.k_tau >= 1:
-            raise _bad("dynamic_means.k_tau", f"must be >= 1, got {self.k_tau}")
-        if self.max_iterations < 1:
-            raise _bad("dynamic_means.max_iterations", f"must be >= 1, got {self.max_iterations}")
-        _pos("dynamic_means.blob_gap_m", self.blob_gap_m, allow_zero=True)
-        _pos("dynamic_means.max_range_m", self.max_range_m)
-        for n in ("alpha", "beta"):
-            v = getattr(self, n)
-            if not 0 < v <= 1:
-                raise _bad(f"dynamic_means.{n}", f"must be in (0, 1], got {v}")
+        check_fields(self, "dynamic_means", _error)
 
     @property
     def q(self) -> float:
@@ -281,26 +390,37 @@ class DynamicMeansConfig:
 class AssociationConfig:
     """Association of camera boxes with LIDAR clusters (eq. 1) and track confirmation."""
 
-    method: str = "df"
+    method: str = param("df", unit="", choices=("df", "mlf"),
+                        source="setting: the associator that confirms tracks (the paper "
+                               "proposes DF)",
+                        doc="Associator whose hits confirm the online tracks.")
     """Associator whose hits confirm the online tracks: ``"df"`` or ``"mlf"``."""
-    df_sigma_rad2: float = 0.01
+    df_sigma_rad2: float = param(0.01, unit="rad^2", range=POSITIVE,
+                                 source="assumption: our choice",
+                                 doc="sigma of eq. 1, h = exp(-d^2 / (2 sigma)).")
     """sigma of eq. 1, h = exp(-d^2 / (2 sigma)) (rad^2; our choice)."""
-    df_gate_rad: float = 0.5
+    df_gate_rad: float = param(0.5, unit="rad", range=POSITIVE,
+                               source="assumption: our choice",
+                               doc="DF gives no hit beyond this summed angular distance.")
     """DF gives no hit beyond this summed angular distance (rad)."""
-    mlf_gate_rad: float = 0.06
+    mlf_gate_rad: float = param(0.06, unit="rad", range=POSITIVE,
+                                source="assumption: our choice",
+                                doc="MLF: the best-aligned cluster gets a hit only if its "
+                                    "summed angular distance is below this.")
     """MLF: the best-aligned cluster gets a hit only if its summed angular distance is below
     this (rad)."""
-    hit_threshold: float = 45.0
+    hit_threshold: float = param(45.0, unit="", range=NON_NEGATIVE,
+                                 source="measured: DF's operating point at about 1.5 false "
+                                        "tracks per minute on the synthetic ROC scene "
+                                        "(fusion.synthetic_roc)",
+                                 doc="Accumulated hits that make a cluster a pedestrian "
+                                     "track.")
     """Accumulated hits that make a cluster a pedestrian track (default: DF's operating point
     at about 1.5 false tracks per minute on the synthetic ROC scene,
     :mod:`fusion.synthetic_roc`)."""
 
     def __post_init__(self) -> None:
-        if self.method not in ("df", "mlf"):
-            raise _bad("association.method", f"must be 'df' or 'mlf', got {self.method!r}")
-        for n in ("df_sigma_rad2", "df_gate_rad", "mlf_gate_rad"):
-            _pos(f"fusion.{n}", getattr(self, n))
-        _pos("fusion.hit_threshold", self.hit_threshold, allow_zero=True)
+        check_fields(self, "association", _error)
 
 
 @dataclass(frozen=True)
@@ -319,11 +439,33 @@ class FusionPerceptionConfig:
     """LIDAR clustering."""
     association: AssociationConfig = field(default_factory=AssociationConfig)
     """Association and confirmation."""
-    noise: bool = True
+    noise: bool = param(True, unit="",
+                        source="setting: off only for exact tests",
+                        doc="False turns off every random error of the sensors and the "
+                            "localization.")
     """False turns off every random error (range noise, dropouts, pixel noise, misses, false
     boxes, calibration and localization error) for exact tests."""
-    batch_s: float = 1.0
+    batch_s: float = param(1.0, unit="s", range=POSITIVE,
+                           source="setting: speed; with noise, the random streams are "
+                                  "consumed per batch",
+                           doc="Longest stretch of sensor time processed in one vectorised "
+                               "batch.")
     """Longest stretch of sensor time processed in one vectorised batch (s)."""
+    sensors: tuple[str, ...] = param(("lidar", "camera"), unit="", choices=SENSORS,
+                                     source="paper: section III-A, a 2D LIDAR and a camera "
+                                            "rig",
+                                     doc="The sensors, by name in the sensor registry "
+                                         "(fusion.sensors.SENSORS); the first is the "
+                                         "reference sensor.")
+    """The sensors on the vehicle, by their names in :data:`fusion.sensors.SENSORS`, each
+    built from this config (``"lidar"`` from ``lidar``, ``"camera"`` from ``camera``). The
+    first is the reference sensor: its clock is the localization error's grid, the truth
+    table's ranges and :meth:`~fusion.perception.FusionPerception.sensor_table` are measured
+    from its mount and the static world is culled around it. A name may be given twice (two
+    sensors alike, each its own noise)."""
 
     def __post_init__(self) -> None:
-        _pos("batch_s", self.batch_s)
+        check_fields(self, "", _error)
+        if not self.sensors:
+            raise _bad("sensors", "at least one sensor name, got []")
+        object.__setattr__(self, "sensors", tuple(self.sensors))

@@ -35,7 +35,8 @@ def mount_xy(pose: np.ndarray, mount_x_m, mount_y_m) -> np.ndarray:
                      pose[..., 1] + s * mount_x_m + c * mount_y_m], axis=-1)
 
 
-def mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float) -> np.ndarray:
+def mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float,
+               compiled: bool = False) -> np.ndarray:
     """Map-frame pose of a sensor mounted on the vehicle with the vehicle's heading.
 
     Parameters
@@ -44,10 +45,18 @@ def mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float) -> np.ndarr
         Vehicle poses: x (m), y (m), yaw (rad).
     mount_x_m, mount_y_m : float
         Mount position in the vehicle frame (m), see :func:`mount_xy`.
+    compiled : bool
+        One compiled loop (:func:`fusion.kernels.world.mount_pose`) instead of numpy; the
+        same values.
 
     Returns
     -------
     (n, 3) float array
         Sensor x (m), y (m) and the vehicle's yaw (rad).
     """
+    if compiled:
+        from fusion.kernels.world import mount_pose as kernel
+
+        return kernel(np.ascontiguousarray(pose, np.float64), float(mount_x_m),
+                      float(mount_y_m))
     return np.column_stack([mount_xy(pose, mount_x_m, mount_y_m), pose[:, 2]])

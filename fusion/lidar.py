@@ -10,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from fusion.config import LidarConfig
+from fusion.frames import mount_pose
 from fusion.raycast import NO_HIT, cast_scans
+from fusion.sensors import Measurement, PointFrames, SensorBuild, SensorFrames, WorldState
 from fusion.static_map import OccupancyGrid
 from fusion.world import StaticWorld
 
@@ -27,6 +29,9 @@ LEG_STRIDE_M = 1.4
 LEG_SWING_M = 0.3
 LEG_SPACING_M = 0.2
 STANDING_SPEED_MPS = 0.1
+#: Gait phase offset between consecutive person rows (rad): the golden angle, so that no two
+#: persons of a batch walk in step (``body = "legs"``).
+GOLDEN_ANGLE_RAD = 2.399963
 
 
 def person_circles(
@@ -286,3 +291,72 @@ def free_points(
     pts, fr, bm = scan_points(range_m, beam_angles_rad, sensor_xy, sensor_yaw)
     keep = ~static_map.is_occupied(pts)
     return pts[keep], fr[keep], bm[keep]
+
+
+class LidarSensor:
+    """The :class:`Lidar` as a sensor of the pipeline (:class:`fusion.sensors.Sensor`).
+
+    Scans are cast from the true pose; the returns go into the map frame with the believed
+    pose and lose the points in occupied cells of the static map (one pass,
+    :func:`free_points`).
+
+    Parameters
+    ----------
+    lidar : Lidar
+        The LIDAR (with its own noise generator).
+    clip_range_m : float, optional
+        Returns farther than this are of no use to the pipeline (the clustering range,
+        ``dynamic_means.max_range_m``): scans are cast only this far; the output is the same.
+    """
+
+    def __init__(self, lidar: Lidar, clip_range_m: float | None = None) -> None:
+        self.lidar = lidar
+        c = lidar.config
+        self.rate_hz = float(c.rate_hz)
+        self.reach_m = (float(c.max_range_m) if clip_range_m is None
+                        else min(float(clip_range_m), float(c.max_range_m)))
+        self.mount_xy_m = (float(c.mount_x_m), float(c.mount_y_m))
+
+    @classmethod
+    def build(cls, build: SensorBuild) -> LidarSensor:
+        """The registry's ``"lidar"``: ``[perception.fusion.lidar]``, clipped at the
+        clustering range."""
+        return cls(Lidar(build.config.lidar, build.rng, compiled=build.compiled),
+                   build.config.dynamic_means.max_range_m)
+
+    def measure(self, state: WorldState, frames: SensorFrames) -> Measurement:
+        """Scans of ``frames``: the free returns and, per agent and output step, the returns
+        that truly hit it."""
+        lidar = self.lidar
+        lc = lidar.config
+        compiled = lidar.compiled
+        true = mount_pose(frames.pose, lc.mount_x_m, lc.mount_y_m, compiled)
+        phase = (frames.person_row * GOLDEN_ANGLE_RAD) % (2 * np.pi)
+        rng_m, lab = lidar.measure(true[:, :2], true[:, 2], state.world, frames.person_frame,
+                                   frames.person_xy, frames.person_vxy, frames.t_s, None,
+                                   state.noise, phase, self.reach_m)
+        believed = mount_pose(frames.pose + frames.pose_error, lc.mount_x_m, lc.mount_y_m,
+                              compiled)
+        pts, fr, bm = free_points(rng_m, lidar.beam_angles_rad, believed[:, :2],
+                                  believed[:, 2], state.static_map, compiled)
+        return Measurement(points=PointFrames(
+            frames.t_s, pts, fr, bm, believed[:, :2], float(np.radians(lc.resolution_deg)),
+            self._returns(state, frames, lab)))
+
+    def _returns(self, state: WorldState, frames: SensorFrames, label: np.ndarray) -> np.ndarray:
+        """Beams per (agent, output step) that truly hit the agent, (n, n_out) ints."""
+        npers, n_out = len(state.person_id), state.n_out
+        step = state.output_step(frames.t_s)
+        if self.lidar.compiled:
+            from fusion.kernels.lidar import count_returns
+
+            return count_returns(label, np.ascontiguousarray(frames.person_row, np.int64),
+                                 step, npers, n_out)
+        hitp = label >= 0
+        if hitp.any():
+            fi, _ = np.nonzero(hitp)
+            pr = frames.person_row[label[hitp]]
+            ret = np.bincount(pr * n_out + step[fi], minlength=npers * n_out)
+        else:
+            ret = np.zeros(npers * n_out, np.int64)
+        return ret.reshape(npers, n_out)

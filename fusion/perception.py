@@ -70,12 +70,21 @@ from fusion.association import (
     alignment_distance,
     pair_boxes_with_clusters,
 )
-from fusion.camera import AGENT_PEDESTRIAN, Calibration, CameraRig, DetectorStreaks
-from fusion.config import FusionPerceptionConfig, StaticMapConfig
+from fusion.camera import Calibration
+from fusion.camera_constants import AGENT_PEDESTRIAN
+from fusion.config import CameraConfig, FusionPerceptionConfig, StaticMapConfig
 from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans, scan_blobs
 from fusion.frames import mount_pose
-from fusion.lidar import Lidar, free_points
 from fusion.localization import LocalizationError
+from fusion.sensors import (
+    SENSORS,
+    BearingBoxes,
+    PointFrames,
+    Sensor,
+    SensorBuild,
+    SensorFrames,
+    WorldState,
+)
 from fusion.static_map import OccupancyGrid, rasterize
 from fusion.tracker import HitEvents, HitTracker, Tracks
 from fusion.world import Clutter, StaticWorld
@@ -85,11 +94,8 @@ from fusion.world import Clutter, StaticWorld
 _FRAME_TOL = 1e-9
 #: Two snapshots this close in time (s) still count as one batch of ``batch_s``.
 _TIME_TOL_S = 1e-9
-#: Gait phase offset between consecutive person rows (rad): the golden angle, so that no two
-#: persons of a batch walk in step (``body = "legs"``).
-_GOLDEN_ANGLE_RAD = 2.399963
-#: Extra radius (m) of the static world kept around the LIDAR for a batch: the cameras range
-#: from their own centre, which sits up to 0.8 m behind the LIDAR with the default mounts.
+#: Extra radius (m) of the static world kept around the reference sensor for a batch: the
+#: other sensors range from their own mounts (the default cameras sit 0.8 m behind the LIDAR).
 _CULL_MARGIN_M = 1.0
 
 
@@ -118,17 +124,6 @@ def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]
     f = config.association
     return {"df": DistributedFusion(f.df_sigma_rad2, f.df_gate_rad),
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
-
-
-def _mount_pose(pose: np.ndarray, mount_x_m: float, mount_y_m: float,
-                compiled: bool) -> np.ndarray:
-    """:func:`fusion.frames.mount_pose`, in a compiled loop if ``compiled`` (same values)."""
-    if compiled:
-        from fusion.kernels.world import mount_pose as kernel
-
-        return kernel(np.ascontiguousarray(pose, np.float64), float(mount_x_m),
-                      float(mount_y_m))
-    return mount_pose(pose, mount_x_m, mount_y_m)
 
 
 def _as_str(ids) -> np.ndarray:
@@ -262,26 +257,10 @@ class _SnapshotBatch:
 
 
 @dataclass(frozen=True)
-class _LidarFrames:
-    """One batch's LIDAR frames and what they saw.
-
-    ``k``, ``t`` (f,) frame indices and times; ``person`` (r,) for each person scanned in a
-    frame, its row in the batch's ``person_id``; ``label`` (f, beams) what each beam truly hit
-    (an index into ``person``, or a negative :mod:`fusion.lidar` code); ``world`` the static
-    world near the batch.
-    """
-
-    k: np.ndarray
-    t: np.ndarray
-    person: np.ndarray
-    label: np.ndarray
-    world: StaticWorld
-
-
-@dataclass(frozen=True)
 class _ClusterRows:
-    """Clusters observed in a run of LIDAR frames: frame index ``k``, ``id``, ``xy``, ``vxy``
-    and point count ``n``, one row per (frame, cluster), frames in order."""
+    """Clusters observed in a run of point frames: the frame's number ``k`` (point frames
+    counted over the perception's life), ``id``, ``xy``, ``vxy`` and point count ``n``, one
+    row per (frame, cluster), frames in order."""
 
     k: np.ndarray
     id: np.ndarray
@@ -308,14 +287,16 @@ class FusionPerception:
 
     Parameters
     ----------
-    lidar : Lidar
-        The tracking LIDAR (with its own noise generator).
-    cameras : CameraRig
-        The camera rig and detector (with its calibration and noise generator).
+    sensors : sequence of Sensor
+        The vehicle's sensors (:class:`fusion.sensors.Sensor`, each with its own noise
+        generator), measured in this order; their points are clustered, their boxes fused
+        with the clusters. The first is the reference sensor: its frames are the
+        localization error's grid, the static world is culled around its mount, and the
+        truth and sensor tables measure from it.
     static_filter : OccupancyGrid
-        Static map: LIDAR points in occupied cells are dropped before clustering.
+        Static map: point sensors drop their points in occupied cells before clustering.
     clusterer : DynamicMeans
-        Clusters the remaining points frame by frame.
+        Clusters the points frame by frame.
     associators : mapping of str to Associator
         Fusion methods whose hits are accumulated side by side (the tracker's ``methods``).
     tracker : HitTracker
@@ -328,15 +309,19 @@ class FusionPerception:
         False turns off the sensors' random errors (see ``FusionPerceptionConfig.noise``).
     batch_s : float
         Longest stretch of sensor time processed in one vectorised batch (s).
-    streaks : DetectorStreaks, optional
-        The detector's miss and false-positive streaks (default: none, whatever the camera
-        config says).
+    compiled : bool
+        Compiled kernels (:mod:`fusion.kernels`) for the pipeline's own hot paths (snapshot
+        interpolation, pairing, truth rows), or numpy; the same output.
+    box_halfwidth_m : float
+        Half-width of a cluster's silhouette in the alignment distance of eq. 1 (m)
+        (``camera.person_halfwidth_m``).
+    box_range_m : float
+        Box-cluster pairs farther apart than this give no hits (m) (``camera.max_range_m``).
     """
 
     def __init__(
         self,
-        lidar: Lidar,
-        cameras: CameraRig,
+        sensors: Sequence[Sensor],
         static_filter: OccupancyGrid,
         clusterer: DynamicMeans,
         associators: Mapping[str, Associator],
@@ -346,10 +331,13 @@ class FusionPerception:
         *,
         noise: bool = True,
         batch_s: float = 1.0,
-        streaks: DetectorStreaks | None = None,
+        compiled: bool = False,
+        box_halfwidth_m: float = CameraConfig.person_halfwidth_m,
+        box_range_m: float = CameraConfig.max_range_m,
     ) -> None:
-        self.lidar = lidar
-        self.cameras = cameras
+        if not sensors:
+            raise ValueError("FusionPerception: at least one sensor is needed")
+        self.sensors = tuple(sensors)
         self.static_filter = static_filter
         self.clusterer = clusterer
         self.associators = dict(associators)
@@ -358,11 +346,14 @@ class FusionPerception:
         self.world = world
         self.noise = noise
         self.batch_s = batch_s
-        self.streaks = streaks
+        self.compiled = compiled
+        self.box_halfwidth_m = box_halfwidth_m
+        self.box_range_m = box_range_m
         self._prev: tuple | None = None
-        # Clusters of the last LIDAR frame of the previous batch: camera boxes taken before
-        # the next LIDAR frame are fused with them.
+        # Clusters of the last point frame of the previous batch: boxes taken before the next
+        # point frame are fused with them.
         self._carry = _ClusterRows.empty()
+        self._n_point_frames = 0
         self._truth: list[tuple[np.ndarray, ...]] = []
         self._sensor: list[np.ndarray] = []
         self.n_lidar_frames = 0
@@ -383,15 +374,16 @@ class FusionPerception:
         Parameters
         ----------
         config : FusionPerceptionConfig
-            Sensors, filters and fusion parameters.
+            Sensors (``config.sensors``, built by their :data:`fusion.sensors.SENSORS`
+            factories), filters and fusion parameters.
         buildings : sequence of shapely.Polygon
             Mapped static obstacles: seen by the sensors and in the static map.
         clutter : Clutter, optional
             Unmapped static objects: seen by the sensors, not in the static map.
         rng : numpy.random.Generator
-            Root generator of this perception; children are spawned for the LIDAR, the
-            cameras, the localization error, the calibration error and the detector's
-            streaks, in that order.
+            Root generator of this perception: one child per sensor in order, then one for
+            the localization error; further children go to the sensors that ask for them
+            (the camera: its calibration error, then its detector's streaks), in order.
         associators : mapping of str to Associator, optional
             Default :func:`default_associators`; ``config.association.method`` names the one that
             confirms online tracks.
@@ -410,12 +402,12 @@ class FusionPerception:
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
         a = config.association
         tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled)
-        r_lidar, r_cam, r_loc, r_cal, r_streak = rng.spawn(5)
-        calibration = (Calibration.draw(config.camera, r_cal) if config.noise
-                       else Calibration.exact(len(config.camera.yaws_deg)))
+        factories = [SENSORS.get(name) for name in config.sensors]
+        *r_sensors, r_loc = rng.spawn(len(factories) + 1)
+        sensors = [make(SensorBuild(config, r, rng.spawn, compiled))
+                   for make, r in zip(factories, r_sensors, strict=True)]
         return cls(
-            Lidar(config.lidar, r_lidar, compiled=compiled),
-            CameraRig(config.camera, calibration, r_cam, compiled=compiled),
+            sensors,
             _static_map(tuple(buildings), config.static_map),
             dm,
             assoc,
@@ -424,13 +416,20 @@ class FusionPerception:
             StaticWorld.build(tuple(buildings), clutter),
             noise=config.noise,
             batch_s=config.batch_s,
-            streaks=DetectorStreaks(config.camera, r_streak) if config.noise else None,
+            compiled=compiled,
+            box_halfwidth_m=config.camera.person_halfwidth_m,
+            box_range_m=config.camera.max_range_m,
         )
 
     @property
     def calibration(self) -> Calibration:
-        """The camera rig's true-minus-nominal calibration."""
-        return self.cameras.calibration
+        """The true-minus-nominal calibration of the first sensor that has one (the camera
+        rig's)."""
+        for s in self.sensors:
+            cal = getattr(s, "calibration", None)
+            if cal is not None:
+                return cal
+        raise AttributeError("FusionPerception.calibration: no sensor has a calibration")
 
     # ----------------------------------------------------------------- public API
     def step(
@@ -587,7 +586,7 @@ class FusionPerception:
             if snaps[i][0] <= t0:
                 raise ValueError(f"FusionPerception: times must increase, got {snaps[i][0]} "
                                  f"after {t0}")
-            batch = _SnapshotBatch.of([self._prev, *snaps[i:j + 1]], self.lidar.compiled)
+            batch = _SnapshotBatch.of([self._prev, *snaps[i:j + 1]], self.compiled)
             results.extend(self._batch(batch, online))
             self._prev = snaps[j]
             i = j + 1
@@ -642,85 +641,105 @@ class FusionPerception:
     # ----------------------------------------------------------------- one batch
     def _batch(self, batch: _SnapshotBatch, online: bool = True) -> list[Tracks]:
         """Every sensor frame between a batch's first and last snapshot, in named steps."""
-        kl, tl = _frame_times(batch.t[0], batch.t[-1], self.lidar.config.rate_hz)
-        _, tc = _frame_times(batch.t[0], batch.t[-1], self.cameras.config.rate_hz)
-        self.n_lidar_frames += len(tl)
-        self.n_camera_frames += len(tc)
-        err_l, err_c = self.localization.sample(tl, tc)
-        frames, points = self._scan(batch, kl, tl, err_l)
-        clusters = self._cluster(frames, *points)
-        self._record_truth(batch, frames)
-        events = self._camera_hits(batch, tc, err_c, frames.world, clusters)
+        times = [_frame_times(batch.t[0], batch.t[-1], s.rate_hz)[1] for s in self.sensors]
+        errors = self._pose_errors(times)
+        states = [batch.at(t, self.compiled) for t in times]
+        state = WorldState(batch.t, batch.person_id, batch.kind,
+                           self._world_near(states[0][0], times[0]), self.static_filter,
+                           self.noise, self.compiled)
+        measured = [
+            sensor.measure(state, SensorFrames(t, pose, err, pf, prow, pxy, pvxy))
+            for sensor, t, err, (pose, pf, prow, pxy, pvxy)
+            in zip(self.sensors, times, errors, states, strict=True)
+        ]
+        points = [m.points for m in measured if m.points is not None]
+        boxes = [m.boxes for m in measured if m.boxes is not None and len(m.boxes.t_s)]
+        frame_t, clusters = self._cluster(points)
+        self.n_lidar_frames += len(frame_t)
+        self.n_camera_frames += sum(len(b.t_s) for b in boxes)
+        self._record_truth(batch, points)
+        events = self._hits(batch, boxes, frame_t, clusters)
+        base = self._n_point_frames
+        self._n_point_frames += len(frame_t)
         if len(clusters.k):
             self._carry = clusters.last_frame()
-        obs_step = batch.output_step(kl / self.lidar.config.rate_hz)
-        obs_step = (obs_step[np.searchsorted(kl, clusters.k)] if len(clusters.k)
+        obs_step = (batch.output_step(frame_t)[clusters.k - base] if len(clusters.k)
                     else np.zeros(0, np.int64))
         return self.tracker.update(batch.t[1:], obs_step, clusters.id, clusters.xy,
                                    clusters.vxy, clusters.n, self.clusterer.n_ids, events,
                                    online)
 
-    def _scan(self, batch: _SnapshotBatch, kl: np.ndarray, tl: np.ndarray, err_l: np.ndarray):
-        """Cast the batch's LIDAR scans from the true pose; return the frames and their
-        returns in the map frame of the believed pose, without static-map points."""
-        lc = self.lidar.config
-        compiled = self.lidar.compiled
-        pose_l, pf, prow, pxy, pvxy = batch.at(tl, compiled)
-        sensor_true = _mount_pose(pose_l, lc.mount_x_m, lc.mount_y_m, compiled)
-        # Returns beyond the clustering range are dropped below, so cast only that far (the
-        # output is the same); the camera's occluders and lookalikes need its range too.
-        reach = min(self.clusterer.config.max_range_m, lc.max_range_m)
-        world = (self.world.near(sensor_true[:, :2],
-                                 max(reach, self.cameras.config.max_range_m) + _CULL_MARGIN_M,
-                                 compiled)
-                 if len(tl) else self.world)
-        phase = (prow * _GOLDEN_ANGLE_RAD) % (2 * np.pi)
-        rng_m, lab = self.lidar.measure(sensor_true[:, :2], sensor_true[:, 2], world, pf, pxy,
-                                        pvxy, tl, None, self.noise, phase, reach)
-        sensor_bel = _mount_pose(pose_l + err_l, lc.mount_x_m, lc.mount_y_m, compiled)
-        pts, fr, bm = free_points(rng_m, self.lidar.beam_angles_rad, sensor_bel[:, :2],
-                                  sensor_bel[:, 2], self.static_filter, self.lidar.compiled)
-        return _LidarFrames(kl, tl, prow, lab, world), (pts, fr, bm, sensor_bel)
+    def _pose_errors(self, times: list[np.ndarray]) -> list[np.ndarray]:
+        """Localization error at every sensor's frame times: the reference sensor's frames
+        are the error's grid, the others' are interpolated in it."""
+        rest = times[1:]
+        if len(rest) <= 1:
+            return list(self.localization.sample(times[0], rest[0] if rest else np.zeros(0)))
+        grid_err, query_err = self.localization.sample(times[0], np.concatenate(rest))
+        return [grid_err, *np.split(query_err, np.cumsum([len(t) for t in rest])[:-1])]
 
-    def _cluster(self, frames: _LidarFrames, pts: np.ndarray, fr: np.ndarray, bm: np.ndarray,
-                 sensor_bel: np.ndarray) -> _ClusterRows:
-        """Dynamic Means frame by frame over the batch's filtered points."""
+    def _world_near(self, pose: np.ndarray, t: np.ndarray) -> StaticWorld:
+        """The static world within every sensor's reach of the reference sensor's true mount
+        positions at its frames (the whole world if it has none)."""
+        if not len(t):
+            return self.world
+        mx, my = self.sensors[0].mount_xy_m
+        true = mount_pose(pose, mx, my, self.compiled)
+        reach = max(s.reach_m for s in self.sensors)
+        return self.world.near(true[:, :2], reach + _CULL_MARGIN_M, self.compiled)
+
+    def _cluster(self, points: list[PointFrames]) -> tuple[np.ndarray, _ClusterRows]:
+        """Dynamic Means frame by frame over the batch's points: the frames (every point
+        sensor's, merged by time) and the clusters observed in them, keyed by point frame
+        number (counted over the perception's life)."""
         dmc = self.clusterer.config
-        if dmc.use_blobs:
-            bf, sums, cnts, sse, _ = scan_blobs(pts, fr, bm, dmc.blob_gap_m,
-                                                0.5 * np.sqrt(dmc.lambda_m2), sensor_bel[:, :2],
-                                                np.radians(self.lidar.config.resolution_deg))
-        else:
-            bf, sums, cnts, sse = fr, pts, np.ones(len(pts)), np.zeros(len(pts))
-        bounds = np.searchsorted(bf, np.arange(len(frames.t) + 1))
-        f, ids, xy, vxy, n = self.clusterer.cluster_frames(frames.t, bounds, sums, cnts, sse)
-        return _ClusterRows(frames.k[f], ids, xy, vxy, n)
-
-    def _record_truth(self, batch: _SnapshotBatch, frames: _LidarFrames) -> None:
-        """Per output step: each person's position, LIDAR returns and range (evaluation)."""
-        lc = self.lidar.config
-        n_out, npers = batch.n_out, len(batch.person_id)
-        if self.lidar.compiled:
-            from fusion.kernels.lidar import count_returns
-
-            ret = count_returns(frames.label, np.ascontiguousarray(frames.person, np.int64),
-                                batch.output_step(frames.t), npers, n_out)
-        else:
-            hitp = frames.label >= 0
-            if hitp.any():
-                fi, _ = np.nonzero(hitp)
-                pr = frames.person[frames.label[hitp]]
-                ret = np.bincount(pr * n_out + batch.output_step(frames.t)[fi],
-                                  minlength=npers * n_out)
+        items = []
+        for m in points:
+            if dmc.use_blobs and m.beam is not None:
+                bf, sums, cnts, sse, _ = scan_blobs(m.xy, m.frame, m.beam, dmc.blob_gap_m,
+                                                    0.5 * np.sqrt(dmc.lambda_m2), m.origin_xy,
+                                                    m.beam_step_rad)
             else:
-                ret = np.zeros(npers * n_out, np.int64)
-            ret = ret.reshape(npers, n_out)
-        lid = _mount_pose(batch.pose, lc.mount_x_m, lc.mount_y_m, self.lidar.compiled)
+                bf, sums, cnts, sse = m.frame, m.xy, np.ones(len(m.xy)), np.zeros(len(m.xy))
+            items.append((m.t_s, bf, sums, cnts, sse))
+        if len(items) == 1:
+            frame_t, bf, sums, cnts, sse = items[0]
+        elif items:
+            # Frames of several point sensors at the same time are one frame; within a frame
+            # the sensors' items keep the sensors' order.
+            frame_t, inv = np.unique(np.concatenate([i[0] for i in items]),
+                                     return_inverse=True)
+            starts = np.cumsum([0] + [len(i[0]) for i in items])
+            bf = np.concatenate([inv[s + i[1]] for s, i in zip(starts, items, strict=False)])
+            order = np.argsort(bf, kind="stable")
+            bf = bf[order]
+            sums = np.concatenate([i[2] for i in items])[order]
+            cnts = np.concatenate([i[3] for i in items])[order]
+            sse = np.concatenate([i[4] for i in items])[order]
+        else:
+            frame_t, bf = np.zeros(0), np.zeros(0, np.int64)
+            sums, cnts, sse = np.zeros((0, 2)), np.zeros(0), np.zeros(0)
+        bounds = np.searchsorted(bf, np.arange(len(frame_t) + 1))
+        f, ids, xy, vxy, n = self.clusterer.cluster_frames(frame_t, bounds, sums, cnts, sse)
+        return frame_t, _ClusterRows(self._n_point_frames + f, ids, xy, vxy, n)
+
+    def _record_truth(self, batch: _SnapshotBatch, points: list[PointFrames]) -> None:
+        """Per output step: each person's position, returns and range from the reference
+        sensor (evaluation)."""
+        n_out, npers = batch.n_out, len(batch.person_id)
+        ret = None
+        for m in points:
+            if m.person_returns is not None:
+                ret = m.person_returns if ret is None else ret + m.person_returns
+        if ret is None:
+            ret = np.zeros((npers, n_out), np.int64)
+        mx, my = self.sensors[0].mount_xy_m
+        lid = mount_pose(batch.pose, mx, my, self.compiled)
         sensor = np.empty((n_out, 4))
         sensor[:, 0] = batch.t[1:]
         sensor[:, 1:] = lid[1:]
         self._sensor.append(sensor)
-        if self.lidar.compiled:
+        if self.compiled:
             from fusion.kernels.lidar import truth_rows
 
             tt, rows, xy, ret_r, rr = truth_rows(batch.present, batch.kind, AGENT_PEDESTRIAN,
@@ -736,50 +755,45 @@ class FusionPerception:
         rr = np.hypot(xy[:, 0] - lid[step + 1, 0], xy[:, 1] - lid[step + 1, 1])
         self._truth.append((batch.t[1:][step], batch.person_id[rows], xy, ret[rows, step], rr))
 
-    def _camera_hits(self, batch: _SnapshotBatch, tc: np.ndarray, err_c: np.ndarray,
-                     world: StaticWorld, clusters: _ClusterRows) -> dict[str, HitEvents]:
-        """Camera boxes of the batch fused with the clusters: hits per associator."""
-        if not len(tc):
+    def _hits(self, batch: _SnapshotBatch, boxes: list[BearingBoxes], frame_t: np.ndarray,
+              clusters: _ClusterRows) -> dict[str, HitEvents]:
+        """The batch's boxes (of every box sensor with frames) fused with the clusters: hits
+        per associator."""
+        if not boxes:
             return {}
-        lc, cc = self.lidar.config, self.cameras.config
-        pose_c, cpf, cprow, cpxy, _ = batch.at(tc, self.cameras.compiled)
-        look = world.circles[world.lookalike, :2]
-        bld = world.segments[: world.n_building_segments]
-        scale, look_p = None, None
-        if self.noise:
-            nonped = batch.kind != AGENT_PEDESTRIAN
-            if nonped.any():
-                scale = np.where(nonped[cprow], cc.nonpedestrian_accept_prob, 1.0)
-            if self.streaks is not None:
-                if self.streaks.misses:
-                    miss = self.streaks.miss(batch.person_id, len(tc))[cprow, cpf]
-                    scale = np.where(miss, 0.0, 1.0 if scale is None else scale)
-                look_p = self.streaks.fire_prob(world.circle_id[world.lookalike], len(tc))
-        boxes = self.cameras.detect(pose_c, pose_c + err_c, cpf, cpxy, bld, look, None,
-                                    self.noise, lc.body_radius_m, scale, look_p)
-        # Fuse each box with the clusters of the latest LIDAR frame at or before it.
-        box_k = np.floor(tc[boxes.frame] * lc.rate_hz + _FRAME_TOL).astype(np.int64)
+        if len(boxes) == 1:
+            b = boxes[0]
+            box_t, origin, bearing = b.t_s[b.frame], b.origin_xy, b.bearing_rad
+        else:
+            box_t = np.concatenate([b.t_s[b.frame] for b in boxes])
+            order = np.argsort(box_t, kind="stable")
+            box_t = box_t[order]
+            origin = np.concatenate([b.origin_xy for b in boxes])[order]
+            bearing = np.concatenate([b.bearing_rad for b in boxes])[order]
+        # Fuse each box with the clusters of the latest point frame at or before it (the
+        # previous batch's last frame, carried over, for boxes before this batch's first).
+        box_k = (self._n_point_frames - 1
+                 + np.searchsorted(frame_t, box_t + _TIME_TOL_S, "right")).astype(np.int64)
         ck = np.concatenate([self._carry.k, clusters.k])
         cid = np.concatenate([self._carry.id, clusters.id])
         cxy = np.concatenate([self._carry.xy, clusters.xy])
-        if self.cameras.compiled:
+        if self.compiled:
             from fusion.kernels.association import pair_distance, pair_vectors
 
-            bi, ci, vx, vy, r, ratio = pair_vectors(box_k, ck, boxes.origin_xy, cxy,
-                                                     float(cc.person_halfwidth_m))
-            bi, ci, d, ev_out = pair_distance(bi, ci, boxes.bearing_rad, np.arctan2(vy, vx),
-                                              np.arcsin(ratio), r, float(cc.max_range_m),
-                                              batch.output_step(tc[boxes.frame]))
+            bi, ci, vx, vy, r, ratio = pair_vectors(box_k, ck, origin, cxy,
+                                                     float(self.box_halfwidth_m))
+            bi, ci, d, ev_out = pair_distance(bi, ci, bearing, np.arctan2(vy, vx),
+                                              np.arcsin(ratio), r, float(self.box_range_m),
+                                              batch.output_step(box_t))
         else:
             bi, ci = pair_boxes_with_clusters(box_k, ck)
-            d, r = alignment_distance(boxes.origin_xy[bi], boxes.bearing_rad[bi], cxy[ci],
-                                      cc.person_halfwidth_m)
-            inr = r <= cc.max_range_m
+            d, r = alignment_distance(origin[bi], bearing[bi], cxy[ci], self.box_halfwidth_m)
+            inr = r <= self.box_range_m
             bi, ci, d = bi[inr], ci[inr], d[inr]
-            ev_out = batch.output_step(tc[boxes.frame[bi]])
+            ev_out = batch.output_step(box_t[bi])
         events = {}
         for name, assoc in self.associators.items():
-            h = assoc.hits(d, bi, len(boxes))
+            h = assoc.hits(d, bi, len(box_t))
             nz = h > 0
             events[name] = HitEvents(cid[ci[nz]], ev_out[nz], h[nz])
         return events

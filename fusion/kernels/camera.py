@@ -339,7 +339,7 @@ def _constants(rig) -> dict:
     kept = getattr(rig, "_kernel_constants", None)
     if kept is not None and kept[0] is rig.config and kept[1] is rig.calibration:
         return kept[2]
-    from fusion.camera import (
+    from fusion.camera_constants import (
         BOX_FALSE,
         BOX_LOOKALIKE,
         FALSE_BOX_RANGE_M,
@@ -348,7 +348,6 @@ def _constants(rig) -> dict:
         MIN_VISIBLE_RAYS,
         TARGET_CLEARANCE_M,
         VISIBILITY_RAY_FRACTIONS,
-        Boxes,
     )
     from fusion.raycast import _EPS
 
@@ -372,7 +371,6 @@ def _constants(rig) -> dict:
         "box_false": BOX_FALSE, "box_lookalike": BOX_LOOKALIKE,
         "max_edge_rad": MAX_EDGE_ANGLE_RAD, "min_range_m": MIN_TARGET_RANGE_M,
         "min_visible": MIN_VISIBLE_RAYS, "clearance_m": TARGET_CLEARANCE_M, "eps": _EPS,
-        "Boxes": Boxes,
     }
     rig._kernel_constants = (rig.config, rig.calibration, k)
     return k
@@ -380,7 +378,9 @@ def _constants(rig) -> dict:
 
 def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, lookalike_xy,
            rng, noise, body_radius_m, person_scale, lookalike_p):
-    """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes)."""
+    """:meth:`fusion.camera.CameraRig.detect` of ``rig`` (same arguments, same boxes), as the
+    fields of :class:`fusion.camera.Boxes`: frame, camera, u_px, origin_xy, bearing_rad,
+    truth."""
     k = _constants(rig)
     f64 = np.float64
     true_pose = np.ascontiguousarray(true_pose, f64).reshape(-1, 3)
@@ -432,4 +432,4 @@ def detect(rig, true_pose, believed_pose, person_frame, person_xy, segments, loo
     origin, arg = back_project_origin(believed_pose, fr, u, k["mount_x_m"], k["mount_y_m"],
                                       k["width_px"], fx0)
     bearing = back_project_bearing(believed_pose, fr, cm, rig._yaw, np.arctan(arg))
-    return k["Boxes"](fr, cm, u, origin, bearing, tr)
+    return fr, cm, u, origin, bearing, tr

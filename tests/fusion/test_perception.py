@@ -8,7 +8,7 @@ import pytest
 from shapely.geometry import box
 
 from fusion.association import DistributedFusion, MaximumLikelihoodFusion
-from fusion.camera import Calibration, CameraRig
+from fusion.camera import Calibration, CameraRig, CameraSensor
 from fusion.config import (
     AssociationConfig,
     CameraConfig,
@@ -19,7 +19,7 @@ from fusion.config import (
 from fusion.dynamic_means import DynamicMeans
 from fusion.errors import FusionConfigError
 from fusion.evaluation import ground_truth_set, match_tracks
-from fusion.lidar import Lidar
+from fusion.lidar import Lidar, LidarSensor
 from fusion.localization import LocalizationError
 from fusion.perception import FusionPerception, default_associators
 from fusion.static_map import rasterize
@@ -138,7 +138,7 @@ def test_config_errors_are_one_line_and_name_the_field():
     # values a section checks itself (its own error type, naming the field)
     with pytest.raises(FusionConfigError) as exc:
         LidarConfig(rate_hz=-1)
-    assert str(exc.value) == "lidar.rate_hz must be a finite number > 0, got -1"
+    assert str(exc.value) == "lidar.rate_hz: expected a number > 0 (Hz), got -1"
     assert exc.value.field == "lidar.rate_hz" and "\n" not in str(exc.value)
     with pytest.raises(FusionConfigError) as exc:
         AssociationConfig(method="best")
@@ -163,7 +163,8 @@ def test_pipeline_is_composed_of_the_parts_it_is_given():
     built = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(0))
     # The same parts assembled by hand give the same output.
     by_hand = FusionPerception(
-        Lidar(cfg.lidar), CameraRig(cfg.camera, Calibration.exact(3)),
+        [LidarSensor(Lidar(cfg.lidar), cfg.dynamic_means.max_range_m),
+         CameraSensor(CameraRig(cfg.camera, Calibration.exact(3)))],
         rasterize(bld, cfg.static_map), DynamicMeans(cfg.dynamic_means),
         default_associators(cfg), HitTracker(["df", "mlf"], "df", cfg.association.hit_threshold),
         LocalizationError(cfg.localization, np.random.default_rng(1), noise=False),
