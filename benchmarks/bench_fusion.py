@@ -80,7 +80,7 @@ def record(scene, cfg: FusionPerceptionConfig, minutes: float) -> dict[str, list
     rec.wrap(dynamic_means.DynamicMeans, "cluster_frames", "dm")
     rec.wrap(lidar, "cast_scans", "cast")
     rec.wrap(lidar.Lidar, "measure", "measure")
-    rec.wrap(perception, "free_points", "points")
+    rec.wrap(lidar, "free_points", "points")
     rec.wrap(camera.CameraRig, "detect", "detect")
     rec.wrap(tracker.HitTracker, "update", "tracker")
     rec.wrap(perception._SnapshotBatch, "at", "interpolate")
@@ -122,7 +122,7 @@ def _timers(calls: dict[str, list], cfg: FusionPerceptionConfig):
     def points(compiled):
         t = time.perf_counter()
         for a, _ in calls["points"]:
-            perception.free_points(*a[:5], compiled)
+            lidar.free_points(*a[:5], compiled)
         return time.perf_counter() - t
 
     def detect(compiled):

@@ -15,13 +15,13 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
   ``person_xy``, ``person_vxy``: (n, 2) positions (m) and velocities (m/s) of the persons that
   could be in range (the ~55 m context subscription; anyone farther than the 50 m LIDAR range
   is ignored anyway).
-- Sensors run on their own clocks: LIDAR frames at ``k / lidar.rate_hz``, camera frames at
-  ``k / camera.rate_hz`` (integer k). A call for ``t_s`` processes every sensor frame in
-  ``(t_prev, t_s]``, with shuttle pose (yaw unwrapped) and persons linearly interpolated
+- Sensors run on their own clocks: frames at ``k / rate_hz`` (integer k) of each sensor
+  (LIDAR ``lidar.rate_hz``, cameras ``camera.rate_hz``). A call for ``t_s`` processes every
+  sensor frame in ``(t_prev, t_s]``, with shuttle pose (yaw unwrapped) and persons linearly interpolated
   between the two snapshots; a person present in only one snapshot is extrapolated from it
   with its velocity. The first call only records its snapshot.
 - ``step`` returns the *online* :class:`~fusion.tracker.Tracks` at ``t_s``: clusters observed
-  in a LIDAR frame in ``(t_prev, t_s]`` whose accumulated hits (of ``fusion.method``) have
+  in a point (LIDAR) frame in ``(t_prev, t_s]`` whose accumulated hits (of ``fusion.method``) have
   reached ``fusion.hit_threshold``. Track ids are Dynamic Means cluster ids (ints, unique per
   perception object).
 - :meth:`FusionPerception.process` takes many snapshots at once and is the same computation
@@ -45,13 +45,19 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
 
 Composition
 -----------
-The pipeline is assembled from its parts, each usable alone: the :class:`~fusion.lidar.Lidar`,
-the :class:`~fusion.camera.CameraRig`, the static filter (an
-:class:`~fusion.static_map.OccupancyGrid`), the clusterer
+The pipeline is assembled from its parts, each usable alone: a sequence of sensors (anything
+with the :class:`fusion.sensors.Sensor` interface: the
+:class:`~fusion.lidar.LidarSensor` around a :class:`~fusion.lidar.Lidar`, the
+:class:`~fusion.camera.CameraSensor` around a :class:`~fusion.camera.CameraRig`, or a user's
+own), the static filter (an :class:`~fusion.static_map.OccupancyGrid`), the clusterer
 (:class:`~fusion.dynamic_means.DynamicMeans`), the associators (MLF, DF), the
 :class:`~fusion.tracker.HitTracker`, the :class:`~fusion.localization.LocalizationError` and
 the :class:`~fusion.world.StaticWorld`. :meth:`FusionPerception.from_config` builds them all
-from a :class:`~fusion.config.FusionPerceptionConfig`.
+from a :class:`~fusion.config.FusionPerceptionConfig`, the sensors by their names in
+``config.sensors`` (:data:`fusion.sensors.SENSORS`). Per batch every sensor measures the
+world's state at its frame times; the points of all point sensors are clustered frame by
+frame (frames of several sensors at one time are one frame), and every box is fused with the
+clusters of the latest point frame at or before it.
 """
 
 from __future__ import annotations
@@ -146,7 +152,7 @@ class _SnapshotBatch:
 
     ``t`` (s,) step times; ``pose`` (s, 3) with yaw unwrapped; ``person_id`` (n,) sorted ids;
     ``xy``, ``vxy`` (n, s, 2); ``present`` (n, s) bool; ``kind`` (n,) agent kind
-    (:data:`fusion.camera.AGENT_PEDESTRIAN` unless the snapshots say otherwise).
+    (:data:`fusion.camera_constants.AGENT_PEDESTRIAN` unless the snapshots say otherwise).
     """
 
     t: np.ndarray
@@ -455,9 +461,10 @@ class FusionPerception:
         person_vxy : (n, 2) float array
             True velocities (m/s).
         person_kind : (n,) int array, optional
-            :data:`~fusion.camera.AGENT_PEDESTRIAN` (default) or
-            :data:`~fusion.camera.AGENT_NONPEDESTRIAN` (a cyclist: sensed and occluding like a
-            walker, mostly rejected by the person detector, never in the truth table).
+            :data:`~fusion.camera_constants.AGENT_PEDESTRIAN` (default) or
+            :data:`~fusion.camera_constants.AGENT_NONPEDESTRIAN` (a cyclist: sensed and
+            occluding like a walker, mostly rejected by the person detector, never in the
+            truth table).
 
         Returns
         -------
@@ -701,6 +708,10 @@ class FusionPerception:
                                                     m.beam_step_rad)
             else:
                 bf, sums, cnts, sse = m.frame, m.xy, np.ones(len(m.xy)), np.zeros(len(m.xy))
+            if len(bf) > 1 and (np.diff(bf) < 0).any():
+                # a sensor that lists its points agent by agent: frame by frame instead
+                order = np.argsort(bf, kind="stable")
+                bf, sums, cnts, sse = bf[order], sums[order], cnts[order], sse[order]
             items.append((m.t_s, bf, sums, cnts, sse))
         if len(items) == 1:
             frame_t, bf, sums, cnts, sse = items[0]
