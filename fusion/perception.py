@@ -17,9 +17,9 @@ Per SUMO step the loop passes the shuttle's *true front-bumper pose* and the per
   is ignored anyway).
 - Sensors run on their own clocks: frames at ``k / rate_hz`` (integer k) of each sensor
   (LIDAR ``lidar.rate_hz``, cameras ``camera.rate_hz``). A call for ``t_s`` processes every
-  sensor frame in ``(t_prev, t_s]``, with shuttle pose (yaw unwrapped) and persons linearly interpolated
-  between the two snapshots; a person present in only one snapshot is extrapolated from it
-  with its velocity. The first call only records its snapshot.
+  sensor frame in ``(t_prev, t_s]``, with shuttle pose (yaw unwrapped) and persons linearly
+  interpolated between the two snapshots; a person present in only one snapshot is
+  extrapolated from it with its velocity. The first call only records its snapshot.
 - ``step`` returns the *online* :class:`~fusion.tracker.Tracks` at ``t_s``: clusters observed
   in a point (LIDAR) frame in ``(t_prev, t_s]`` whose accumulated hits (of ``fusion.method``) have
   reached ``fusion.hit_threshold``. Track ids are Dynamic Means cluster ids (ints, unique per
