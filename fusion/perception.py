@@ -680,8 +680,10 @@ class FusionPerception:
         """Localization error at every sensor's frame times: the reference sensor's frames
         are the error's grid, the others' are interpolated in it."""
         rest = times[1:]
-        if len(rest) <= 1:
-            return list(self.localization.sample(times[0], rest[0] if rest else np.zeros(0)))
+        if not rest:
+            return [self.localization.sample(times[0], np.zeros(0))[0]]
+        if len(rest) == 1:
+            return list(self.localization.sample(times[0], rest[0]))
         grid_err, query_err = self.localization.sample(times[0], np.concatenate(rest))
         return [grid_err, *np.split(query_err, np.cumsum([len(t) for t in rest])[:-1])]
 
