@@ -160,9 +160,9 @@ def test_the_fusion_section_is_a_typed_part_of_the_scenario(tmp_path):
         ("[perception.fusion.lidar]\nrate_hz = 'fast'\n",
          "perception.fusion.lidar.rate_hz: expected a number, got 'fast'"),
         ("[perception.fusion.lidar]\nrate_hz = -1\n",
-         "lidar.rate_hz must be a finite number > 0, got -1"),
+         "lidar.rate_hz: expected a number > 0 (Hz), got -1"),
         ("[perception.fusion.association]\nmethod = 'best'\n",
-         "association.method must be 'df' or 'mlf'"),
+         "association.method: expected one of 'df', 'mlf'"),
     ]
     for body, message in cases:
         bad = tmp_path / "bad.toml"
