@@ -22,7 +22,8 @@ from campus_scenario.config import ScenarioConfig
 from campus_scenario.demand import cyclist_mask
 from campus_scenario.sensing import Pose
 from fusion import FusionPerception, place_clutter
-from fusion.camera import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
+from fusion.camera_constants import AGENT_NONPEDESTRIAN, AGENT_PEDESTRIAN
+from fusion.perception import sensor_reach_m
 from sumo_net.network import PedestrianNetwork
 from sumo_net.session import NOBODY, NearbyPersons, stack_nearby
 
@@ -60,13 +61,11 @@ class FusionBridge:
         #: cyclists on the paths: their snapshots carry the non-pedestrian kind
         self._cyclists = cfg.walkers.cyclist_share > 0
         self.batch_s = float(self.config.batch_s)
-        #: persons farther than this from the shuttle cannot matter: the pipeline clusters
-        #: LIDAR returns (and casts its scans) only to dynamic_means.max_range_m, and cameras
-        #: detect only to camera.max_range_m; plus REACH_MARGIN_M
-        c = self.config
-        reach = min(c.lidar.max_range_m,
-                    max(c.dynamic_means.max_range_m, c.camera.max_range_m))
-        self.candidate_radius_m = float(reach) + REACH_MARGIN_M
+        #: persons farther than this from the shuttle cannot matter: the farthest any sensor
+        #: senses (the LIDAR's returns are clustered, and its scans cast, only to
+        #: dynamic_means.max_range_m; cameras detect only to camera.max_range_m), plus
+        #: REACH_MARGIN_M
+        self.candidate_radius_m = float(sensor_reach_m(self.config)) + REACH_MARGIN_M
 
     def _perception(self, vid: str) -> FusionPerception:
         if vid not in self.perceptions:

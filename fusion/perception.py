@@ -132,6 +132,39 @@ def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]
             "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
 
 
+def build_sensors(config: FusionPerceptionConfig, rng: np.random.Generator,
+                  compiled: bool = True) -> tuple[list[Sensor], np.random.Generator]:
+    """The sensors of ``config.sensors``, built by their :data:`fusion.sensors.SENSORS`
+    factories from children of ``rng``.
+
+    Parameters
+    ----------
+    config : FusionPerceptionConfig
+    rng : numpy.random.Generator
+        The perception's root: one child per sensor in order and one for the localization
+        error are spawned first; the factories spawn any further ones, in order.
+    compiled : bool
+
+    Returns
+    -------
+    sensors : list of Sensor
+    localization_rng : numpy.random.Generator
+        The localization error's child.
+    """
+    factories = [SENSORS.get(name) for name in config.sensors]
+    *own, r_loc = rng.spawn(len(factories) + 1)
+    return [make(SensorBuild(config, r, rng.spawn, compiled))
+            for make, r in zip(factories, own, strict=True)], r_loc
+
+
+def sensor_reach_m(config: FusionPerceptionConfig) -> float:
+    """Farthest distance any sensor of ``config`` senses (m): what a loop that hands the
+    perception only the persons near the vehicle must reach (the sensors are built with a
+    throwaway generator to ask them)."""
+    sensors, _ = build_sensors(config, np.random.default_rng(0), compiled=False)
+    return max(s.reach_m for s in sensors)
+
+
 def _as_str(ids) -> np.ndarray:
     """Person ids as a 1-D str array (no copy when they already are one)."""
     a = np.asarray(ids)
@@ -408,10 +441,7 @@ class FusionPerception:
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
         a = config.association
         tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled)
-        factories = [SENSORS.get(name) for name in config.sensors]
-        *r_sensors, r_loc = rng.spawn(len(factories) + 1)
-        sensors = [make(SensorBuild(config, r, rng.spawn, compiled))
-                   for make, r in zip(factories, r_sensors, strict=True)]
+        sensors, r_loc = build_sensors(config, rng, compiled)
         return cls(
             sensors,
             _static_map(tuple(buildings), config.static_map),
