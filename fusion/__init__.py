@@ -5,7 +5,9 @@ Never imports SUMO or the other packages of the project: the co-simulation loop 
 and persons as arrays (see :mod:`fusion.perception` for the contract). Bad configuration
 raises :class:`fusion.errors.FusionConfigError` (a ``ValueError``). The configuration is a
 tree of frozen dataclasses (:mod:`fusion.config`); the scenario loader of ``campus_scenario``
-builds it from TOML like every other section.
+builds it from TOML like every other section. The sensors are named in it and come from the
+sensor registry :data:`fusion.sensors.SENSORS`: a user's sensor is one class that measures
+(:class:`fusion.sensors.Sensor`) and one registration line.
 """
 
 from typing import Any
@@ -19,15 +21,18 @@ _HOME = {
     "Tracks": "fusion.tracker", "confirmed_rows": "fusion.tracker",
     "FusionPerception": "fusion.perception",
     "Clutter": "fusion.world", "place_clutter": "fusion.world",
+    "SENSORS": "fusion.sensors", "Sensor": "fusion.sensors",
 }
 
 __all__ = [
+    "SENSORS",
     "TRACK_COLUMNS",
     "Clutter",
     "FusionConfigError",
     "FusionPerception",
     "FusionPerceptionConfig",
     "HitTracker",
+    "Sensor",
     "Tracks",
     "confirmed_rows",
     "place_clutter",
