@@ -181,7 +181,8 @@ class Sensor(Protocol):
         Frame rate: frames at ``k / rate_hz`` (integer k).
     reach_m : float
         Farthest distance it senses (m): the static world handed to the sensors reaches this
-        far around the reference sensor.
+        far around the reference sensor, and the co-simulation hands over the persons this
+        close to the vehicle (:func:`fusion.perception.sensor_reach_m`).
     mount_xy_m : (float, float)
         Mount position in the vehicle frame from the front bumper (m, + forward, + left).
     """
