@@ -34,6 +34,7 @@ links never seen; the width's steepness at small T makes the policy favour the l
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -41,6 +42,9 @@ from observer.config import ObserverConfig
 from observer.geometry import link_geometry, observed_pieces, sensor_poses
 from observer.windows import accept_independent
 from sumo_net.network import PedestrianNetwork
+
+if TYPE_CHECKING:
+    from campus_scenario.config import ScenarioConfig
 
 #: Pseudo-exposure (s) of every link before it is seen: an assumption of the order of one
 #: traversal's exposure, so that an unseen link is worth about as much as a link seen once.
@@ -150,6 +154,15 @@ class WidthGain:
         self.exposure_s = np.zeros(gain.gain_s.shape[1])
         self._planned: dict[str, str] = {}  # vehicle -> its committed next link
         self._rows = {d: i for i, d in enumerate(gain.drive_ids)}
+
+    @classmethod
+    def from_config(cls, cfg: ScenarioConfig, net: PedestrianNetwork) -> WidthGain:
+        """The policy's factory (:data:`campus_scenario.policies.POLICIES`): the exposure
+        gains of the scenario's sensing region, mean walking speed and shuttle speed, and
+        its ``shuttle.lookahead_links``."""
+        gain = exposure_gain(net, cfg.observer, cfg.walkers.speed_mean_mps,
+                             cfg.shuttle.speed_mps)
+        return cls(net, gain, lookahead=cfg.shuttle.lookahead_links)
 
     def visited(self, vehicle: str, link: str) -> None:
         self.visits[link] = self.visits.get(link, 0) + 1

@@ -14,7 +14,10 @@ import sys
 import typing
 from collections.abc import Sequence
 
+from campus_core import Registry
 from campus_scenario.experiments.studies import STUDIES
+from campus_scenario.perceptions import PERCEPTIONS
+from campus_scenario.policies import POLICIES
 from sumo_net.errors import InputError
 
 
@@ -126,6 +129,13 @@ def _cmd_net_import(args: argparse.Namespace) -> int:
     return net_import_command(args)
 
 
+def _choices_help(what: str, registry: Registry) -> str:
+    """``--help`` text listing a registry's names with their summaries (registration order),
+    so a registered component shows up with no edit here."""
+    return f"{what}: " + "; ".join(f"{e.name} ({e.summary})" if e.summary else e.name
+                                   for e in registry.entries())
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with the project's error contract: one line on stderr, exit 2."""
 
@@ -149,10 +159,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--net", help="SUMO .net.xml to use instead of the scenario's map")
     r.add_argument("--duration", type=_positive_float, metavar="S", help="simulated seconds")
     r.add_argument("--seed", type=_seed, help="root random seed (integer >= 0)")
-    r.add_argument("--perception", choices=["oracle", "fusion"], help="perception pipeline")
+    r.add_argument("--perception", choices=list(PERCEPTIONS.names()),
+                   help=_choices_help("perception model", PERCEPTIONS))
     r.add_argument("--vehicles", type=_positive_int, metavar="K", help="number of shuttles")
-    r.add_argument("--policy", choices=["least_visited", "width_gain"],
-                   help="shuttle routing: the paper's least-visited, or active sensing")
+    r.add_argument("--policy", choices=list(POLICIES.names()),
+                   help=_choices_help("shuttle routing", POLICIES))
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
                    help="width_gain: links to plan ahead (1..8, default 3)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")

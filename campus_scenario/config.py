@@ -18,6 +18,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Literal
 
+from campus_core.fields import NON_NEGATIVE, POSITIVE, PROBABILITY, Interval, check_fields, param
+from campus_scenario.perceptions import PERCEPTIONS
+from campus_scenario.policies import POLICIES
 from fusion.config import FusionPerceptionConfig
 from fusion.errors import FusionConfigError
 from observer.config import ObserverConfig
@@ -41,6 +44,17 @@ def _fail(where: str, msg: str) -> typing.NoReturn:
     raise InputError(f"{where}: {msg}")
 
 
+def _expect(key: str, expected: str, got: Any) -> typing.NoReturn:
+    """A cross-field rule's failure, worded like :func:`campus_core.check_fields`'s:
+    ``"<key>: expected <what>, got <value>"``."""
+    raise InputError(f"{key}: expected {expected}, got {got!r}")
+
+
+#: The paper's simulation section (its parameters are "chosen to match collected real world
+#: data": 20 days of an MOD vehicle on the campus, 16,632 pedestrian trajectories).
+_SIM = "paper: Sec. V-B2 (simulation experiments)"
+
+
 @dataclass(frozen=True)
 class RouteDemand:
     """Pedestrians on one route: an explicit list of links, or an origin-destination pair.
@@ -55,32 +69,41 @@ class RouteDemand:
         Junction ids; the route is then the minimum-length path (networkx, by length).
     """
 
-    rate_per_min: float
-    links: tuple[str, ...] = ()
-    origin: str = ""
-    destination: str = ""
+    rate_per_min: float = param(unit="1/min", range=POSITIVE,
+                                source="setting: the demand the scenario simulates",
+                                doc="Poisson arrival rate of the route (persons per minute).")
+    links: tuple[str, ...] = param((), unit="", source="setting: the route's links",
+                                   doc="Consecutive links 'A->B' (or give origin and "
+                                   "destination).")
+    origin: str = param("", unit="", source="setting: the route's origin junction",
+                        doc="Origin junction id; the route is the minimum-length path.")
+    destination: str = param("", unit="", source="setting: the route's destination junction",
+                             doc="Destination junction id.")
 
     def __post_init__(self) -> None:
-        if not self.rate_per_min > 0:
-            _fail("demand.routes", f"rate_per_min must be > 0, got {self.rate_per_min}")
+        check_fields(self, "demand.routes", InputError)
         if bool(self.links) == bool(self.origin or self.destination):
-            _fail("demand.routes", "give either links = [...] or origin and destination")
+            _expect("demand.routes", "either links = [...] or origin and destination",
+                    {"links": list(self.links), "origin": self.origin,
+                     "destination": self.destination})
         if not self.links and not (self.origin and self.destination):
-            _fail("demand.routes", "origin and destination must both be given")
+            _expect("demand.routes", "origin and destination both given",
+                    {"origin": self.origin, "destination": self.destination})
 
 
 @dataclass(frozen=True)
 class ProfilePiece:
     """From ``start_s`` on, every rate is multiplied by ``factor`` (piecewise constant)."""
 
-    start_s: float
-    factor: float
+    start_s: float = param(unit="s", range=NON_NEGATIVE,
+                           source="setting: the demand profile the scenario simulates",
+                           doc="Start of the piece, from the measurement start.")
+    factor: float = param(unit="", range=POSITIVE,
+                          source="setting: the demand profile the scenario simulates",
+                          doc="Every rate is multiplied by this from start_s on.")
 
     def __post_init__(self) -> None:
-        if self.start_s < 0:
-            _fail("demand.profile", f"start_s must be >= 0, got {self.start_s}")
-        if not self.factor > 0:
-            _fail("demand.profile", f"factor must be > 0, got {self.factor}")
+        check_fields(self, "demand.profile", InputError)
 
 
 @dataclass(frozen=True)
@@ -108,24 +131,41 @@ class DemandConfig:
         Simulated seconds per table hour (3600: real time; less compresses the day).
     """
 
-    rate_per_min: float = 1.62
-    links: tuple[str, ...] = ()
-    routes: tuple[RouteDemand, ...] = ()
-    profile: tuple[ProfilePiece, ...] = ()
-    count_table: str = ""
-    count_start_hour: int = 0
-    count_hour_s: float = 3600.0
+    rate_per_min: float = param(1.62, unit="1/min", range=POSITIVE,
+                                source=f"{_SIM}: the nominal 1.62 ped/min, from the 20-day "
+                                "averaged rates of the campus links",
+                                doc="Uniform rate on every link, used when routes is empty.")
+    links: tuple[str, ...] = param((), unit="", source="setting: all links",
+                                   doc="Restrict the uniform demand to these links (empty: "
+                                   "all).")
+    routes: tuple[RouteDemand, ...] = param(
+        (), unit="", source="setting: uniform demand (no routes)",
+        doc="Route rates [[demand.routes]]; link rates follow by superposition (eq. 2).")
+    profile: tuple[ProfilePiece, ...] = param(
+        (), unit="", source="setting: constant demand (no profile)",
+        doc="Piecewise-constant factors {start_s, factor} on all rates, from start_s = 0.")
+    count_table: str = param("", unit="",
+                             source="setting: no count table (profile applies)",
+                             doc="Hourly counts that set the profile: a shipped name or a "
+                             "CSV path (hour, count).")
+    count_start_hour: int = param(0, unit="h", range=Interval(0, 23),
+                                  source="setting: the table's first hour",
+                                  doc="The table hour the measurement starts at.")
+    count_hour_s: float = param(3600.0, unit="s", range=POSITIVE,
+                                source="setting: real time (3600 s per table hour)",
+                                doc="Simulated seconds per table hour (less compresses the "
+                                "day).")
 
     def __post_init__(self) -> None:
-        if not self.rate_per_min > 0:
-            _fail("demand", f"rate_per_min must be > 0, got {self.rate_per_min}")
-        if not 0 <= self.count_start_hour <= 23:
-            _fail("demand", f"count_start_hour must be in 0..23, got {self.count_start_hour}")
-        if not self.count_hour_s > 0:
-            _fail("demand", f"count_hour_s must be > 0, got {self.count_hour_s}")
+        check_fields(self, "demand", InputError)
         starts = [p.start_s for p in self.profile]
         if starts and (starts != sorted(starts) or starts[0] != 0):
-            _fail("demand.profile", "pieces must start at start_s = 0 and be in time order")
+            _expect("demand.profile", "pieces in time order that start at start_s = 0 "
+                    "(start_s of each piece)", starts)
+
+
+#: Where the plain world's "nobody ..." defaults come from.
+_PLAIN = "assumption: the plain world"
 
 
 @dataclass(frozen=True)
@@ -180,60 +220,83 @@ class WalkerConfig:
         assumption, as the tracking scenes use).
     """
 
-    speed_mean_mps: float = 1.5
-    speed_sd_mps: float = 0.4
-    speed_min_mps: float = 0.75
-    speed_max_mps: float = 2.5
-    group_size_probs: tuple[float, ...] = (1.0,)
-    group_spacing_m: float = 0.75
-    link_pace_sd_mps: float = 0.0
-    link_pace_classes_mps: tuple[float, ...] = ()
-    link_pace_mps: dict[str, float] = field(default_factory=dict)
-    stop_prob: float = 0.0
-    stop_mean_s: float = 30.0
-    cyclist_share: float = 0.0
-    cyclist_speed_mps: tuple[float, float] = (4.0, 6.0)
+    speed_mean_mps: float = param(1.5, unit="m/s", range=POSITIVE,
+                                  source=f"{_SIM}: normal fit to 16,632 measured walking "
+                                  "speeds (Fig. 9)",
+                                  doc="Mean of the walkers' speed distribution.")
+    speed_sd_mps: float = param(0.4, unit="m/s", range=NON_NEGATIVE,
+                                source=f"{_SIM}: normal fit to 16,632 measured walking "
+                                "speeds (Fig. 9)",
+                                doc="Standard deviation of the walkers' speed distribution.")
+    speed_min_mps: float = param(0.75, unit="m/s", range=POSITIVE,
+                                 source="assumption: truncation of the paper's normal "
+                                 "(mean - 1.875 sd)",
+                                 doc="Slowest walker (the normal is truncated here).")
+    speed_max_mps: float = param(2.5, unit="m/s", range=POSITIVE,
+                                 source="assumption: truncation of the paper's normal "
+                                 "(mean + 2.5 sd)",
+                                 doc="Fastest walker (the normal is truncated here).")
+    group_size_probs: tuple[float, ...] = param(
+        (1.0,), unit="", range=PROBABILITY,
+        source=f"{_PLAIN}: everyone alone (field studies report up to 70 % of walkers in "
+        "groups: Moussaid et al. 2010, PLoS ONE 5(4) e10047)",
+        doc=f"P(group of 1), P(group of 2), ... (1 to {MAX_GROUP_SIZE} values summing to 1).")
+    group_spacing_m: float = param(0.75, unit="m", range=Interval(0, 2),
+                                   source="assumption: about the 0.7-0.8 m between walkers "
+                                   "abreast in Moussaid et al. 2010, Fig. 2",
+                                   doc="Lateral distance between neighbouring group members.")
+    link_pace_sd_mps: float = param(0.0, unit="m/s", range=NON_NEGATIVE,
+                                    source=f"{_PLAIN}: every link has the mean pace",
+                                    doc="Sd of each link's mean pace, drawn around "
+                                    "speed_mean_mps.")
+    link_pace_classes_mps: tuple[float, ...] = param(
+        (), unit="m/s", range=POSITIVE, source=f"{_PLAIN}: no pace classes",
+        doc="Each link's mean pace drawn uniformly from these (within the speed bounds).")
+    link_pace_mps: dict[str, float] = param(  # noqa: RUF009 (a field specifier)
+        unit="m/s", range=POSITIVE, source=f"{_PLAIN}: no link has its own pace",
+        default_factory=dict,
+        doc="Explicit mean pace of some links (link -> pace, within the speed bounds).")
+    stop_prob: float = param(0.0, unit="", range=PROBABILITY,
+                             source=f"{_PLAIN}: nobody stops",
+                             doc="Probability that a group stops once on its route.")
+    stop_mean_s: float = param(30.0, unit="s", range=NON_NEGATIVE,
+                               source="assumption: exponential stops (talk, read a map, wait "
+                               "for someone)",
+                               doc="Mean duration of a stop.")
+    cyclist_share: float = param(0.0, unit="1/walker", range=PROBABILITY,
+                                 source=f"{_PLAIN}: no cyclists",
+                                 doc="Cyclists per walker on every route (Poisson, alone, "
+                                 "no stops).")
+    cyclist_speed_mps: tuple[float, float] = param(
+        (4.0, 6.0), unit="m/s", range=POSITIVE,
+        source="assumption: 15-22 km/h urban cycling, as the tracking scenes use",
+        doc="[lo, hi] of the cyclists' truncated-normal speeds.")
 
     def __post_init__(self) -> None:
-        if isinstance(self.cyclist_share, bool) or not isinstance(
-                self.cyclist_share, int | float) or not 0 <= self.cyclist_share <= 1:
-            _fail("walkers", f"cyclist_share must be in [0, 1] cyclists per walker, got "
-                  f"{self.cyclist_share!r}")
+        check_fields(self, "walkers", InputError)
         cs = self.cyclist_speed_mps
-        if not (isinstance(cs, tuple | list) and len(cs) == 2
-                and all(isinstance(v, int | float) and not isinstance(v, bool) for v in cs)
-                and 0 < cs[0] < cs[1]):
-            _fail("walkers", f"cyclist_speed_mps must be [lo, hi] m/s with 0 < lo < hi, got "
-                  f"{cs!r}")
+        if not cs[0] < cs[1]:
+            _expect("walkers.cyclist_speed_mps", "[lo, hi] m/s with 0 < lo < hi", cs)
         object.__setattr__(self, "cyclist_speed_mps", (float(cs[0]), float(cs[1])))
-        if not 0 < self.speed_min_mps < self.speed_mean_mps < self.speed_max_mps:
-            _fail("walkers", "need 0 < speed_min_mps < speed_mean_mps < speed_max_mps")
-        if not self.speed_sd_mps >= 0:
-            _fail("walkers", f"speed_sd_mps must be >= 0, got {self.speed_sd_mps}")
+        if not self.speed_min_mps < self.speed_mean_mps < self.speed_max_mps:
+            _expect("walkers.speed_mean_mps",
+                    "speed_min_mps < speed_mean_mps < speed_max_mps (m/s)",
+                    (self.speed_min_mps, self.speed_mean_mps, self.speed_max_mps))
         p = self.group_size_probs
-        if not 1 <= len(p) <= MAX_GROUP_SIZE or any(not 0 <= x <= 1 for x in p):
-            _fail("walkers", f"group_size_probs must be 1 to {MAX_GROUP_SIZE} probabilities "
-                  f"in [0, 1], got {list(p)}")
+        if not 1 <= len(p) <= MAX_GROUP_SIZE:
+            _expect("walkers.group_size_probs", f"1 to {MAX_GROUP_SIZE} probabilities",
+                    list(p))
         if abs(sum(p) - 1.0) > 1e-6:
-            _fail("walkers", f"group_size_probs must sum to 1, got {list(p)} "
-                  f"(sum {sum(p):.6g})")
-        if not 0 <= self.group_spacing_m <= 2:
-            _fail("walkers", f"group_spacing_m must be in [0, 2] m, got {self.group_spacing_m}")
-        if not self.link_pace_sd_mps >= 0:
-            _fail("walkers", f"link_pace_sd_mps must be >= 0, got {self.link_pace_sd_mps}")
+            _fail("walkers.group_size_probs", f"expected probabilities that sum to 1, got "
+                  f"{list(p)} (sum {sum(p):.6g})")
         for v in self.link_pace_classes_mps:
             if not self.speed_min_mps <= v <= self.speed_max_mps:
-                _fail("walkers", f"link_pace_classes_mps: expected paces in "
+                _fail("walkers.link_pace_classes_mps", f"expected paces in "
                       f"[{self.speed_min_mps}, {self.speed_max_mps}] m/s, got {v}")
         for k, v in self.link_pace_mps.items():
-            if isinstance(v, bool) or not isinstance(v, int | float) or not (
-                    self.speed_min_mps <= v <= self.speed_max_mps):
+            if not self.speed_min_mps <= v <= self.speed_max_mps:
                 _fail("walkers.link_pace_mps", f"{k!r}: expected a pace in "
                       f"[{self.speed_min_mps}, {self.speed_max_mps}] m/s, got {v!r}")
-        if not 0 <= self.stop_prob <= 1:
-            _fail("walkers", f"stop_prob must be in [0, 1], got {self.stop_prob}")
-        if not self.stop_mean_s >= 0:
-            _fail("walkers", f"stop_mean_s must be >= 0 s, got {self.stop_mean_s}")
 
     @property
     def mean_group_size(self) -> float:
@@ -259,10 +322,11 @@ class ShuttleConfig:
         Number of shuttles.
     speed_mps : float
         Constant driving speed (SUMO keeps it safe around persons on crossings).
-    policy : {"least_visited", "width_gain"}
-        Which drivable link to take at the end of each link: the paper's least-visited, or
-        active sensing (:mod:`campus_scenario.active_sensing`: the largest expected
-        reduction of interval width per second of driving, from exposure only).
+    policy : str
+        Which drivable link to take at the end of each link: a name registered in
+        :data:`campus_scenario.policies.POLICIES`; built-ins: the paper's ``least_visited``,
+        or ``width_gain``, active sensing (:mod:`campus_scenario.active_sensing`: the largest
+        expected reduction of interval width per second of driving, from exposure only).
     lookahead_links : int
         ``width_gain``: how many links ahead it plans (>= 1).
     start_links : tuple of str
@@ -271,37 +335,43 @@ class ShuttleConfig:
         Vehicle length (m).
     """
 
-    count: int = 1
-    speed_mps: float = 3.5
-    policy: Literal["least_visited", "width_gain"] = "least_visited"
-    start_links: tuple[str, ...] = ()
-    length_m: float = 3.0
-    lookahead_links: int = 3
+    count: int = param(1, unit="", range=Interval(1, None),
+                       source=f"{_SIM}: one vehicle",
+                       doc="Number of shuttles.")
+    speed_mps: float = param(3.5, unit="m/s", range=Interval(0, 15, "right"),
+                             source=f"{_SIM}: a constant 3.5 m/s, as driven on the campus",
+                             doc="Constant driving speed.")
+    policy: str = param("least_visited", unit="", choices=POLICIES,
+                        source=f"{_SIM}: the connecting link visited least so far",
+                        doc="Which drivable link to take at the end of each link.")
+    start_links: tuple[str, ...] = param((), unit="",
+                                         source="setting: drawn from the drive links",
+                                         doc="Drive link each shuttle starts on (one per "
+                                         "shuttle).")
+    length_m: float = param(3.0, unit="m", range=POSITIVE,
+                            source="assumption: about a GEM shuttle's length",
+                            doc="Vehicle length.")
+    lookahead_links: int = param(3, unit="", range=Interval(1, 8),
+                                 source="assumption: three links ahead",
+                                 doc="width_gain: how many links ahead it plans.")
 
     def __post_init__(self) -> None:
-        if self.count < 1:
-            _fail("shuttle", f"count must be >= 1, got {self.count}")
-        if not 0 < self.speed_mps <= 15:
-            _fail("shuttle", f"speed_mps must be in (0, 15], got {self.speed_mps}")
-        if self.policy not in ("least_visited", "width_gain"):
-            _fail("shuttle", "policy must be one of ['least_visited', 'width_gain'], got "
-                  f"{self.policy!r}")
-        if isinstance(self.lookahead_links, bool) or not isinstance(self.lookahead_links, int) \
-                or not 1 <= self.lookahead_links <= 8:
-            _fail("shuttle", f"lookahead_links must be an integer in 1..8, got "
-                  f"{self.lookahead_links!r}")
+        check_fields(self, "shuttle", InputError)
         if self.start_links and len(self.start_links) != self.count:
-            _fail("shuttle", f"start_links has {len(self.start_links)} entries for "
-                  f"count = {self.count}")
+            _fail("shuttle.start_links", f"expected one link per shuttle (count = "
+                  f"{self.count}), got {len(self.start_links)}")
 
 
 @dataclass(frozen=True)
 class PerceptionConfig:
-    """How tracks are made: ``oracle`` (true persons in the sensing region) or ``fusion``.
+    """How tracks are made: a perception model registered in
+    :data:`campus_scenario.perceptions.PERCEPTIONS`; built-ins ``oracle`` (true persons in the
+    sensing region) and ``fusion`` (LIDAR + cameras).
 
     Attributes
     ----------
-    mode : {"oracle", "fusion"}
+    mode : str
+        The perception model's name.
     candidate_margin_m : float
         The oracle's context subscription reaches this far beyond the sensing range (m).
     oracle_identity : {"person", "tracker"}
@@ -330,14 +400,36 @@ class PerceptionConfig:
         perception. Default None: no correction.
     """
 
-    mode: Literal["oracle", "fusion"] = "oracle"
-    candidate_margin_m: float = 5.0
-    oracle_identity: Literal["person", "tracker"] = "person"
-    oracle_track_gap_s: float = 1.0
-    clutter_per_100m: float = 4.0
-    clutter_offset_m: tuple[float, float] = (5.8, 9.0)
+    mode: str = param("oracle", unit="", choices=PERCEPTIONS,
+                      source="setting: the oracle (true persons in the sensing region)",
+                      doc="The perception model that makes the tracks.")
+    candidate_margin_m: float = param(5.0, unit="m", range=NON_NEGATIVE,
+                                      source="setting: cost only (any margin >= 0 gives the "
+                                      "same oracle tracks)",
+                                      doc="How far beyond the sensing range the persons-near "
+                                      "subscription reaches.")
+    oracle_identity: str = param("person", unit="", choices=("person", "tracker"),
+                                 source="setting: one id per walker (what SUMO knows)",
+                                 doc="The oracle's track ids: per walker, or per shuttle "
+                                 "with gaps (a tracker).")
+    oracle_track_gap_s: float = param(1.0, unit="s", range=POSITIVE,
+                                      source="assumption: a tracker that re-identifies a "
+                                      "walker across short occlusions only",
+                                      doc="tracker: the longest gap a walker keeps its id "
+                                      "across.")
+    clutter_per_100m: float = param(4.0, unit="1/(100 m)", range=NON_NEGATIVE,
+                                    source="assumption: trees, poles, benches and bicycles "
+                                    "beside campus paths",
+                                    doc="Fusion: unmapped objects per 100 m of path.")
+    clutter_offset_m: tuple[float, float] = param(
+        (5.8, 9.0), unit="m", range=NON_NEGATIVE,
+        source="assumption: beyond the sidewalks",
+        doc="Fusion: [near, far] lateral distance of the clutter from the path centre line.")
     fusion: FusionPerceptionConfig = field(default_factory=FusionPerceptionConfig)
-    detection: Detection | None = None
+    detection: Detection | None = param(  # noqa: RUF009 (a field specifier)
+        None, unit="", source="setting: no correction (a fusion run's detection.txt or "
+        "detection.csv gives one)",
+        doc="Fusion: detection calibration, 'HITS/TOTAL' or binned by stretch length.")
 
     def __post_init__(self) -> None:
         if self.detection is not None:
@@ -346,13 +438,7 @@ class PerceptionConfig:
             except ObserverInputError as exc:
                 raise InputError(str(exc)) from None
             object.__setattr__(self, "detection", det)
-        if self.mode not in ("oracle", "fusion"):
-            _fail("perception", f"mode must be 'oracle' or 'fusion', got {self.mode!r}")
-        if not self.oracle_track_gap_s > 0:
-            _fail("perception", f"oracle_track_gap_s must be > 0 s, got "
-                  f"{self.oracle_track_gap_s}")
-        if self.clutter_per_100m < 0:
-            _fail("perception", f"clutter_per_100m must be >= 0, got {self.clutter_per_100m}")
+        check_fields(self, "perception", InputError)
 
 
 @dataclass(frozen=True)
@@ -383,12 +469,24 @@ class ScenarioConfig:
         Root seed of the run's numpy Generator (SUMO's seed is drawn from it).
     """
 
-    name: str = "campus"
-    map: str = "campus"
-    duration_s: float = 3600.0
-    step_s: float = 0.1
-    seed: int = 1
-    warmup_s: float = 300.0
+    name: str = param("campus", unit="", source="setting: the shipped campus",
+                      doc="The scenario's name (summary.json, reports).")
+    map: str = param("campus", unit="", source="setting: the shipped campus map",
+                     doc="A shipped map name or a .net.xml path (relative to the TOML file).")
+    duration_s: float = param(3600.0, unit="s", range=Interval(0, MAX_DURATION_S, "right"),
+                              source=f"{_SIM}: 1 hour of driving",
+                              doc="Measured (simulated) time, at most a week.")
+    step_s: float = param(0.1, unit="s", range=Interval(0, 1, "right"),
+                          source="setting: SUMO's step (0.1 s resolves walkers to 0.15 m)",
+                          doc="SUMO's simulation step.")
+    seed: int = param(1, unit="", range=Interval(0, MAX_SEED),
+                      source="setting: the run's root seed",
+                      doc="Root seed of the run's numpy Generator (SUMO's seed is drawn from "
+                      "it).")
+    warmup_s: float = param(300.0, unit="s", range=NON_NEGATIVE,
+                            source="assumption: 5 min fill the links to their steady state",
+                            doc="Simulated time before the measurement starts (a multiple of "
+                            "60 s).")
     demand: DemandConfig = field(default_factory=DemandConfig)
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
     shuttle: ShuttleConfig = field(default_factory=ShuttleConfig)
@@ -397,16 +495,10 @@ class ScenarioConfig:
     output: OutputConfig = field(default_factory=OutputConfig)
 
     def __post_init__(self) -> None:
-        if not 0 < self.duration_s <= MAX_DURATION_S:
-            _fail("scenario", f"duration_s must be in (0, {MAX_DURATION_S:.0f}] s (a week), "
-                  f"got {self.duration_s}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) \
-                or not 0 <= self.seed <= MAX_SEED:
-            _fail("scenario", f"seed must be an integer in [0, 2**63 - 1], got {self.seed!r}")
-        if not 0 < self.step_s <= 1:
-            _fail("scenario", f"step_s must be in (0, 1], got {self.step_s}")
-        if self.warmup_s < 0 or self.warmup_s % 60 != 0:
-            _fail("scenario", f"warmup_s must be a multiple of 60 s, >= 0, got {self.warmup_s}")
+        check_fields(self, "scenario", InputError)
+        if self.warmup_s % 60 != 0:
+            _fail("scenario.warmup_s", f"expected a multiple of 60 s (the counters' period), "
+                  f"got {self.warmup_s!r}")
 
     def map_path(self, base: Path | None = None) -> Path:
         """Path of the network file this scenario uses."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -20,6 +21,10 @@ from observer.config import ObserverConfig
 from observer.geometry import points_in_sector
 from observer.logs import tracks_table
 from sumo_net.session import NearbyPersons, stack_nearby
+
+if TYPE_CHECKING:
+    from campus_scenario.config import ScenarioConfig
+    from sumo_net.network import PedestrianNetwork
 
 
 class OraclePerception:
@@ -65,6 +70,17 @@ class OraclePerception:
         self._steps: list[tuple[float, Pose, NearbyPersons, str]] = []
         self._rows: list[tuple[np.ndarray, ...]] = []  # processed (t, id, xy, vxy) chunks
         self._flushed = 0  # chunks already returned by flush()
+
+    @classmethod
+    def from_config(cls, cfg: ScenarioConfig, net: PedestrianNetwork,
+                    rng: np.random.Generator) -> OraclePerception:
+        """The oracle a scenario configures (``perception``'s oracle fields; the network and
+        the generator are unused: the oracle draws nothing)."""
+        from campus_scenario.demand import CYCLIST_PREFIX
+
+        p = cfg.perception
+        return cls(cfg.observer, p.candidate_margin_m, p.oracle_identity, p.oracle_track_gap_s,
+                   CYCLIST_PREFIX if cfg.walkers.cyclist_share > 0 else "")
 
     @property
     def candidate_radius_m(self) -> float:

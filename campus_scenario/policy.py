@@ -4,6 +4,9 @@ A policy is anything with ``choose(vehicle, link, options, rng) -> link`` and
 ``visited(vehicle, link)``; the loop calls ``visited`` when a shuttle enters a link and
 ``choose`` right after, so an active-sensing policy (one that reads the estimates so far) can be
 added without touching the loop.
+
+The policies a scenario can name are registered in :data:`campus_scenario.policies.POLICIES`
+(a factory ``(cfg, net) -> ShuttlePolicy`` per name); :func:`make_policy` builds the named one.
 """
 
 from __future__ import annotations
@@ -13,7 +16,10 @@ from typing import Protocol
 import numpy as np
 
 from campus_scenario.config import ScenarioConfig
+from campus_scenario.policies import make_policy
 from sumo_net.network import PedestrianNetwork
+
+__all__ = ["LeastVisited", "ShuttlePolicy", "make_policy"]
 
 
 class ShuttlePolicy(Protocol):
@@ -53,6 +59,12 @@ class LeastVisited:
         self.net = net
         self.visits: dict[str, int] = dict.fromkeys(net.drive_successors, 0)
 
+    @classmethod
+    def from_config(cls, cfg: ScenarioConfig, net: PedestrianNetwork) -> LeastVisited:
+        """The policy's factory (:data:`campus_scenario.policies.POLICIES`): it reads
+        nothing of the scenario but the network."""
+        return cls(net)
+
     def visited(self, vehicle: str, link: str) -> None:
         self.visits[link] = self.visits.get(link, 0) + 1
 
@@ -65,21 +77,3 @@ class LeastVisited:
         counts = np.array([self.visits.get(o, 0) for o in cand])
         best = [o for o, c in zip(cand, counts, strict=True) if c == counts.min()]
         return best[int(rng.integers(len(best)))] if len(best) > 1 else best[0]
-
-
-#: The policies a scenario (``shuttle.policy``) or ``run --policy`` can name.
-POLICIES = ("least_visited", "width_gain")
-
-
-def make_policy(cfg: ScenarioConfig, net: PedestrianNetwork) -> ShuttlePolicy:
-    """The policy the scenario names (``shuttle.policy``, see :data:`POLICIES`)."""
-    name = cfg.shuttle.policy
-    if name == "least_visited":
-        return LeastVisited(net)
-    if name == "width_gain":
-        from campus_scenario.active_sensing import WidthGain, exposure_gain
-
-        gain = exposure_gain(net, cfg.observer, cfg.walkers.speed_mean_mps,
-                             cfg.shuttle.speed_mps)
-        return WidthGain(net, gain, lookahead=cfg.shuttle.lookahead_links)
-    raise ValueError(f"unknown shuttle policy {name!r}")

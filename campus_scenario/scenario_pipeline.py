@@ -24,10 +24,9 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
-from campus_scenario.demand import CYCLIST_PREFIX, cyclist_mask
-from campus_scenario.oracle import OraclePerception
+from campus_scenario.demand import cyclist_mask
+from campus_scenario.perceptions import make_perception
 from campus_scenario.run_files import method_rows, write_csv
-from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from observer.config import ObserverConfig
 from observer.detection import CalibrationCounts, calibrate_detection
@@ -49,19 +48,6 @@ def generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     """The run's generators: (simulation, perception), children of ``default_rng(seed)``."""
     sim_rng, perception_rng = np.random.default_rng(seed).spawn(2)
     return sim_rng, perception_rng
-
-
-def make_perception(cfg: ScenarioConfig, net: PedestrianNetwork,
-                    rng: np.random.Generator) -> Perception:
-    """The configured perception: the oracle, or the LIDAR + camera pipeline."""
-    if cfg.perception.mode == "oracle":
-        p = cfg.perception
-        return OraclePerception(cfg.observer, p.candidate_margin_m, p.oracle_identity,
-                                p.oracle_track_gap_s,
-                                CYCLIST_PREFIX if cfg.walkers.cyclist_share > 0 else "")
-    from campus_scenario.fusion_bridge import FusionBridge
-
-    return FusionBridge(cfg, net, rng)
 
 
 def estimator_config(cfg: ScenarioConfig) -> ObserverConfig:

@@ -1,4 +1,5 @@
-"""``policy``: where the shuttles drive, least-visited vs active sensing (width_gain).
+"""``policy``: where the shuttles drive, least-visited vs active sensing (width_gain), and
+every other registered policy (:data:`campus_scenario.policies.POLICIES`).
 
 For K = 1, 2 and 4 shuttles, each policy drives the same seeds of a scenario for 1 h; the
 moving observer estimates every link from the logs up to 5, 10, ..., 60 minutes. Reported:
@@ -10,6 +11,7 @@ exposure alone must not bias it (see :mod:`campus_scenario.active_sensing`).
 
 from __future__ import annotations
 
+import itertools
 import tempfile
 from pathlib import Path
 
@@ -26,12 +28,14 @@ from campus_scenario.experiments.base import (
     save_figure,
     world_text,
 )
+from campus_scenario.policies import POLICIES
 from campus_scenario.scenario_pipeline import run_pipeline
 from campus_scenario.task_batch import Task
 from observer.estimate import estimate_from_logs
 from observer.geometry import link_geometry
 
-POLICIES = ("least_visited", "width_gain")
+#: Line colours of the policies in the figure, in registration order (cycled past the end).
+COLOURS = ("tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:brown")
 FLEETS = (1, 2, 4)
 #: Minutes after the measurement start at which every link is estimated.
 CHECKPOINTS_MIN = tuple(range(5, 61, 5))
@@ -42,15 +46,17 @@ TARGET_WIDTH_PER_MIN = 3.0
 
 def policy_tasks(runs: int, quick: bool, scenario: ScenarioConfig | None = None
                  ) -> list[Task]:
-    """Every (fleet size, policy, seed); both policies see the same seeds (paired). With a
-    ``scenario``, only its fleet size (``shuttle.count``) is studied."""
+    """Every (fleet size, policy, seed) for every registered policy
+    (:data:`campus_scenario.policies.POLICIES`, built-ins: least_visited and width_gain); all
+    policies see the same seeds (paired). With a ``scenario``, only its fleet size
+    (``shuttle.count``) is studied."""
     dur = 900.0 if quick else 3600.0
     fleets = (1, 2) if quick else FLEETS
     if scenario is not None:
         fleets = (scenario.shuttle.count,)
     tasks = []
     for k in fleets:
-        for pol in POLICIES:
+        for pol in POLICIES.names():
             for i in range(runs):
                 cfg = base_cfg(scenario, duration_s=dur, seed=6000 + i)
                 cfg = replace(cfg, shuttle=replace(cfg.shuttle, policy=pol, count=k,
@@ -127,7 +133,9 @@ def report_policy(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -
     fig, axes = plt.subplots(1, len(ks), figsize=(4.2 * len(ks), 3.6), squeeze=False,
                              sharey=True)
     for ax, k in zip(axes[0], ks, strict=True):
-        for pol, col in zip(POLICIES, ("tab:red", "tab:blue"), strict=True):
+        studied = [p for p in POLICIES.names() if p in set(r["policy"])]
+        studied += sorted(set(r["policy"]) - set(studied))  # a policy since unregistered
+        for pol, col in zip(studied, itertools.cycle(COLOURS)):
             g = r[(r["vehicles"] == k) & (r["policy"] == pol)]
             med = g.groupby("checkpoint_min")["max_width"].median()
             mean = g.groupby("checkpoint_min")["mean_width"].mean()

@@ -15,20 +15,22 @@ from campus_scenario.cli import main
 TOML_CASES = {
     "non_utf8": (b"\xff\xfe[scenario]\n", "not a text file"),
     "binary": (bytes(range(256)) * 4, "not a text file"),
-    "seed_negative": (b"[scenario]\nseed = -1\n", "seed must be an integer in [0, 2**63 - 1]"),
+    "seed_negative": (b"[scenario]\nseed = -1\n",
+                      "scenario.seed: expected an integer in [0, 9223372036854775807]"),
     "seed_huge": (b"[scenario]\nseed = 9223372036854775807\nduration_s = 1e9\n",
-                  "duration_s must be in"),
+                  "duration_s: expected a number in"),
     "duration_inf": (b"[scenario]\nduration_s = inf\n", "duration_s: expected a finite number"),
     "duration_nan": (b"[scenario]\nduration_s = nan\n", "expected a finite number"),
-    "duration_1e9": (b"[scenario]\nduration_s = 1e9\n", "duration_s must be in (0, 604800]"),
+    "duration_1e9": (b"[scenario]\nduration_s = 1e9\n",
+                     "duration_s: expected a number in (0, 604800]"),
     "rate_inf": (b"[demand]\nrate_per_min = inf\n", "demand.rate_per_min: expected a finite"),
     "factor_inf": (b"[demand]\nprofile = [{start_s = 0, factor = inf}]\n",
                    "expected a finite number"),
     "rate_10000": (b"[demand]\nrate_per_min = 10000\n", "at most 20,000 are allowed"),
-    "policy_name": (b"[shuttle]\npolicy = 'fastest'\n", "expected one of ['least_visited', "
-                    "'width_gain']"),
-    "lookahead_0": (b"[shuttle]\nlookahead_links = 0\n", "lookahead_links must be an integer in "
-                    "1..8"),
+    "policy_name": (b"[shuttle]\npolicy = 'fastest'\n", "shuttle.policy: expected one of "
+                    "'least_visited', 'width_gain', got 'fastest'"),
+    "lookahead_0": (b"[shuttle]\nlookahead_links = 0\n", "shuttle.lookahead_links: expected an "
+                    "integer in [1, 8]"),
     "peak_factor": (b"[demand]\nrate_per_min = 10\nprofile = [{start_s = 0, factor = 1},"
                     b" {start_s = 60, factor = 500}]\n", "walkers in the simulation at once"),
 }
@@ -52,7 +54,7 @@ def test_bad_scenario_file(tmp_path: Path, capsys, case: str) -> None:
     (["--seed", "x"], "--seed: expected an integer"),
     (["--duration", "inf"], "--duration: expected a finite positive number"),
     (["--duration", "nan"], "--duration: expected a finite positive number"),
-    (["--duration", "1e9"], "duration_s must be in (0, 604800]"),
+    (["--duration", "1e9"], "duration_s: expected a number in (0, 604800]"),
     (["--vehicles", "0"], "--vehicles: expected an integer >= 1"),
     (["--policy", "fastest"], "--policy: invalid choice: 'fastest'"),
     (["--lookahead", "0"], "--lookahead: expected an integer in 1..8"),

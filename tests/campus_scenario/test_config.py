@@ -30,16 +30,16 @@ def _load(tmp_path, text):
 @pytest.mark.parametrize("text, fragments", [
     ("[scenario]\nduraton_s = 5\n", ["unknown key 'duraton_s'", "allowed: name, map, duration_s"]),
     ("[demand]\nrate = 1\n", ["[demand]", "unknown key 'rate'", "rate_per_min"]),
-    ("[demand]\nrate_per_min = -1.0\n", ["rate_per_min must be > 0"]),
-    ("[demand]\nrate_per_min = 0\n", ["rate_per_min must be > 0"]),
-    ("[scenario]\nduration_s = 0\n", ["duration_s must be in (0, 604800]"]),
-    ("[scenario]\nduration_s = -60\n", ["duration_s must be in (0, 604800]"]),
-    ("[shuttle]\ncount = 0\n", ["count must be >= 1"]),
+    ("[demand]\nrate_per_min = -1.0\n", ["demand.rate_per_min: expected a number > 0"]),
+    ("[demand]\nrate_per_min = 0\n", ["demand.rate_per_min: expected a number > 0"]),
+    ("[scenario]\nduration_s = 0\n", ["scenario.duration_s: expected a number in (0, 604800]"]),
+    ("[scenario]\nduration_s = -60\n", ["duration_s: expected a number in (0, 604800] (s)"]),
+    ("[shuttle]\ncount = 0\n", ["shuttle.count: expected an integer >= 1, got 0"]),
     ("[shuttle]\npolicy = 'random'\n", ["policy", "least_visited"]),
     ("[scenario]\nduration_s = 'long'\n", ["duration_s", "expected a number"]),
     ("[[demand.routes]]\nrate_per_min = 1.0\n", ["either links"]),
     ("[[demand.routes]]\norigin = '1'\ndestination = '2'\nrate_per_min = 0.0\n",
-     ["rate_per_min must be > 0"]),
+     ["demand.routes.rate_per_min: expected a number > 0"]),
     ("[observer]\nfov = 3\n", ["[observer]", "unknown key 'fov'"]),
     ("not toml ===", ["not valid TOML"]),
 ])
@@ -117,7 +117,7 @@ def test_profile_pieces_and_mean():
     assert profile_pieces(d, 1800) == [(0, 600, 1.0), (600, 1200, 3.0), (1200, 1800, 1.0)]
     assert mean_factor(d, 1800) == pytest.approx(5 / 3)
     assert profile_pieces(d, 900) == [(0, 600, 1.0), (600, 900, 3.0)]
-    with pytest.raises(InputError, match="start at start_s = 0"):
+    with pytest.raises(InputError, match="that start at start_s = 0"):
         DemandConfig(profile=(ProfilePiece(10, 1.0),))
 
 

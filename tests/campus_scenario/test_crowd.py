@@ -107,10 +107,10 @@ def test_bad_count_table_is_one_line(tmp_path, capsys, body: str, message: str) 
 
 
 @pytest.mark.parametrize("body,message", [
-    ("group_size_probs = [0.6, 0.3]", "group_size_probs must sum to 1"),
-    ("group_size_probs = [1.2, -0.2]", "probabilities in [0, 1]"),
-    ("stop_mean_s = -5", "stop_mean_s must be >= 0 s"),
-    ("stop_prob = 1.5", "stop_prob must be in [0, 1]"),
+    ("group_size_probs = [0.6, 0.3]", "group_size_probs: expected probabilities that sum to 1"),
+    ("group_size_probs = [1.2, -0.2]", "group_size_probs: expected an array of a number in [0, 1]"),
+    ("stop_mean_s = -5", "walkers.stop_mean_s: expected a number >= 0 (s)"),
+    ("stop_prob = 1.5", "walkers.stop_prob: expected a number in [0, 1]"),
     ("link_pace_mps = {\"1->2\" = 9.0}", "expected a pace in [0.75, 2.5] m/s"),
 ])
 def test_bad_walker_fields_are_one_line(tmp_path, capsys, body: str, message: str) -> None:

@@ -116,7 +116,7 @@ def test_speed_gate_drops_fast_tracks(mini_net) -> None:
 @pytest.mark.parametrize("field,value", [("cyclist_share", -0.1), ("cyclist_share", 2.0),
                                          ("cyclist_speed_mps", (6.0, 4.0))])
 def test_bad_cyclist_fields(field: str, value) -> None:
-    with pytest.raises(InputError, match=f"walkers: {field} must be"):
+    with pytest.raises(InputError, match=f"walkers.{field}: expected "):
         WalkerConfig(**{field: value})
 
 

@@ -263,7 +263,7 @@ def test_bad_scenarios_exit_2(fails, capsys, tmp_path, mini_net_path):
            "allowed:")
     p.write_text("[scenario]\nduration_s = -5.0\n")
     fails(["run", str(p), "--out", str(tmp_path / "o")],
-           "duration_s must be in (0, 604800]")
+           "scenario.duration_s: expected a number in (0, 604800]")
     p.write_text("[[demand.routes]]\norigin = '5'\ndestination = '99'\nrate_per_min = 1.0\n")
     fails(["run", str(p), "--net", str(mini_net_path), "--out", str(tmp_path / "o")],
            "unknown junction '99'")
