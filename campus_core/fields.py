@@ -197,6 +197,8 @@ def _optional(tp: Any) -> tuple[Any, bool]:
 def _expected(tp: Any, spec: FieldSpec) -> str:
     """What a value of this field must be, in words (for messages and the reference)."""
     names = spec.choice_names()
+    if names is None and typing.get_origin(tp) is Literal:
+        names = typing.get_args(tp)
     if names is not None:
         return f"one of {', '.join(repr(n) for n in names)}"
     base = {float: "a number", int: "an integer", bool: "true or false",

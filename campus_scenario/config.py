@@ -52,7 +52,7 @@ def _expect(key: str, expected: str, got: Any) -> typing.NoReturn:
 
 #: The paper's simulation section (its parameters are "chosen to match collected real world
 #: data": 20 days of an MOD vehicle on the campus, 16,632 pedestrian trajectories).
-_SIM = "paper: Sec. V-B2 (simulation experiments)"
+_SIM = "paper: Sec. V-B, simulation experiments"
 
 
 @dataclass(frozen=True)
@@ -222,11 +222,11 @@ class WalkerConfig:
 
     speed_mean_mps: float = param(1.5, unit="m/s", range=POSITIVE,
                                   source=f"{_SIM}: normal fit to 16,632 measured walking "
-                                  "speeds (Fig. 9)",
+                                  "speeds",
                                   doc="Mean of the walkers' speed distribution.")
     speed_sd_mps: float = param(0.4, unit="m/s", range=NON_NEGATIVE,
                                 source=f"{_SIM}: normal fit to 16,632 measured walking "
-                                "speeds (Fig. 9)",
+                                "speeds",
                                 doc="Standard deviation of the walkers' speed distribution.")
     speed_min_mps: float = param(0.75, unit="m/s", range=POSITIVE,
                                  source="assumption: truncation of the paper's normal "
@@ -252,7 +252,7 @@ class WalkerConfig:
     link_pace_classes_mps: tuple[float, ...] = param(
         (), unit="m/s", range=POSITIVE, source=f"{_PLAIN}: no pace classes",
         doc="Each link's mean pace drawn uniformly from these (within the speed bounds).")
-    link_pace_mps: dict[str, float] = param(  # noqa: RUF009 (a field specifier)
+    link_pace_mps: dict[str, float] = param(
         unit="m/s", range=POSITIVE, source=f"{_PLAIN}: no link has its own pace",
         default_factory=dict,
         doc="Explicit mean pace of some links (link -> pace, within the speed bounds).")
@@ -426,7 +426,7 @@ class PerceptionConfig:
         source="assumption: beyond the sidewalks",
         doc="Fusion: [near, far] lateral distance of the clutter from the path centre line.")
     fusion: FusionPerceptionConfig = field(default_factory=FusionPerceptionConfig)
-    detection: Detection | None = param(  # noqa: RUF009 (a field specifier)
+    detection: Detection | None = param(
         None, unit="", source="setting: no correction (a fusion run's detection.txt or "
         "detection.csv gives one)",
         doc="Fusion: detection calibration, 'HITS/TOTAL' or binned by stretch length.")
@@ -477,7 +477,7 @@ class ScenarioConfig:
                               source=f"{_SIM}: 1 hour of driving",
                               doc="Measured (simulated) time, at most a week.")
     step_s: float = param(0.1, unit="s", range=Interval(0, 1, "right"),
-                          source="setting: SUMO's step (0.1 s resolves walkers to 0.15 m)",
+                          source="setting: SUMO's step (a walker moves about 0.15 m in 0.1 s)",
                           doc="SUMO's simulation step.")
     seed: int = param(1, unit="", range=Interval(0, MAX_SEED),
                       source="setting: the run's root seed",
