@@ -40,6 +40,33 @@ def test_quick_experiment_writes_table_figures_summary(name, tmp_path):
     assert len(list((out / "runs").glob("*.csv"))) == n_tasks
 
 
+def test_quick_policy_study_compares_the_registered_policies(tmp_path):
+    """``experiment policy --quick``: every registered policy (the built-ins least_visited and
+    width_gain) on the same seeds, fleets of 1 and 2, estimated at every 5-minute checkpoint
+    of the 15-minute runs."""
+    out, report = run_experiment("policy", quick=True, runs=1, workers=2,
+                                 out=tmp_path / "policy", progress=False)
+    assert not report.failed
+    df = pd.read_csv(out / "results.csv")
+    assert set(df["policy"]) == {"least_visited", "width_gain"}
+    assert set(df["vehicles"]) == {1, 2}
+    assert sorted(df["checkpoint_min"].unique()) == [5, 10, 15]
+    # paired: both policies drove the same seeds
+    seeds = df.groupby("policy")["seed"].agg(lambda s: tuple(sorted(set(s))))
+    assert seeds["least_visited"] == seeds["width_gain"]
+    seen = df["exposure_s"] > 0  # a link not observed yet has no interval
+    assert (df.loc[seen, "upper_per_min"] >= df.loc[seen, "lower_per_min"]).all()
+    assert df.loc[~seen, "upper_per_min"].isna().all()
+    # every link is estimated at every checkpoint of every run
+    per = df.groupby(["policy", "vehicles", "checkpoint_min"])["link"].nunique()
+    assert (per == df["link"].nunique()).all()
+    text = (out / "summary.md").read_text()
+    assert "## policy (active sensing)" in text and "max_width_15min" in text
+    assert (out / "policy.png").is_file()
+    n_tasks = len(get_experiment("policy").tasks(1, True))
+    assert n_tasks == 4 and len(list((out / "runs").glob("*.csv"))) == n_tasks
+
+
 def test_quick_network_metrics_have_both_speed_averages(tmp_path):
     out, _ = run_experiment("network", quick=True, runs=1, workers=1, out=tmp_path / "n",
                             progress=False)
