@@ -132,8 +132,9 @@ def _cmd_net_import(args: argparse.Namespace) -> int:
 def _choices_help(what: str, registry: Registry) -> str:
     """``--help`` text listing a registry's names with their summaries (registration order),
     so a registered component shows up with no edit here."""
-    return f"{what}: " + "; ".join(f"{e.name} ({e.summary})" if e.summary else e.name
+    text = f"{what}: " + "; ".join(f"{e.name} ({e.summary})" if e.summary else e.name
                                    for e in registry.entries())
+    return text.replace("%", "%%")  # argparse formats help with %
 
 
 class _Parser(argparse.ArgumentParser):

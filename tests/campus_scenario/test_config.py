@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from campus_scenario.config import DEFAULT_SCENARIO, ScenarioConfig, load_scenario
@@ -155,18 +157,125 @@ def test_the_fusion_section_is_a_typed_part_of_the_scenario(tmp_path):
     assert f.camera.yaws_deg == (40.0, -40.0) and f.association.method == "mlf"
     cases = [
         ("[perception.fusion.lidarr]\nx = 1\n",
-         "unknown key 'lidarr'; allowed: lidar, camera, localization, static_map, "
-         "dynamic_means, association, noise, batch_s"),
+         ["unknown key 'lidarr'; allowed: lidar, camera, localization, static_map, "
+          "dynamic_means, association, noise, batch_s"]),
         ("[perception.fusion.lidar]\nrate_hz = 'fast'\n",
-         "perception.fusion.lidar.rate_hz: expected a number, got 'fast'"),
-        ("[perception.fusion.lidar]\nrate_hz = -1\n",
-         "lidar.rate_hz must be a finite number > 0, got -1"),
+         ["perception.fusion.lidar.rate_hz: expected a number, got 'fast'"]),
+        # the fusion package words its own range checks: the key and the value are named
+        ("[perception.fusion.lidar]\nrate_hz = -1\n", ["lidar.rate_hz", "-1"]),
         ("[perception.fusion.association]\nmethod = 'best'\n",
-         "association.method must be 'df' or 'mlf'"),
+         ["association.method", "'best'"]),
     ]
-    for body, message in cases:
+    for body, fragments in cases:
         bad = tmp_path / "bad.toml"
         bad.write_text(body)
         with pytest.raises(InputError) as exc:
             load_scenario(bad)
-        assert message in str(exc.value) and str(bad) in str(exc.value), str(exc.value)
+        msg = str(exc.value)
+        assert str(bad) in msg and "\n" not in msg, msg
+        for f in fragments:
+            assert f in msg, msg
+
+
+def test_policy_and_perception_names_come_from_their_registries(tmp_path):
+    """A registered policy or perception model is a valid choice in a scenario file (the
+    config reads the names when it checks them); an unknown one is refused naming the field
+    and every registered name."""
+    from campus_scenario.perceptions import PERCEPTIONS
+    from campus_scenario.policies import POLICIES
+
+    text = '[shuttle]\npolicy = "toy_policy"\n[perception]\nmode = "toy_perception"\n'
+    with pytest.raises(InputError, match=re.escape(
+            "shuttle.policy: expected one of 'least_visited', 'width_gain', got 'toy_policy'")):
+        _load(tmp_path, text)
+    POLICIES.register("toy_policy", LeastVisited.from_config)
+    PERCEPTIONS.register("toy_perception", "campus_scenario.oracle:OraclePerception.from_config")
+    try:
+        cfg = _load(tmp_path, text)
+        assert (cfg.shuttle.policy, cfg.perception.mode) == ("toy_policy", "toy_perception")
+        with pytest.raises(InputError, match=re.escape(
+                "perception.mode: expected one of 'oracle', 'fusion', 'toy_perception', got "
+                "'radar'")):
+            _load(tmp_path, '[perception]\nmode = "radar"\n')
+    finally:
+        POLICIES.unregister("toy_policy")
+        PERCEPTIONS.unregister("toy_perception")
+    from campus_scenario.config import ShuttleConfig
+
+    with pytest.raises(InputError, match="got 'toy_policy'"):  # gone once unregistered
+        ShuttleConfig(policy="toy_policy")
+
+
+def test_make_policy_and_make_perception_build_the_named_built_ins(campus_net):
+    import numpy as np
+
+    from campus_scenario.active_sensing import WidthGain
+    from campus_scenario.config import replace
+    from campus_scenario.oracle import OraclePerception
+    from campus_scenario.perceptions import make_perception
+    from campus_scenario.policies import make_policy
+    from campus_scenario.policy import make_policy as make_policy_again
+
+    assert make_policy_again is make_policy  # the loop's import still works
+    cfg = ScenarioConfig()
+    assert type(make_policy(cfg, campus_net)) is LeastVisited
+    wg_cfg = replace(cfg, shuttle=replace(cfg.shuttle, policy="width_gain", lookahead_links=2))
+    wg = make_policy(wg_cfg, campus_net)
+    assert isinstance(wg, WidthGain) and wg.lookahead == 2
+    assert wg.gain.gain_s.shape == (len(campus_net.drive_successors), len(campus_net.link_ids))
+    p_cfg = replace(cfg, perception=replace(cfg.perception, oracle_identity="tracker",
+                                            oracle_track_gap_s=2.5, candidate_margin_m=3.0),
+                    walkers=replace(cfg.walkers, cyclist_share=0.1))
+    oracle = make_perception(p_cfg, campus_net, np.random.default_rng(0))
+    assert isinstance(oracle, OraclePerception)
+    assert (oracle.identity, oracle.track_gap_s, oracle.candidate_margin_m) == ("tracker", 2.5,
+                                                                                 3.0)
+    assert oracle.skip_prefix == "cyc_"  # cyclists are not tracked when there are any
+    assert make_perception(cfg, campus_net, np.random.default_rng(0)).skip_prefix == ""
+
+
+def test_field_messages_are_one_line_naming_the_key():
+    """The one validator's wording, and the cross-field rules worded like it."""
+    from campus_scenario.config import (
+        DemandConfig,
+        PerceptionConfig,
+        ProfilePiece,
+        RouteDemand,
+        ShuttleConfig,
+        WalkerConfig,
+    )
+
+    cases = [
+        (lambda: ShuttleConfig(speed_mps=20.0),
+         "shuttle.speed_mps: expected a number in (0, 15] (m/s), got 20.0"),
+        (lambda: ShuttleConfig(count=2, start_links=("a",)),
+         "shuttle.start_links: expected one link per shuttle (count = 2), got 1"),
+        (lambda: WalkerConfig(speed_min_mps=1.6),
+         "walkers.speed_mean_mps: expected speed_min_mps < speed_mean_mps < speed_max_mps"),
+        (lambda: WalkerConfig(group_size_probs=(0.1,) * 10),
+         "walkers.group_size_probs: expected 1 to 6 probabilities"),
+        (lambda: WalkerConfig(group_spacing_m=3.0),
+         "walkers.group_spacing_m: expected a number in [0, 2] (m), got 3.0"),
+        (lambda: WalkerConfig(link_pace_classes_mps=(3.0,)),
+         "walkers.link_pace_classes_mps: expected paces in [0.75, 2.5] m/s, got 3.0"),
+        (lambda: PerceptionConfig(oracle_identity="guess"),
+         "perception.oracle_identity: expected one of 'person', 'tracker', got 'guess'"),
+        (lambda: PerceptionConfig(clutter_per_100m=-1.0),
+         "perception.clutter_per_100m: expected a number >= 0 (1/(100 m)), got -1.0"),
+        (lambda: DemandConfig(count_start_hour=24),
+         "demand.count_start_hour: expected an integer in [0, 23] (h), got 24"),
+        (lambda: ProfilePiece(-1.0, 1.0), "demand.profile.start_s: expected a number >= 0"),
+        (lambda: RouteDemand(1.0, origin="1"),
+         "demand.routes: expected origin and destination both given"),
+        (lambda: RouteDemand(1.0, links=("1->2",), origin="1"),
+         "demand.routes: expected either links = [...] or origin and destination"),
+        (lambda: ScenarioConfig(step_s=2.0),
+         "scenario.step_s: expected a number in (0, 1] (s), got 2.0"),
+        (lambda: ScenarioConfig(warmup_s=90.0),
+         "scenario.warmup_s: expected a multiple of 60 s"),
+    ]
+    for make, message in cases:
+        with pytest.raises(InputError) as exc:
+            make()
+        assert str(exc.value).startswith(message), str(exc.value)
+        assert "\n" not in str(exc.value)
