@@ -1,9 +1,16 @@
 """Typed scenario configuration: frozen dataclasses loaded from TOML.
 
 One loader (:func:`from_mapping`) turns nested TOML tables into nested frozen dataclasses;
-an unknown key is an error that names the key and the allowed ones, and each dataclass checks
-its own values in ``__post_init__``. Units are in the field names; rates are per minute in the
-file (as operators think of them) and per second inside the code.
+an unknown key is an error that names the key and the allowed ones. Each field declares its
+unit, range or choices, source and one-line doc (:func:`campus_core.param`); each dataclass
+checks its declared fields with :func:`campus_core.check_fields` in ``__post_init__`` and then
+its cross-field rules, with messages of the same form (``"walkers.stop_prob: expected a
+number in [0, 1], got 1.5"``). The choices of ``shuttle.policy`` and ``perception.mode`` are
+the names registered in :data:`campus_scenario.policies.POLICIES` and
+:data:`campus_scenario.perceptions.PERCEPTIONS`, read when a value is checked. The file
+reference ``docs/config-reference.md`` is generated from the same declarations
+(:mod:`campus_scenario.config_reference`). Units are in the field names; rates are per minute
+in the file (as operators think of them) and per second inside the code.
 """
 
 from __future__ import annotations
