@@ -33,6 +33,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import numbers
 import types
 import typing
 from collections.abc import Callable, Iterator, Sequence
@@ -220,9 +221,11 @@ def _scalar_ok(tp: Any, v: Any, spec: FieldSpec) -> bool:
     if tp is bool:
         return isinstance(v, bool)
     if tp in (int, float):
-        if isinstance(v, bool) or not isinstance(v, int | float):
+        # numbers.Integral / Real: numpy's number scalars (a sweep's np.int64 seed) count too;
+        # numpy's bool is neither, like Python's bool is refused below
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
             return False
-        if tp is int and not isinstance(v, int):
+        if tp is int and not isinstance(v, numbers.Integral):
             return False
         if spec.finite and not math.isfinite(v):
             return False

@@ -201,3 +201,14 @@ def test_row_allowed_names_choices_and_ranges():
     assert rows["cap_m"].type == "number or none"
     assert rows["pair_m"].type == "[number, number]"
     assert rows["kind"].type == "string"
+
+
+def test_numpy_numbers_are_numbers_and_numpy_bools_are_not():
+    import numpy as np
+
+    s = Sample(rate_hz=np.float32(2.0), count=np.int64(3), paces={"a": np.float64(1.0)})
+    assert s.count == 3
+    with pytest.raises(ValueError, match=r"sample\.count: expected an integer"):
+        Sample(count=np.float64(3.0))
+    with pytest.raises(ValueError, match=r"sample\.rate_hz: expected a number"):
+        Sample(rate_hz=np.True_)
