@@ -6,17 +6,22 @@ a class whose constructor takes ``(cfg, net, rng)`` is such a factory. ``rng`` i
 perception generator (:func:`campus_scenario.scenario_pipeline.generators`): a model that
 draws (noise, clutter) draws from it only. The built-ins are registered by reference, so this
 module imports none of them (the config's choices and ``--help`` stay free of the LIDAR and
-camera kernels). A user's model is one class and one line::
+camera kernels). A user's model is one class and one line, e.g. the oracle seeing 5 m only::
 
+    from campus_scenario.config import replace
+    from campus_scenario.oracle import OraclePerception
     from campus_scenario.perceptions import PERCEPTIONS
 
-    @PERCEPTIONS.register("short_oracle")
-    class ShortOracle:
-        def __init__(self, cfg, net, rng): ...
-        candidate_radius_m = 5.0
-        person_of_track = {}
-        def observe(self, t_s, vehicle, pose, persons): ...
-        def finish(self): ...
+    @PERCEPTIONS.register("near_oracle")
+    class NearOracle(OraclePerception):
+        '''The oracle, seeing 5 m only.'''
+
+        def __init__(self, cfg, net, rng):
+            super().__init__(replace(cfg.observer, range_m=5.0),
+                             cfg.perception.candidate_margin_m)
+
+after which ``perception.mode = "near_oracle"`` (or ``run --perception near_oracle``, in a
+process that imported the module registering it) builds it.
 """
 
 from __future__ import annotations

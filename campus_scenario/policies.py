@@ -9,11 +9,21 @@ policy is one class and one line::
 
     from campus_scenario.policies import POLICIES
 
-    @POLICIES.register("always_right")
-    class AlwaysRight:
-        def __init__(self, cfg, net): ...
-        def visited(self, vehicle, link): ...
-        def choose(self, vehicle, link, options, rng): ...
+    @POLICIES.register("random_turn")
+    class RandomTurn:
+        '''A uniformly random way on at the end of every link.'''
+
+        def __init__(self, cfg, net):
+            self.visits = dict.fromkeys(net.drive_successors, 0)  # summary.json's link_visits
+
+        def visited(self, vehicle, link):
+            self.visits[link] = self.visits.get(link, 0) + 1
+
+        def choose(self, vehicle, link, options, rng):
+            return options[int(rng.integers(len(options)))]
+
+after which ``shuttle.policy = "random_turn"`` (or ``run --policy random_turn``, in a process
+that imported the module registering it) drives the shuttles by it.
 """
 
 from __future__ import annotations
