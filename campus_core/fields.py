@@ -33,6 +33,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import numbers
 import types
 import typing
 from collections.abc import Callable, Iterator, Sequence
@@ -197,6 +198,8 @@ def _optional(tp: Any) -> tuple[Any, bool]:
 def _expected(tp: Any, spec: FieldSpec) -> str:
     """What a value of this field must be, in words (for messages and the reference)."""
     names = spec.choice_names()
+    if names is None and typing.get_origin(tp) is Literal:
+        names = typing.get_args(tp)
     if names is not None:
         return f"one of {', '.join(repr(n) for n in names)}"
     base = {float: "a number", int: "an integer", bool: "true or false",
@@ -218,9 +221,11 @@ def _scalar_ok(tp: Any, v: Any, spec: FieldSpec) -> bool:
     if tp is bool:
         return isinstance(v, bool)
     if tp in (int, float):
-        if isinstance(v, bool) or not isinstance(v, int | float):
+        # numbers.Integral / Real: numpy's number scalars (a sweep's np.int64 seed) count too;
+        # numpy's bool is neither, like Python's bool is refused below
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
             return False
-        if tp is int and not isinstance(v, int):
+        if tp is int and not isinstance(v, numbers.Integral):
             return False
         if spec.finite and not math.isfinite(v):
             return False
