@@ -8,6 +8,6 @@ breaking the one-way dependencies between them.
 """
 
 from campus_core.fields import Interval, check_fields, param, spec_of
-from campus_core.registry import Registry, UnknownNameError
+from campus_core.registry import PluginError, Registry, UnknownNameError
 
-__all__ = ["Interval", "Registry", "UnknownNameError", "check_fields", "param", "spec_of"]
+__all__ = ["Interval", "PluginError", "Registry", "UnknownNameError", "check_fields", "param", "spec_of"]

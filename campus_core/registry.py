@@ -14,6 +14,16 @@ from it, so adding a component is one new class plus one registration line::
 or ``POLICIES.register("always_right", AlwaysRight)``. The order of registration is the order
 of :meth:`Registry.names` (built-ins first), so generated choices and docs are stable.
 
+Components that live outside the project reach every process that consults a registry
+(``campus-mod`` itself, and the spawned workers of a study) in two ways, both read on the
+registry's first use in a process:
+
+- an installed package declares Python entry points in the group ``campus_mod.<group>``
+  (``[project.entry-points."campus_mod.policies"] always_right = "mypkg.turns:AlwaysRight"``);
+- the environment variable ``CAMPUS_MOD_PLUGINS`` names modules (comma-separated) to import,
+  each registering what it adds (``CAMPUS_MOD_PLUGINS=my_policies campus-mod run --policy
+  always_right``).
+
 A built-in may be registered by reference, ``"package.module:attribute"``, with its summary:
 its module is imported the first time the entry is asked for (:meth:`Registry.get`). The
 registry module then imports none of its entries, so a config module can read the names for
@@ -24,11 +34,42 @@ its choices without importing (or forming an import cycle with) the code behind 
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
+import os
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 from typing import Generic, TypeVar, overload
 
 T = TypeVar("T")
+
+
+#: Environment variable naming modules to import (comma-separated) before any registry is read.
+PLUGINS_ENV = "CAMPUS_MOD_PLUGINS"
+_plugins_imported = False
+
+
+class PluginError(ValueError):
+    """A plugin module or entry point that cannot be loaded (one line: which and why)."""
+
+
+def import_plugins() -> None:
+    """Import the modules named in ``$CAMPUS_MOD_PLUGINS``, once per process.
+
+    Raises
+    ------
+    PluginError
+        Naming the module and the import's own error.
+    """
+    global _plugins_imported
+    if _plugins_imported:
+        return
+    _plugins_imported = True
+    for name in filter(None, (m.strip() for m in os.environ.get(PLUGINS_ENV, "").split(","))):
+        try:
+            importlib.import_module(name)
+        except Exception as exc:  # any failure of the user's module is reported the same way
+            raise PluginError(f"{PLUGINS_ENV}: cannot import {name!r} "
+                              f"({type(exc).__name__}: {exc})") from None
 
 
 class UnknownNameError(KeyError):
@@ -65,11 +106,27 @@ class Registry(Generic[T]):
     ----------
     kind : str
         What the entries are, for messages (``"shuttle policy"``).
+    group : str, optional
+        Entry-point group suffix: installed packages add entries under
+        ``campus_mod.<group>``. None: no entry points.
     """
 
-    def __init__(self, kind: str) -> None:
+    def __init__(self, kind: str, group: str | None = None) -> None:
         self.kind = kind
+        self.group = group
         self._entries: dict[str, Entry[T]] = {}
+        self._discovered = False
+
+    def _discover(self) -> None:
+        """Add installed entry points and import ``$CAMPUS_MOD_PLUGINS``, once."""
+        if self._discovered:
+            return
+        self._discovered = True
+        if self.group is not None:
+            for ep in importlib.metadata.entry_points(group=f"campus_mod.{self.group}"):
+                if ep.name not in self._entries:
+                    self.register(ep.name, ep.value, summary=f"from {ep.value}")
+        import_plugins()
 
     @overload
     def register(self, name: str, obj: None = None, *, summary: str = "",
@@ -135,6 +192,7 @@ class Registry(Generic[T]):
         UnknownNameError
             Naming the unknown name and every known one.
         """
+        self._discover()
         try:
             entry = self._entries[name]
         except KeyError:
@@ -151,19 +209,24 @@ class Registry(Generic[T]):
 
     def names(self) -> tuple[str, ...]:
         """Every registered name, in registration order."""
+        self._discover()
         return tuple(self._entries)
 
     def entries(self) -> tuple[Entry[T], ...]:
         """Every entry (name, object or reference, summary), in registration order."""
+        self._discover()
         return tuple(self._entries.values())
 
     def __contains__(self, name: object) -> bool:
+        self._discover()
         return name in self._entries
 
     def __iter__(self) -> Iterator[str]:
+        self._discover()
         return iter(self._entries)
 
     def __len__(self) -> int:
+        self._discover()
         return len(self._entries)
 
     def __repr__(self) -> str:

@@ -23,10 +23,11 @@ from sumo_net.errors import InputError
 
 def _user_errors() -> tuple[type[Exception], ...]:
     """The packages' bad-input errors (each a ValueError subclass with a one-line message)."""
+    from campus_core import PluginError
     from fusion.errors import FusionConfigError
     from observer.errors import ObserverInputError
 
-    return (InputError, ObserverInputError, FusionConfigError)
+    return (InputError, ObserverInputError, FusionConfigError, PluginError)
 
 
 USER_ERRORS = _user_errors()
@@ -281,10 +282,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _dispatch(argv: list[str], **extra: object) -> int:
-    args = build_parser().parse_args(argv)
-    for k, v in extra.items():
-        setattr(args, k, v)
     try:
+        # the parser's choices read the registries, which import $CAMPUS_MOD_PLUGINS first
+        args = build_parser().parse_args(argv)
+        for k, v in extra.items():
+            setattr(args, k, v)
         return int(args.handler(args) or 0)
     except USER_ERRORS as exc:
         print(f"campus-mod: error: {exc}", file=sys.stderr)

@@ -44,7 +44,7 @@ PerceptionFactory = Callable[["ScenarioConfig", "PedestrianNetwork", "np.random.
                              "Perception"]
 
 #: Name -> perception factory; built-ins first.
-PERCEPTIONS: Registry[PerceptionFactory] = Registry("perception model")
+PERCEPTIONS: Registry[PerceptionFactory] = Registry("perception model", group="perceptions")
 PERCEPTIONS.register("oracle", "campus_scenario.oracle:OraclePerception.from_config",
                      summary="true persons inside the sensing region")
 PERCEPTIONS.register("fusion", "campus_scenario.fusion_bridge:FusionBridge",

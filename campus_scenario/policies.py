@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 PolicyFactory = Callable[["ScenarioConfig", "PedestrianNetwork"], "ShuttlePolicy"]
 
 #: Name -> policy factory; built-ins first (the order of choices in the CLI and the docs).
-POLICIES: Registry[PolicyFactory] = Registry("shuttle policy")
+POLICIES: Registry[PolicyFactory] = Registry("shuttle policy", group="policies")
 POLICIES.register("least_visited", "campus_scenario.policy:LeastVisited.from_config",
                   summary="the paper's policy: the connecting link visited least so far")
 POLICIES.register("width_gain", "campus_scenario.active_sensing:WidthGain.from_config",

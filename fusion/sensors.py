@@ -223,7 +223,7 @@ class SensorBuild:
 SensorFactory = Callable[[SensorBuild], Sensor]
 
 #: Sensor name -> factory; ``FusionPerceptionConfig.sensors`` chooses from these names.
-SENSORS: Registry[SensorFactory] = Registry("sensor")
+SENSORS: Registry[SensorFactory] = Registry("sensor", group="sensors")
 SENSORS.register("lidar", "fusion.lidar:LidarSensor.build",
                  summary="2D LIDAR of [perception.fusion.lidar] (paper: SICK LMS151)")
 SENSORS.register("camera", "fusion.camera:CameraSensor.build",

@@ -45,7 +45,7 @@ class DispersionRule(Protocol):
 
 
 #: dispersion_scope name -> rule class (instantiated without arguments)
-DISPERSION_RULES: Registry[type[DispersionRule]] = Registry("dispersion scope")
+DISPERSION_RULES: Registry[type[DispersionRule]] = Registry("dispersion scope", group="dispersion_rules")
 DISPERSION_RULES.register("shrunk", "observer.dispersion:ShrunkScope",
                           summary="each link's own units with pseudo-hits at the network's "
                           "phi (default)")

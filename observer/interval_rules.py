@@ -51,7 +51,7 @@ class IntervalRule(Protocol):
 
 
 #: interval name -> rule class (instantiated without arguments)
-INTERVAL_RULES: Registry[type[IntervalRule]] = Registry("interval method")
+INTERVAL_RULES: Registry[type[IntervalRule]] = Registry("interval method", group="interval_rules")
 INTERVAL_RULES.register("garwood", "observer.poisson:Garwood",
                         summary="the paper's exact central interval (eqs. 5-6)")
 INTERVAL_RULES.register("jeffreys", "observer.poisson:Jeffreys",

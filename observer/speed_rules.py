@@ -76,7 +76,7 @@ class SpeedRule(Protocol):
 
 
 #: speed_average name -> rule class (instantiated without arguments)
-SPEED_RULES: Registry[type[SpeedRule]] = Registry("exposure speed rule")
+SPEED_RULES: Registry[type[SpeedRule]] = Registry("exposure speed rule", group="speed_rules")
 SPEED_RULES.register("link", "observer.exposure:LinkSpeed",
                      summary="each link's own snapshot mean speed over the whole log, shrunk "
                      "toward the pooled one by its credibility (default)")

@@ -102,7 +102,7 @@ class MapSource(Protocol):
 
 
 #: Map source name -> its class (any callable without arguments that returns a MapSource).
-MAP_SOURCES: Registry[Callable[[], MapSource]] = Registry("map source")
+MAP_SOURCES: Registry[Callable[[], MapSource]] = Registry("map source", group="map_sources")
 MAP_SOURCES.register(
     "osm", "sumo_net.osm:OsmMapSource",
     summary="OpenStreetMap extract: .osm, .osm.xml, .osm.gz, .osm.xml.gz, .osm.pbf (also "

@@ -15,9 +15,6 @@ from campus_scenario.policies import POLICIES
 #: Sections whose config another package converts to declared fields; until that lands their
 #: fields are reported undeclared (the xfail below says whose they are).
 PENDING = {
-    "observer": "observer/config.py (ObserverConfig): the observer package's conversion",
-    "perception.fusion": "fusion/config.py (FusionPerceptionConfig): the fusion package's "
-                         "conversion",
     "output": "campus_scenario/config.py OutputConfig: the outputs' conversion",
 }
 
