@@ -30,6 +30,7 @@ from pathlib import Path
 import _tree  # noqa: F401  (this tree's code first on sys.path)
 
 import campus_scenario.cosim as cosim
+import campus_scenario.sumo_files as sumo_files
 import sumo_net.session as session
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.oracle import OraclePerception
@@ -119,11 +120,11 @@ def measure(cfg, net, variant: str, workdir: Path) -> dict:
 def stepping(cfg, net, workdir: Path) -> dict:
     """SUMO stepping alone over the run's own inputs (CPU of the steps and of the start)."""
     routes = cosim.resolve_routes(net, cfg.demand)
-    net_copy, rou, add, _ = cosim.write_sumo_files(cfg, net, routes, workdir, 12345)
+    net_copy, rou, add, _ = sumo_files.write_sumo_files(cfg, net, routes, workdir, 12345)
     n = round((cfg.warmup_s + cfg.duration_s) / cfg.step_s)
     c0 = time.thread_time()
     with session.SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
-                             seed=12345, options=[*cosim.SUMO_OPTIONS]) as s:
+                             seed=12345, options=[*sumo_files.SUMO_OPTIONS]) as s:
         c1 = time.thread_time()
         for _ in range(n):
             s._step(0.0)

@@ -27,9 +27,9 @@ import _tree  # noqa: F401  (this tree's code first on sys.path)
 import numpy as np
 
 from campus_scenario.config import load_scenario, replace
-from campus_scenario.cosim import SUMO_OPTIONS, write_sumo_files
 from campus_scenario.demand import resolve_routes
 from campus_scenario.scenario_pipeline import run_pipeline
+from campus_scenario.sumo_files import SUMO_OPTIONS, write_sumo_files
 from sumo_net.network import load_network
 from sumo_net.session import SumoSession
 

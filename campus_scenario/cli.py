@@ -156,6 +156,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
                    help="width_gain: links to plan ahead (1..8, default 3)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+    from campus_scenario.writers import WRITERS
+
+    r.add_argument("--writers", metavar="NAME,...",
+                   help="output writers to use instead of the scenario's [output] writers "
+                   f"(comma-separated; known: {', '.join(WRITERS.names())})")
     r.add_argument("--quiet", action="store_true", help="no progress bar or table")
     r.add_argument("--live", action="store_true",
                    help="serve a live map of the estimates on localhost while simulating")

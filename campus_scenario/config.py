@@ -18,6 +18,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Literal
 
+from campus_core.fields import check_fields, param
+from campus_scenario.writers import DEFAULT_WRITERS, WRITERS
 from fusion.config import FusionPerceptionConfig
 from fusion.errors import FusionConfigError
 from observer.config import ObserverConfig
@@ -357,10 +359,36 @@ class PerceptionConfig:
 
 @dataclass(frozen=True)
 class OutputConfig:
-    """What a run writes besides estimates.csv."""
+    """What a run writes: its output writers (:mod:`campus_scenario.writers`)."""
 
-    figures: bool = True
-    sumo_config: bool = True
+    figures: bool = param(True, unit="", source="setting: figures are drawn by default",
+                          doc="Draw rates.png and map.png (false: the figures writer is left "
+                          "out).")
+    sumo_config: bool = param(True, unit="", source="setting: the replay is written by default",
+                              doc="Add the shuttles as they drove to sumo/ so that its "
+                              "scenario.sumocfg replays the run (false: the sumo writer is "
+                              "left out).")
+    writers: tuple[str, ...] = param(DEFAULT_WRITERS, unit="", choices=WRITERS,
+                                     source="setting: every file campus-mod run writes",
+                                     doc="Output writers, in the order they write (names of "
+                                     "campus_scenario.writers.WRITERS; add 'parquet' for the "
+                                     "tables as Parquet).")
+
+    def __post_init__(self) -> None:
+        if isinstance(self.writers, list):  # frozen: the TOML array as a tuple
+            object.__setattr__(self, "writers", tuple(self.writers))
+        check_fields(self, "output", InputError)
+        twice = sorted({w for w in self.writers if self.writers.count(w) > 1})
+        if twice:
+            _fail("output", f"writers: each writer at most once, got {', '.join(twice)} twice")
+
+    def selected(self) -> tuple[str, ...]:
+        """The writers a run uses: :attr:`writers` without those that :attr:`figures` and
+        :attr:`sumo_config` turn off."""
+        off = {"figures"} if not self.figures else set()
+        if not self.sumo_config:
+            off.add("sumo")
+        return tuple(w for w in self.writers if w not in off)
 
 
 @dataclass(frozen=True)

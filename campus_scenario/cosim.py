@@ -10,15 +10,19 @@ perception takes steps in bulk (the oracle), a step is one call into C++ that st
 reads what (1)-(4) need; the poses and the persons near each shuttle stay there until they are
 handed over in bulk (:meth:`CoSimulation.drain`): the same values, so the same outputs, at a
 fraction of the cost of libsumo's per-call Python API. Stationary counters are SUMO's own E1
-loops, read after the run. What the loop writes for SUMO (routes, detectors, a ``.sumocfg``)
-lands in ``workdir``, and when the run ends the shuttles are added on the routes they drove
-(:func:`write_replay`), so that the run opens in sumo-gui or replays with ``sumo -c``.
+loops, read after the run. What SUMO reads (routes, detectors, a ``.sumocfg``) is written into
+``workdir`` by :mod:`campus_scenario.sumo_files`, and the result keeps what its replay needs
+(:attr:`SimulationResult.replay`: the routes the shuttles drove), which the ``sumo`` output
+writer adds there.
+
+The shuttle policy, the perception and anything that collects while the run simulates (a live
+view, an output writer with a ``collect`` hook, :class:`campus_scenario.writers.Collector`)
+are components passed in; the defaults are built from the scenario.
 """
 
 from __future__ import annotations
 
 import gc
-import shutil
 import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
@@ -31,44 +35,34 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, replace
-from campus_scenario.counters import CounterLayout, read_counts, write_counters
+from campus_scenario.counters import CounterLayout, read_counts
 from campus_scenario.crowd import Crowd, count_profile, draw_crowd
 from campus_scenario.demand import (
     PERSON_LENGTH_M,
     Route,
     check_demand_size,
     link_rates,
-    mean_factor,
     resolve_routes,
-    shuttle_vtype,
-    write_routes_file,
 )
 from campus_scenario.groundtruth import TruthRecorder
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.policy import ShuttlePolicy, make_policy
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
-from sumo_net.errors import InputError
-from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge, natural_key
-from sumo_net.output_reader import attributes
-from sumo_net.session import NearbyPersons, SumoSession, angle_to_yaw
-
-#: SUMO options of every run: the striping model (E1 loops count persons only with it) without
-#: dawdling, so the configured walking-speed distribution is what walkers realise.
-SUMO_OPTIONS: tuple[str, ...] = (
-    "--pedestrian.model", "striping",
-    "--pedestrian.striping.dawdling", "0",
-    "--collision.action", "none",
+from campus_scenario.sumo_files import (
+    COUNTERS_OUTPUT,
+    SUMO_OPTIONS,
+    Replay,
+    edge_lane_lengths,
+    write_sumo_files,
 )
-#: The scenario's files that SUMO reads, in the work folder (:func:`write_sumo_files`): the
-#: walkers (and the shuttle's vType), the counters; and the shuttles as they drove, beside the
-#: demand (:func:`write_replay`).
-ROUTES_FILE, COUNTERS_FILE = "demand.rou.xml", "counters.add.xml"
-SHUTTLES_FILE = "shuttles.rou.xml"
-#: The shuttles' vType in :data:`SHUTTLES_FILE` (the demand's "gem" at the run's speed).
-REPLAY_VTYPE = "gem_replay"
-#: Period of the stationary counters' interval output (s): per-minute counts (counters.csv).
-COUNTER_PERIOD_S = 60.0
+from campus_scenario.time_profile import mean_factor
+from sumo_net.errors import InputError
+from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, natural_key
+from sumo_net.output_reader import attributes
+from sumo_net.session import SumoSession, angle_to_yaw
+from sumo_net.session_api import Session
+
 #: How often (simulated s) the loop reports progress.
 PROGRESS_EVERY_S = 10.0
 #: SUMO's --seed is drawn uniformly below this (SUMO reads it as a signed 32-bit int).
@@ -101,6 +95,9 @@ class SimulationResult:
     compiled_stepper : bool
         The loop stepped SUMO through the compiled stepper (:mod:`sumo_net.stepper`), not
         libsumo's Python API (the same results).
+    replay : Replay or None
+        The shuttles as they drove, for the replay of the run
+        (:func:`campus_scenario.sumo_files.write_replay`).
     """
 
     net: PedestrianNetwork
@@ -128,6 +125,7 @@ class SimulationResult:
     sumo_step_wall_s: float = 0.0
     sumo_start_wall_s: float = 0.0
     compiled_stepper: bool = False
+    replay: Replay | None = None
 
     @property
     def measured_s(self) -> float:
@@ -138,107 +136,6 @@ class SimulationResult:
         """Ground-truth link entries inside the measurement window, shape (L,)."""
         d = self.truth[self.truth["in_window"]]
         return d.groupby("link").size().reindex(self.net.link_ids, fill_value=0).to_numpy()
-
-
-def _edge_lane_lengths(net: PedestrianNetwork) -> dict[str, float]:
-    return {lane_edge(lane): length for lane, length in net.lane_lengths_m.items()}
-
-
-def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[Route],
-                     workdir: Path, sumo_seed: int, crowd: Crowd | None = None
-                     ) -> tuple[Path, Path, Path, CounterLayout]:
-    """Write net copy, routes, counters and a ``.sumocfg`` into ``workdir``.
-
-    Returns
-    -------
-    net_path, routes_path, counters_path, layout
-    """
-    workdir.mkdir(parents=True, exist_ok=True)
-    assert net.source is not None
-    net_copy = workdir / net.source.name
-    if net.source.resolve() != net_copy.resolve():
-        shutil.copyfile(net.source, net_copy)
-    lane_len = _edge_lane_lengths(net)
-    rou = workdir / ROUTES_FILE
-    write_routes_file(rou, net, routes, cfg.demand, cfg.walkers, cfg.duration_s,
-                      cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s,
-                      crowd=crowd)
-    add = workdir / COUNTERS_FILE
-    layout = write_counters(add, net, net.lane_lengths_m, "counters.out.xml", COUNTER_PERIOD_S,
-                            vtypes="walker" if cfg.walkers.cyclist_share > 0 else "")
-    write_sumocfg(workdir, net_copy.name, [rou.name], add.name, cfg.warmup_s + cfg.duration_s,
-                  cfg.step_s, sumo_seed)
-    return net_copy, rou, add, layout
-
-
-def write_sumocfg(workdir: Path, net_name: str, route_names: Sequence[str], add_name: str,
-                  end_s: float, step_s: float, sumo_seed: int, shuttles: bool = False) -> Path:
-    """Write ``workdir/scenario.sumocfg`` for the files named (relative to ``workdir``): the
-    network, the route files, the counters; SUMO's options of the run (:data:`SUMO_OPTIONS`)
-    from 0 to ``end_s`` (s) in steps of ``step_s`` (s) with ``sumo_seed``. ``shuttles``: the
-    route files replay the shuttles too (:func:`write_replay`); the header says which."""
-    opts = dict(zip(SUMO_OPTIONS[::2], SUMO_OPTIONS[1::2], strict=True))
-    proc = "\n".join(f'        <{k.lstrip("-")} value="{v}"/>' for k, v in opts.items())
-    what = ("the run replayed: its walkers, its counters and its shuttles on the routes they "
-            "drove (where the run held a shuttle's speed or set a walker's pace online, the "
-            "replay can differ)" if shuttles else
-            "the scenario's walkers and counters; the shuttles are driven online by campus-mod "
-            "and are added to this file when the run ends")
-    path = workdir / "scenario.sumocfg"
-    path.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
-<!-- generated by campus-mod: {what}. Run: sumo -c scenario.sumocfg -->
-<configuration>
-    <input>
-        <net-file value="{net_name}"/>
-        <route-files value="{",".join(route_names)}"/>
-        <additional-files value="{add_name}"/>
-    </input>
-    <time>
-        <begin value="0"/>
-        <end value="{end_s:.10g}"/>
-        <step-length value="{step_s:g}"/>
-    </time>
-    <random_number>
-        <seed value="{sumo_seed}"/>
-    </random_number>
-    <processing>
-{proc}
-    </processing>
-</configuration>
-""")
-    return path
-
-
-def write_replay(workdir: Path, cfg: ScenarioConfig, net_name: str, sumo_seed: int,
-                 departs_s: dict[str, float], routes: dict[str, Sequence[str]],
-                 end_s: float) -> None:
-    """Add the shuttles as they drove to the scenario in ``workdir``, so that ``sumo -c`` (or
-    ``sumo-gui -c``) replays the run up to ``end_s`` (s, where it ended).
-
-    Each shuttle becomes a vehicle of :data:`SHUTTLES_FILE` that departs when the run added it
-    (``departs_s``, s: SUMO inserts both in the step that begins then) on the whole route it had
-    at the end (``routes``: SUMO's route, the edges passed and those ahead; the policy's online
-    choices are all in it). Its vType is the demand's shuttle at the run's speed, which the run
-    held with ``setSpeed``. With the same seed SUMO then moves the shuttles and the walkers as
-    in the run, except where the run did online what a route file cannot say: walkers whose
-    pace changes from path to path take it in the run only, and a shuttle held at its speed by
-    ``setSpeed`` can pass a junction where SUMO's own driver slows down a little (seen on an
-    imported map, where the replayed shuttle then lagged by up to 0.5 m).
-    """
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             "<!-- generated by campus-mod: the shuttles on the routes they drove -->",
-             "<routes>",
-             shuttle_vtype(REPLAY_VTYPE, cfg.shuttle.length_m, cfg.shuttle.speed_mps)]
-    for vid, depart in sorted(departs_s.items(), key=lambda kv: (kv[1], natural_key(kv[0]))):
-        if vid in routes:
-            lines.append(f'    <vehicle id="{vid}" type="{REPLAY_VTYPE}" depart="{depart:.10g}" '
-                         f'departPos="0" departSpeed="0">')
-            lines.append(f'        <route edges="{" ".join(routes[vid])}"/>')
-            lines.append("    </vehicle>")
-    lines.append("</routes>")
-    (workdir / SHUTTLES_FILE).write_text("\n".join(lines) + "\n")
-    write_sumocfg(workdir, net_name, [ROUTES_FILE, SHUTTLES_FILE], COUNTERS_FILE,
-                  end_s, cfg.step_s, sumo_seed, shuttles=True)
 
 
 def check_scenario(cfg: ScenarioConfig, net: PedestrianNetwork
@@ -298,34 +195,6 @@ def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
     k = cfg.shuttle.count
     idx = rng.choice(len(drivable), size=k, replace=k > len(drivable))
     return [drivable[i] for i in idx]
-
-
-class Session(Protocol):
-    """What the loop needs of a running simulation: the public API of
-    :class:`sumo_net.session.SumoSession` that the loop uses (a scripted fake implements it
-    for tests of the loop's logic without SUMO)."""
-
-    time_s: float
-
-    def step(self) -> float: ...
-    def person_ids(self) -> np.ndarray: ...
-    def departed_person_ids(self) -> tuple[str, ...]: ...
-    def arrived_person_ids(self) -> tuple[str, ...]: ...
-    def person_road(self, pid: str) -> str: ...
-    def person_lane(self, pid: str) -> str: ...
-    def person_lane_position(self, pid: str) -> float: ...
-    def person_speed_factor(self, pid: str) -> float: ...
-    def set_person_speed(self, pid: str, speed_mps: float) -> None: ...
-    def vehicle_id_list(self) -> tuple[str, ...]: ...
-    def arrived_vehicle_ids(self) -> tuple[str, ...]: ...
-    def vehicle_pose(self, vid: str) -> tuple[float, float, float]: ...
-    def vehicle_road(self, vid: str) -> str: ...
-    def vehicle_route_index(self, vid: str) -> int: ...
-    def add_vehicle(self, vid: str, edges: Sequence[str], type_id: str = ...,
-                    depart_pos: float = ..., speed_mps: float | None = ...) -> None: ...
-    def set_route(self, vid: str, edges: Sequence[str]) -> None: ...
-    def subscribe_persons_near(self, vid: str, radius_m: float) -> None: ...
-    def persons_near(self, vid: str) -> NearbyPersons: ...
 
 
 class Tick(Protocol):
@@ -661,6 +530,8 @@ def simulate(
     progress: Callable[[float, float], None] | None = None,
     stop: StopRequest | None = None,
     tick: Tick | None = None,
+    policy: ShuttlePolicy | None = None,
+    writers: Sequence[Any] = (),
 ) -> SimulationResult:
     """Run one co-simulation.
 
@@ -682,6 +553,15 @@ def simulate(
     tick : Tick, optional
         Called every ``tick.every_s`` simulated seconds with the loop (``loop.counters``: the
         counter layout) and the session.
+    policy : ShuttlePolicy, optional
+        Steers the shuttles; default :func:`campus_scenario.policy.make_policy` of ``cfg``.
+    writers : sequence of OutputWriter, optional
+        The run's output writers (:mod:`campus_scenario.writers`): those that collect during
+        the run (``every_s`` and ``collect(loop, session, t_s)``,
+        :class:`campus_scenario.writers.Collector`) are called every ``every_s`` simulated
+        seconds, like ``tick``; the others wait for the end of the run and are not called
+        here. With a tick or a collecting writer the loop steps SUMO through libsumo's Python
+        API (the same results, slower).
 
     Notes
     -----
@@ -701,8 +581,8 @@ def simulate(
     lam = configured_rates(cfg, net, routes)
     perception = perception or OraclePerception(cfg.observer,
                                                 cfg.perception.candidate_margin_m)
-    policy = make_policy(cfg, net)
-    truth = TruthRecorder(net, _edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
+    policy = policy if policy is not None else make_policy(cfg, net)
+    truth = TruthRecorder(net, edge_lane_lengths(net), cfg.step_s, cfg.walkers.speed_mean_mps,
                           PERSON_LENGTH_M, crowd=crowd, walkers=cfg.walkers)
     warm = round(cfg.warmup_s / cfg.step_s)
     n_steps = warm + round(cfg.duration_s / cfg.step_s)
@@ -717,7 +597,8 @@ def simulate(
                                               "--tripinfo-output", str(tripinfo)]) as s:
         loop.counters = layout
         with _loop_gc():
-            completed = loop.run(s, n_steps, progress, t_end, stop, tick)
+            completed = loop.run(s, n_steps, progress, t_end, stop,
+                                 _ticks(tick, writers, cfg.step_s))
         sim_time = s.time_s
         at_end = truth.passed_middle(s)
         running = set(s.vehicle_id_list())
@@ -725,8 +606,7 @@ def simulate(
         sumo_wall, sumo_start = s.sumo_step_wall_s, s.sumo_start_wall_s
     wall = time.perf_counter() - wall0
 
-    write_replay(workdir, cfg, net_copy.name, sumo_seed, loop.departs_s, driven, sim_time)
-    counts, per = read_counts(workdir / "counters.out.xml", layout, net, t_start,
+    counts, per = read_counts(workdir / COUNTERS_OUTPUT, layout, net, t_start,
                               max(sim_time, t_start))
     truth_df = truth.entries_frame()
     truth_df["in_window"] = (truth_df["t_s"] >= t_start) & (truth_df["t_s"] < sim_time)
@@ -746,7 +626,49 @@ def simulate(
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
         sumo_step_wall_s=sumo_wall, sumo_start_wall_s=sumo_start,
         compiled_stepper=loop.compiled,
+        replay=Replay(workdir, net_copy.name, sumo_seed, dict(loop.departs_s), driven, sim_time),
     )
+
+
+class _Collectors:
+    """One tick for the loop that calls a tick and collectors, each every its own
+    ``every_s`` (rounded to whole steps, as the loop rounds a tick's)."""
+
+    def __init__(self, ticks: list[Tick], step_s: float) -> None:
+        self.ticks = ticks
+        self.every_s = step_s
+        self._every = [max(1, round(t.every_s / step_s)) for t in ticks]
+        self._k = 0
+
+    def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        self._k += 1
+        for tick, every in zip(self.ticks, self._every, strict=True):
+            if self._k % every == 0:
+                tick(loop, s, t_s)
+
+
+class _CollectHook:
+    """A collector (``collect(loop, session, t_s)`` every ``every_s``) as a tick."""
+
+    def __init__(self, collector: Any) -> None:
+        self.collector = collector
+        self.every_s = float(collector.every_s)
+
+    def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        self.collector.collect(loop, s, t_s)
+
+
+def _ticks(tick: Tick | None, collectors: Sequence[Any], step_s: float) -> Tick | None:
+    """The loop's tick: ``tick`` itself (or None) when nothing collects, else one that calls
+    ``tick`` and every collector, each at its own interval."""
+    hooks: list[Tick] = [tick] if tick is not None else []
+    hooks += [_CollectHook(c) for c in collectors
+              if callable(getattr(c, "collect", None)) and hasattr(c, "every_s")]
+    if not hooks:
+        return None
+    if len(hooks) == 1 and hooks[0] is tick:
+        return tick
+    return _Collectors(hooks, step_s)
 
 
 def realised_walk_speeds(tripinfo: Path) -> np.ndarray:

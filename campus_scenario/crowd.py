@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from campus_scenario.config import DemandConfig, ProfilePiece, WalkerConfig
+from campus_scenario.time_profile import profile_pieces
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork
 
@@ -174,8 +175,6 @@ def draw_crowd(net: PedestrianNetwork, routes: list, demand: DemandConfig,
         Measured time and warm-up (s); the warm-up runs at the first profile piece's rate.
     rng : numpy.random.Generator
     """
-    from campus_scenario.demand import profile_pieces
-
     w = walkers
     pace = draw_link_paces(net, w, rng)
     sizes = np.arange(1, len(w.group_size_probs) + 1)

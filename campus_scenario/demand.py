@@ -19,6 +19,7 @@ import numpy as np
 
 from campus_scenario.config import DemandConfig, RouteDemand, WalkerConfig
 from campus_scenario.crowd import Crowd, person_speed
+from campus_scenario.time_profile import mean_factor, profile_pieces
 from sumo_net.errors import InputError
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, lane_edge
 
@@ -161,25 +162,6 @@ def link_rates(net: PedestrianNetwork, routes: list[Route]) -> np.ndarray:
         for lid in r.links:
             lam[index[lid]] += r.rate_per_s
     return lam
-
-
-def profile_pieces(demand: DemandConfig, duration_s: float) -> list[tuple[float, float, float]]:
-    """``(begin_s, end_s, factor)`` of the time profile clipped to the run."""
-    pieces = demand.profile or ()
-    if not pieces:
-        return [(0.0, duration_s, 1.0)]
-    out = []
-    for k, p in enumerate(pieces):
-        end = pieces[k + 1].start_s if k + 1 < len(pieces) else duration_s
-        end = min(end, duration_s)
-        if end > p.start_s:
-            out.append((p.start_s, end, p.factor))
-    return out
-
-
-def mean_factor(demand: DemandConfig, duration_s: float) -> float:
-    """Time average of the profile factor over the run."""
-    return sum((e - b) * f for b, e, f in profile_pieces(demand, duration_s)) / duration_s
 
 
 def walk_edges(net: PedestrianNetwork, route: Route) -> tuple[list[str], bool, bool]:

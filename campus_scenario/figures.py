@@ -21,7 +21,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from campus_scenario.run_files import atomic_write
+from campus_scenario.writers import RunRecord, RunSetup, Writer
+from observer.io import atomic_write
 from sumo_net.network import PedestrianNetwork
 
 COLORS = {"moving_observer": "tab:blue", "stationary_counter": "tab:red",
@@ -538,3 +539,26 @@ class FigureProcess:
                 self._proc.kill()
                 self._proc.join()
             self._proc = None
+
+
+class FigureWriter(Writer):
+    """rates.png and map.png of a run (:data:`RUN_FIGURES`), drawn in a child process
+    (:class:`FigureProcess`) forked before the simulation, while the tables are written; a
+    figure that fails is a warning and summary.json's ``figure_problems``."""
+
+    def __init__(self) -> None:
+        self._figs: FigureProcess | None = None
+
+    def start(self, setup: RunSetup) -> None:
+        """Fork the drawing process (before SUMO and any server thread start)."""
+        self._figs = setup.stack.enter_context(FigureProcess(setup.net))
+
+    def write(self, record: RunRecord) -> None:
+        figs = self._figs
+        if figs is None:  # not started: drawn in this process when the summary is settled
+            figs = self._figs = FigureProcess(record.net)
+        cfg, sim = record.cfg, record.sim
+        figs.submit(record.estimates, record.out,
+                    title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
+                    poses=sim.poses)
+        record.defer_summary("figure_problems", lambda: figs.result(warn=record.warn))

@@ -21,7 +21,6 @@ import heapq
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -31,10 +30,7 @@ from campus_scenario.counters import counter_piece
 from campus_scenario.crowd import Crowd, person_speed
 from campus_scenario.demand import is_cyclist
 from sumo_net.network import PedestrianNetwork, lane_edge
-
-if TYPE_CHECKING:
-    from campus_scenario.cosim import Session
-
+from sumo_net.session_api import Session
 
 #: Speed (m/s) assumed when scheduling the next poll of a (nearly) stopped walker, so that it
 #: is still polled at least every lane length / 0.05 m/s.

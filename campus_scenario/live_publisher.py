@@ -26,7 +26,8 @@ from observer.poisson import poisson_rate_interval
 from sumo_net.network import PedestrianNetwork
 
 if TYPE_CHECKING:
-    from campus_scenario.cosim import CoSimulation, Session
+    from campus_scenario.cosim import CoSimulation
+    from sumo_net.session_api import Session
 
 #: Simulated seconds between two live snapshots ...
 LIVE_EVERY_S = 5.0

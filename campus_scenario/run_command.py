@@ -22,6 +22,11 @@ Outputs in ``--out DIR``:
   ``detection`` (the calibration applied, if any, and the one measured);
 - ``rates.png``, ``map.png``; and ``sumo/`` with a ``.sumocfg`` that replays the run (its
   walkers, counters and the shuttles on the routes they drove) for sumo-gui / ``sumo -c``.
+
+Each of these is written by one output writer (:mod:`campus_scenario.writers`); the
+scenario's ``[output] writers`` (or ``--writers``) selects them, and a writer registered in
+``campus_scenario.writers.WRITERS`` (e.g. ``parquet``: the tables as ``NAME.parquet``) is
+selected the same way.
 """
 
 from __future__ import annotations
@@ -30,6 +35,8 @@ import argparse
 import contextlib
 import platform
 import sys
+import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -39,12 +46,15 @@ import numpy as np
 import pandas as pd
 import shapely
 
-from campus_scenario.config import ScenarioConfig, load_scenario, replace
+from campus_scenario.accuracy import estimate_stats
+from campus_scenario.config import OutputConfig, ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
-from campus_scenario.run_files import Progress, estimate_stats, write_csv, write_json
+from campus_scenario.progress import Progress
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
+from campus_scenario.table_writers import LogWriter
+from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net import stepper
@@ -75,6 +85,9 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, policy=args.policy))
     if getattr(args, "lookahead", None) is not None:
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, lookahead_links=int(args.lookahead)))
+    if getattr(args, "writers", None):
+        names = tuple(n.strip() for n in args.writers.split(",") if n.strip())
+        cfg = replace(cfg, output=replace(cfg.output, writers=names))
     if getattr(args, "vehicles", None):
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
                                            start_links=()))
@@ -92,9 +105,19 @@ def _versions() -> dict[str, str]:
     return out
 
 
+def make_writers(output: OutputConfig, figures: bool | None = None) -> list[OutputWriter]:
+    """One instance of each writer the output config selects (:meth:`OutputConfig.selected
+    <campus_scenario.config.OutputConfig.selected>`), in its order; ``figures`` overrides
+    ``output.figures``."""
+    if figures is not None:
+        output = replace(output, figures=figures)
+    return [WRITERS.get(name)() for name in output.selected()]
+
+
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None, stop: StopRequest | None = None,
-                 shown_as: Path | None = None, live_port: int | None = None) -> RunOutput:
+                 shown_as: Path | None = None, live_port: int | None = None,
+                 writers: Sequence[OutputWriter] | None = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -117,27 +140,30 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     live_port : int, optional
         Serve the live page on this localhost port while the run simulates (0: any free
         port); see :mod:`campus_scenario.live_publisher`.
+    writers : sequence of OutputWriter, optional
+        The run's output writers, in the order they write (default: those of
+        ``cfg.output``, :func:`make_writers`).
     """
     net = load_network(cfg.map_path(base))
     out.mkdir(parents=True, exist_ok=True)
+    writers = list(make_writers(cfg.output, figures) if writers is None else writers)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
     with contextlib.ExitStack() as drawing:
-        figs = None
-        if figures if figures is not None else cfg.output.figures:
-            from campus_scenario.figures import FigureProcess
-
-            # forked first: before SUMO and any server thread start
-            figs = drawing.enter_context(FigureProcess(net))
+        setup = RunSetup(cfg, net, out, drawing)
+        for w in writers:  # first: the figures fork before SUMO and any server thread start
+            w.start(setup)
         with contextlib.ExitStack() as stack:
             publisher = None
             if live_port is not None:
                 publisher = _start_live(cfg, net, live_port, stack)
+            # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
+            # reads them; without their writer those files go to a scratch folder
+            logs_dir = out if any(isinstance(w, LogWriter) for w in writers) else Path(
+                stack.enter_context(tempfile.TemporaryDirectory(prefix="campus-mod-logs-")))
             try:
-                # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
-                # reads them
-                run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=out,
-                                   logs_shown_as=shown_as, stop=stop, tick=publisher,
-                                   defer_logs=True)
+                run = run_pipeline(cfg, out / "sumo", net=net, progress=bar, logs_dir=logs_dir,
+                                   logs_shown_as=shown_as or out, stop=stop, tick=publisher,
+                                   defer_logs=True, writers=writers)
             finally:
                 bar.close()
             if publisher is not None:
@@ -145,7 +171,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                 run.timing_s["live_snapshots"] = publisher.published
                 run.timing_s["live_publishing"] = publisher.busy_s
             calibration = measure_detection(run, cfg)
-        return _write_outputs(cfg, net, out, run, figs, calibration)
+        return _write_outputs(cfg, net, out, run, writers, calibration)
 
 
 def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
@@ -166,51 +192,29 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     return LivePublisher(net, estimator_config(cfg), server, truth, t_end)
 
 
-def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, figs: Any = None,
+def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, writers: Sequence[OutputWriter],
                    calibration=None) -> RunOutput:
-    """Every output file of a finished (or stopped) run (``calibration``: the detection
-    measured on it, :func:`campus_scenario.scenario_pipeline.measure_detection`); ``figs``
-    (a started :class:`~campus_scenario.figures.FigureProcess`, or None for no figures) draws the
-    figures while the tables are written."""
+    """Every output of a finished (or stopped) run: one :class:`RunRecord
+    <campus_scenario.writers.RunRecord>` handed to each writer in turn (``calibration``: the
+    detection measured on the run, :func:`campus_scenario.scenario_pipeline.measure_detection`).
+    The summary is built when a writer first reads it (the figures are drawn meanwhile) and
+    settled after the last writer."""
     sim, obs = run.sim, run.observers[""]
-    if calibration is not None:
-        (out / "detection.txt").write_text(f"{calibration.hits}/{calibration.total}\n",
-                                           encoding="utf-8")
-        if calibration.hits >= 1:
-            (out / "detection.csv").write_text(calibration.table_text(), encoding="utf-8")
     est = run.estimates()
-    if figs is not None:
-        figs.submit(est, out, title=f"{cfg.name}: {sim.measured_s / 60:.0f} min, seed {cfg.seed}",
-                    poses=sim.poses)
-    run.write_logs()  # tracks.csv, poses.csv: while the figures are drawn
-    write_csv(est, out / "estimates.csv")
-    truth = sim.truth.assign(passed_counter=sim.truth_passed_counter)
-    write_csv(truth, out / "truth.csv")
-    write_csv(obs.observations, out / "observations.csv")
-    write_csv(obs.profile, out / "profile.csv")
-    # columns: start of each counting period in simulation time (s), like every other time
-    per = pd.DataFrame(sim.counter_per_period, columns=[
-        f"{sim.warmup_s + k * sim.counter_period_s:g}"
-        for k in range(sim.counter_per_period.shape[1])])
-    per.insert(0, "link", net.link_ids)
-    write_csv(per, out / "counters.csv")
-    if sim.crowd is not None:  # the drawn walkers and the links' paces
-        write_csv(sim.crowd.persons, out / "walkers.csv")
-        write_csv(pd.DataFrame({"link": net.link_ids, "pace_mps": sim.crowd.link_pace_mps}),
-                  out / "paces.csv")
 
-    extra = {k: round(v, 3) for k, v in run.timing_s.items() if k.startswith("live_")}
-    summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
-                       run.timing_s["estimation"], extra)
-    applied = run.observers[""].estimates.columns.isin(UNCORRECTED_COLUMNS).any()
-    if applied or calibration is not None:
-        summary["detection"] = detection_summary(cfg, est, sim, calibration, bool(applied))
-    if figs is not None:
-        # a figure that fails is a warning: every other output is still written
-        summary["figure_problems"] = figs.result(
-            warn=lambda m: print(f"campus-mod: warning: {m}", file=sys.stderr))
-    write_json(summary, out / "summary.json")
-    return RunOutput(sim, obs, est, summary)
+    def build_summary() -> dict[str, Any]:
+        extra = {k: round(v, 3) for k, v in run.timing_s.items() if k.startswith("live_")}
+        summary = _summary(cfg, sim, obs, est, run.timing_s["simulation"],
+                           run.timing_s["estimation"], extra)
+        applied = obs.estimates.columns.isin(UNCORRECTED_COLUMNS).any()
+        if applied or calibration is not None:
+            summary["detection"] = detection_summary(cfg, est, sim, calibration, bool(applied))
+        return summary
+
+    record = RunRecord(cfg, net, out, run, est, build_summary, calibration)
+    for w in writers:
+        w.write(record)
+    return RunOutput(sim, obs, est, record.settle())
 
 
 #: Links with less exposure than this (s) are reported apart from the headline: with about one

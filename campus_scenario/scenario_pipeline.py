@@ -15,7 +15,7 @@ changes the simulated world.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,12 +26,14 @@ from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
 from campus_scenario.demand import CYCLIST_PREFIX, cyclist_mask
 from campus_scenario.oracle import OraclePerception
-from campus_scenario.run_files import method_rows, write_csv
+from campus_scenario.policy import ShuttlePolicy
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
+from campus_scenario.writers import OutputWriter
 from observer.config import ObserverConfig
 from observer.detection import CalibrationCounts, calibrate_detection
 from observer.estimate import (
+    ESTIMATE_COLUMNS,
     METHOD,
     OBSERVATION_COLUMNS,
     PROFILE_COLUMNS,
@@ -39,8 +41,9 @@ from observer.estimate import (
     estimate_many,
 )
 from observer.geometry import link_geometry
-from observer.io import reads_back_unchanged
+from observer.io import reads_back_unchanged, write_csv
 from observer.logs import read_table
+from observer.poisson import poisson_rate_interval
 from sumo_net.errors import InputError
 from sumo_net.network import PedestrianNetwork, load_network
 
@@ -150,6 +153,48 @@ class PipelineRun:
         return pd.concat([self.observers[key].estimates, self.reference], ignore_index=True)
 
 
+def method_rows(net_links: list, method: str, count: np.ndarray, exposure_s: np.ndarray,
+                confidence: float, rate_per_s: np.ndarray | None = None,
+                observations: np.ndarray | None = None) -> pd.DataFrame:
+    """estimates.csv rows of one method for every link.
+
+    Parameters
+    ----------
+    net_links : list of Link
+        In network order.
+    method : str
+        ``stationary_counter`` or ``ground_truth`` (or the moving observer's, for the rows of
+        a run that observed nothing).
+    count : ndarray, shape (L,)
+        Persons counted per link.
+    exposure_s : ndarray, shape (L,)
+        Time each link was observed (s).
+    confidence : float
+        Level of the exact Poisson interval.
+    rate_per_s : ndarray, shape (L,), optional
+        Given for ground truth: the configured rate (1/s; lower/upper then empty).
+    observations : ndarray of int, shape (L,), optional
+        The ``observations`` column (default: 1 per link).
+    """
+    if rate_per_s is None:
+        r, lo, hi = poisson_rate_interval(count, exposure_s, confidence)
+        r, lo, hi = r * 60, lo * 60, hi * 60
+    else:
+        r = rate_per_s * 60.0
+        lo = hi = np.full(len(r), np.nan)
+    return pd.DataFrame({
+        "link": [lk.id for lk in net_links],
+        "from_node": [lk.from_node for lk in net_links],
+        "to_node": [lk.to_node for lk in net_links],
+        "length_m": [lk.length_m for lk in net_links],
+        "method": method,
+        "rate_per_min": r, "lower_per_min": lo, "upper_per_min": hi,
+        "count": np.asarray(count, dtype=np.int64), "exposure_s": exposure_s,
+        "observations": observations if observations is not None
+        else np.ones(len(net_links), dtype=np.int64),
+    }, columns=list(ESTIMATE_COLUMNS))
+
+
 def unobserved(net: PedestrianNetwork, cfg: ObserverConfig) -> EstimateResult:
     """The moving observer's result when no shuttle drove: every link with count 0,
     exposure 0 and no estimate (NaN), no windows."""
@@ -192,6 +237,9 @@ def run_pipeline(
     stop: StopRequest | None = None,
     tick: Tick | None = None,
     defer_logs: bool = False,
+    policy: ShuttlePolicy | None = None,
+    perception: Perception | None = None,
+    writers: Sequence[OutputWriter] = (),
 ) -> PipelineRun:
     """Simulate ``cfg`` and estimate every link by every method.
 
@@ -227,6 +275,15 @@ def run_pipeline(
         With ``logs_dir``: leave the files of the frames estimated from memory to the caller
         (:attr:`PipelineRun.pending_logs`, :meth:`PipelineRun.write_logs`), e.g. to write them
         while figures are drawn.
+    policy : ShuttlePolicy, optional
+        Steers the shuttles (default: :func:`campus_scenario.policy.make_policy` of ``cfg``).
+    perception : Perception, optional
+        Default: :func:`make_perception` of ``cfg`` (its generator is drawn either way, so
+        passing a perception never changes the simulated world).
+    writers : sequence of OutputWriter, optional
+        The run's output writers; those that collect during the run are called by the loop
+        (:func:`campus_scenario.cosim.simulate`). Writing the outputs is the caller's
+        (:func:`campus_scenario.run_command.run_scenario`).
 
     Raises
     ------
@@ -235,10 +292,11 @@ def run_pipeline(
     """
     net = net or load_network(cfg.map_path(base))
     sim_rng, perception_rng = generators(cfg.seed)
-    perception = make_perception(cfg, net, perception_rng)
+    if perception is None:
+        perception = make_perception(cfg, net, perception_rng)
     t0 = time.perf_counter()
     sim = simulate(cfg, net, workdir, sim_rng, perception=perception, progress=progress,
-                   stop=stop, tick=tick)
+                   stop=stop, tick=tick, policy=policy, writers=writers)
     t_sim = time.perf_counter() - t0
 
     logs = {"tracks": sim.tracks, "poses": sim.poses}

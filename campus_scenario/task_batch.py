@@ -31,7 +31,8 @@ from typing import Any
 
 import pandas as pd
 
-from campus_scenario.run_files import Progress, atomic_write, write_csv
+from campus_scenario.progress import Progress
+from observer.io import atomic_write, write_csv
 
 Task = dict[str, Any]
 #: Local workers' scratch folder in the runs folder: this prefix, the machine's name and the

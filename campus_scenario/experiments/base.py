@@ -13,11 +13,12 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from campus_scenario.accuracy import estimate_stats
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
-from campus_scenario.run_files import atomic_write, estimate_stats
 from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from campus_scenario.task_batch import Task
 from observer.detection import Detection
+from observer.io import atomic_write
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net.network import PedestrianNetwork, load_network
 

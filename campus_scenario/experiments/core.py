@@ -17,8 +17,8 @@ import pandas as pd
 from campus_scenario.config import ScenarioConfig, load_scenario
 from campus_scenario.experiments.base import Experiment
 from campus_scenario.experiments.studies import STUDIES
-from campus_scenario.run_files import write_csv
 from campus_scenario.task_batch import Task, collect, run_tasks
+from observer.io import write_csv
 from sumo_net.errors import InputError
 
 

@@ -76,7 +76,7 @@ def profile_run(task: Task) -> pd.DataFrame:
 
 def _profile_rows(out: dict[str, pd.DataFrame], cfg: ScenarioConfig, run: str) -> pd.DataFrame:
     """Sliding-window profiles of the moving observer and the counter, and the truth."""
-    from campus_scenario.demand import profile_pieces
+    from campus_scenario.time_profile import profile_pieces
     from observer.poisson import poisson_rate_interval
     from observer.profile import sliding_windows
 

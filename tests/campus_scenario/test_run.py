@@ -204,7 +204,7 @@ def test_interrupt_keeps_what_exists(tmp_path):
 def test_interrupted_run_writes_summary_marked_incomplete(tmp_path, monkeypatch):
     import json
 
-    import campus_scenario.run_files as outputs
+    import campus_scenario.progress as outputs
 
     calls = {"n": 0}
     real_call = outputs.Progress.__call__

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import campus_scenario.run_files
+import campus_scenario.table_writers
 from observer.io import FLOAT_FORMAT, csv_text, write_csv
 
 FORMATS = [FLOAT_FORMAT, None]
@@ -114,7 +114,7 @@ def test_default_format_and_one_writer():
     df = pd.DataFrame({"r": [1.0 / 3.0]})
     assert csv_text(df) == "r\n0.333333333\n"
     assert csv_text(df, None) == "r\n0.3333333333333333\n"
-    assert campus_scenario.run_files.write_csv is write_csv
+    assert campus_scenario.table_writers.write_csv is write_csv
 
 
 @pytest.mark.parametrize("where", ["cell", "label"])
