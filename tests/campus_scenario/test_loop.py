@@ -1,7 +1,7 @@
 """The co-simulation loop's logic without SUMO: a scripted session stands in for libsumo.
 
 The fake implements the part of :class:`sumo_net.session.SumoSession`'s public API that the
-loop uses (:class:`campus_scenario.cosim.Session`). Vehicles drive their route at their set
+loop uses (:class:`sumo_net.session_api.Session`). Vehicles drive their route at their set
 speed, edge by edge with a junction between edges (by default each edge takes ``EDGE_STEPS``
 steps and each junction one); like SUMO, a vehicle passes as many edges in one step as its
 speed carries it over, its route keeps the passed edges in front (the route index counts

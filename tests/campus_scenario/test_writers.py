@@ -97,3 +97,65 @@ def test_parquet_tables_read_back_equal_to_the_csvs(tmp_path: Path):
     s = json.loads((out / "summary.json").read_text())
     assert s["scenario"]["output"]["writers"][-1] == "parquet"
     assert not (out / "rates.png").exists()
+
+
+class Ticks(Writer):
+    """Collects while the run simulates: the simulated times it was called at."""
+
+    every_s = 30.0
+
+    def __init__(self) -> None:
+        self.times: list[float] = []
+
+    def collect(self, loop, session, t_s: float) -> None:
+        self.times.append(round(t_s, 6))
+
+    def write(self, record: RunRecord) -> None:
+        (record.out / "ticks.txt").write_text(" ".join(f"{t:g}" for t in self.times) + "\n")
+
+
+class CountingPolicy:
+    """The configured policy, passed in as a component, counting its choices."""
+
+    def __init__(self, inner) -> None:
+        self.inner, self.choices = inner, 0
+        self.visits = inner.visits
+
+    def visited(self, vehicle: str, link: str) -> None:
+        self.inner.visited(vehicle, link)
+
+    def choose(self, vehicle, link, options, rng):
+        self.choices += 1
+        return self.inner.choose(vehicle, link, options, rng)
+
+
+@pytest.mark.sumo
+def test_components_passed_in_change_nothing(tmp_path: Path):
+    """A policy passed to the pipeline and a writer that collects during the run (which steps
+    SUMO through libsumo's Python API) leave the outputs as the defaults make them."""
+    from campus_scenario.config import replace
+    from campus_scenario.policy import make_policy
+    from campus_scenario.run_command import make_writers, run_scenario
+    from campus_scenario.scenario_pipeline import run_pipeline
+    from sumo_net.network import load_network
+
+    cfg, base = load_scenario()
+    cfg = replace(cfg, duration_s=60.0)
+    plain = run_scenario(cfg, base, tmp_path / "plain", writers=make_writers(
+        replace(cfg.output, writers=("estimates",))))
+    ticks = Ticks()
+    collected = run_scenario(cfg, base, tmp_path / "ticks",
+                             writers=[*make_writers(replace(cfg.output, writers=("estimates",))),
+                                      ticks])
+    assert not collected.sim.compiled_stepper
+    assert ((tmp_path / "ticks" / "estimates.csv").read_bytes()
+            == (tmp_path / "plain" / "estimates.csv").read_bytes())
+    assert ticks.times == [30.0 * k for k in range(1, 13)]  # warm-up 300 s + 60 s
+    assert (tmp_path / "ticks" / "ticks.txt").read_text().startswith("30 60 ")
+
+    net = load_network(cfg.map_path(base))
+    policy = CountingPolicy(make_policy(cfg, net))
+    run = run_pipeline(cfg, tmp_path / "work", net=net, policy=policy)
+    assert policy.choices > 0
+    assert run.sim.visits == plain.sim.visits
+    pd.testing.assert_frame_equal(run.estimates(), plain.estimates)
