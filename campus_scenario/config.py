@@ -371,8 +371,8 @@ class OutputConfig:
     writers: tuple[str, ...] = param(DEFAULT_WRITERS, unit="", choices=WRITERS,
                                      source="setting: every file campus-mod run writes",
                                      doc="Output writers, in the order they write (names of "
-                                     "campus_scenario.writers.WRITERS; add 'parquet' for the "
-                                     "tables as Parquet).")
+                                     "campus_scenario.writers.WRITERS, 'summary' last; add "
+                                     "'parquet' for the tables as Parquet).")
 
     def __post_init__(self) -> None:
         if isinstance(self.writers, list):  # frozen: the TOML array as a tuple

@@ -13,7 +13,7 @@ folder. A new output is a new writer, not an edit of the run (Mesa's ``DataColle
 
     WRITERS.register("link_count", LinkCount)
 
-A writer is a class whose instances take no arguments (one instance per run) and follow
+A writer is a class constructed without arguments (one instance per run) that follows
 :class:`OutputWriter`: :meth:`~OutputWriter.start` before the simulation starts (most do
 nothing; the figures fork their drawing process there), :meth:`~OutputWriter.write` once at
 the end. A writer that must see the run as it happens also has ``every_s`` and
@@ -134,10 +134,9 @@ class RunRecord:
 
     @cached_property
     def tables(self) -> dict[str, Table]:
-        """The run's tables by name (the CSV's name without ``.csv``), in the order they are
-        listed in ``campus-mod run --help``: ``estimates``, ``truth``, ``tracks``, ``poses``,
-        ``observations``, ``profile``, ``counters``, and with realistic walkers ``walkers``
-        and ``paces``."""
+        """The run's tables by name (the CSV's name without ``.csv``): ``estimates``,
+        ``truth``, ``tracks``, ``poses``, ``observations``, ``profile``, ``counters``, and
+        with realistic walkers ``walkers`` and ``paces``. Built on first use."""
         import pandas as pd
 
         sim, obs, net = self.sim, self.observer, self.net
@@ -205,13 +204,11 @@ class Collector(Protocol):
 
 
 class Writer:
-    """Base of writers that need nothing before the simulation: :meth:`start` does nothing."""
+    """Base of writers that need nothing before the simulation (:meth:`start` does nothing);
+    a subclass adds ``write(record)``."""
 
     def start(self, setup: RunSetup) -> None:
         """Nothing to prepare."""
-
-    def write(self, record: RunRecord) -> None:  # pragma: no cover - every writer has one
-        raise NotImplementedError
 
 
 #: Output writers by name: what ``[output] writers`` and ``--writers`` select.
@@ -238,7 +235,8 @@ _BUILT_IN = (
      "sumo/: the shuttles as they drove, so that `sumo -c scenario.sumocfg` replays the run "
      "(output.sumo_config = false leaves them out)"),
     ("summary", "campus_scenario.table_writers:SummaryWriter",
-     "summary.json: resolved config, seeds, versions, headline metrics"),
+     "summary.json: resolved config, seeds, versions, headline metrics (list it last: it "
+     "holds what the writers before it add)"),
     ("parquet", "campus_scenario.table_writers:ParquetWriter",
      "every table above as NAME.parquet (pyarrow)"),
 )
