@@ -16,10 +16,9 @@ from typing import Protocol
 import numpy as np
 
 from campus_scenario.config import ScenarioConfig
-from campus_scenario.policies import make_policy
 from sumo_net.network import PedestrianNetwork
 
-__all__ = ["LeastVisited", "ShuttlePolicy", "make_policy"]
+__all__ = ["LeastVisited", "ShuttlePolicy"]
 
 
 class ShuttlePolicy(Protocol):

@@ -262,7 +262,7 @@ class ObserverConfig:
         doc="Which time a window has in the profile.",
         source="assumption: the counted walkers entered the link in the middle of the "
         "window's projected arrival window")
-    detection: Detection | None = param(  # noqa: RUF009 (a field specifier)
+    detection: Detection | None = param(
         None, unit="", doc="Detection calibration HITS/TOTAL of the tracks' perception.",
         source="setting: the calibration of the perception that made the tracks; none: "
         "tracks miss no walker")

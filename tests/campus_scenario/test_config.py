@@ -214,9 +214,7 @@ def test_make_policy_and_make_perception_build_the_named_built_ins(campus_net):
     from campus_scenario.oracle import OraclePerception
     from campus_scenario.perceptions import make_perception
     from campus_scenario.policies import make_policy
-    from campus_scenario.policy import make_policy as make_policy_again
 
-    assert make_policy_again is make_policy  # the loop's import still works
     cfg = ScenarioConfig()
     assert type(make_policy(cfg, campus_net)) is LeastVisited
     wg_cfg = replace(cfg, shuttle=replace(cfg.shuttle, policy="width_gain", lookahead_links=2))

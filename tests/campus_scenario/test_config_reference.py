@@ -12,13 +12,6 @@ from campus_scenario import config_reference as ref
 from campus_scenario.config import ScenarioConfig
 from campus_scenario.policies import POLICIES
 
-#: Sections whose config another package converts to declared fields; until that lands their
-#: fields are reported undeclared (the xfail below says whose they are).
-PENDING = {
-    "output": "campus_scenario/config.py OutputConfig: the outputs' conversion",
-}
-
-
 def _section(key: str) -> str:
     if key.startswith("perception.fusion."):
         return "perception.fusion"
@@ -33,9 +26,7 @@ def test_the_sections_are_the_scenario_files_tables():
                         "scenario", "shuttle", "walkers"]
 
 
-@pytest.mark.parametrize("section", [
-    pytest.param(s, marks=pytest.mark.xfail(reason=f"pending: {PENDING[s]}", strict=False))
-    if s in PENDING else s for s in SECTIONS])
+@pytest.mark.parametrize("section", SECTIONS)
 def test_every_field_declares_a_spec_with_a_source(section):
     missing = [k for k in ref.undeclared() if _section(k) == section]
     assert missing == [], f"fields without a declared spec and source: {missing}"
