@@ -12,6 +12,7 @@ from campus_scenario import config_reference as ref
 from campus_scenario.config import ScenarioConfig
 from campus_scenario.policies import POLICIES
 
+
 def _section(key: str) -> str:
     if key.startswith("perception.fusion."):
         return "perception.fusion"
