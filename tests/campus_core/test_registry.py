@@ -123,3 +123,58 @@ def test_the_projects_registries_name_their_built_ins_without_importing_them():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "('least_visited', 'width_gain') ('oracle', 'fusion') []"
+
+
+def _fresh_plugins(monkeypatch):
+    import campus_core.registry as registry
+
+    monkeypatch.setattr(registry, "_plugins_imported", False)
+    return registry
+
+
+def test_plugins_named_in_the_environment_register_on_first_use(tmp_path, monkeypatch):
+    registry = _fresh_plugins(monkeypatch)
+    reg: Registry[object] = Registry("widget")
+    (tmp_path / "my_widgets.py").write_text(
+        "import test_registry_target as t\nt.REG.register('mine', int)\n")
+    target = tmp_path / "test_registry_target.py"
+    target.write_text("")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import test_registry_target
+
+    test_registry_target.REG = reg
+    monkeypatch.setenv(registry.PLUGINS_ENV, " my_widgets , ")
+    assert reg.names() == ("mine",)  # imported on the first read, once
+    assert reg.get("mine") is int
+    monkeypatch.delitem(sys.modules, "my_widgets")
+    assert reg.names() == ("mine",) and "my_widgets" not in sys.modules
+
+
+def test_a_plugin_that_cannot_be_imported_is_one_line(monkeypatch):
+    registry = _fresh_plugins(monkeypatch)
+    monkeypatch.setenv(registry.PLUGINS_ENV, "no_such_plugin_module")
+    with pytest.raises(registry.PluginError) as exc:
+        Registry("widget").names()
+    assert str(exc.value) == ("CAMPUS_MOD_PLUGINS: cannot import 'no_such_plugin_module' "
+                              "(ModuleNotFoundError: No module named 'no_such_plugin_module')")
+
+
+def test_installed_entry_points_are_registered_lazily(monkeypatch):
+    import importlib.metadata as md
+
+    _fresh_plugins(monkeypatch)
+    eps = md.EntryPoints([md.EntryPoint("dumps", "json:dumps", "campus_mod.widgets")])
+    seen = []
+
+    def entry_points(group):
+        seen.append(group)
+        return eps.select(group=group)
+
+    monkeypatch.setattr(md, "entry_points", entry_points)
+    reg: Registry[object] = Registry("widget", group="widgets")
+    reg.register("alpha", Alpha)
+    assert reg.names() == ("alpha", "dumps") and seen == ["campus_mod.widgets"]
+    import json
+
+    assert reg.get("dumps") is json.dumps
+    assert reg.entries()[1].summary == "from json:dumps"
