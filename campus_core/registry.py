@@ -72,8 +72,11 @@ def import_plugins() -> None:
                               f"({type(exc).__name__}: {exc})") from None
 
 
-class UnknownNameError(KeyError):
-    """A name that no entry of the registry has; the message lists the known names."""
+class UnknownNameError(KeyError, ValueError):
+    """A name that no entry of the registry has; the message lists the known names.
+
+    Both a ``KeyError`` (a missing key) and a ``ValueError`` (a bad value a user gave), so
+    callers that check a user's value catch it as the latter."""
 
     def __str__(self) -> str:
         return str(self.args[0]) if self.args else ""

@@ -64,12 +64,7 @@ def dispersion_rule(scope: str | DispersionRule) -> DispersionRule:
 
     Raises
     ------
-    ValueError
-        An unknown name, naming the known ones.
+    campus_core.UnknownNameError
+        (a ValueError) An unknown name, naming the known ones.
     """
-    if not isinstance(scope, str):
-        return scope
-    if scope not in DISPERSION_RULES:
-        raise ValueError(f"unknown dispersion scope {scope!r}; known: "
-                         f"{', '.join(DISPERSION_RULES.names())}")
-    return DISPERSION_RULES.get(scope)()
+    return scope if not isinstance(scope, str) else DISPERSION_RULES.get(scope)()

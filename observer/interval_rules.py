@@ -67,12 +67,7 @@ def interval_rule(method: str | IntervalRule) -> IntervalRule:
 
     Raises
     ------
-    ValueError
-        An unknown name, naming the known ones.
+    campus_core.UnknownNameError
+        (a ValueError) An unknown name, naming the known ones.
     """
-    if not isinstance(method, str):
-        return method
-    if method not in INTERVAL_RULES:
-        raise ValueError(f"unknown interval method {method!r}; known: "
-                         f"{', '.join(INTERVAL_RULES.names())}")
-    return INTERVAL_RULES.get(method)()
+    return method if not isinstance(method, str) else INTERVAL_RULES.get(method)()

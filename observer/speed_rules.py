@@ -95,12 +95,7 @@ def speed_rule(name: str | SpeedRule) -> SpeedRule:
 
     Raises
     ------
-    ValueError
-        An unknown name, naming the known ones.
+    campus_core.UnknownNameError
+        (a ValueError) An unknown name, naming the known ones.
     """
-    if not isinstance(name, str):
-        return name
-    if name not in SPEED_RULES:
-        raise ValueError(f"unknown exposure speed rule {name!r}; known: "
-                         f"{', '.join(SPEED_RULES.names())}")
-    return SPEED_RULES.get(name)()
+    return name if not isinstance(name, str) else SPEED_RULES.get(name)()

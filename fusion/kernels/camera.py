@@ -14,8 +14,19 @@ import math
 import numba
 import numpy as np
 
+from fusion.camera_constants import (
+    BOX_FALSE,
+    BOX_LOOKALIKE,
+    FALSE_BOX_RANGE_M,
+    MAX_EDGE_ANGLE_RAD,
+    MIN_TARGET_RANGE_M,
+    MIN_VISIBLE_RAYS,
+    TARGET_CLEARANCE_M,
+    VISIBILITY_RAY_FRACTIONS,
+)
 from fusion.kernels.common import JIT
 from fusion.kernels.raycast import _circle_t, _segment_t
+from fusion.raycast import _EPS
 
 
 @numba.njit(**JIT)
@@ -339,18 +350,6 @@ def _constants(rig) -> dict:
     kept = getattr(rig, "_kernel_constants", None)
     if kept is not None and kept[0] is rig.config and kept[1] is rig.calibration:
         return kept[2]
-    from fusion.camera_constants import (
-        BOX_FALSE,
-        BOX_LOOKALIKE,
-        FALSE_BOX_RANGE_M,
-        MAX_EDGE_ANGLE_RAD,
-        MIN_TARGET_RANGE_M,
-        MIN_VISIBLE_RAYS,
-        TARGET_CLEARANCE_M,
-        VISIBILITY_RAY_FRACTIONS,
-    )
-    from fusion.raycast import _EPS
-
     c, cal = rig.config, rig.calibration
     f64 = np.float64
     lo, hi = FALSE_BOX_RANGE_M
