@@ -91,6 +91,12 @@ def _cmd_estimate(args: argparse.Namespace) -> int:
     return run_estimate(args)
 
 
+def _cmd_perceive(args: argparse.Namespace) -> int:
+    from campus_scenario.perceive_command import perceive_command
+
+    return perceive_command(args)
+
+
 def _cmd_experiment(args: argparse.Namespace) -> int:
     from campus_scenario.experiments.core import experiment_command
 
@@ -189,6 +195,14 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", default="out", metavar="DIR", help="output directory")
     e.add_argument("--quiet", action="store_true", help="no progress output")
     e.set_defaults(handler=_cmd_estimate)
+
+    pc = sub.add_parser("perceive", help="the perception pipeline on recorded ROS bags",
+                        description="Track persons in recorded laser scans (ROS 1 or ROS 2 "
+                        "bags) and write tracks.csv and poses.csv for estimate.")
+    from campus_scenario.perceive_command import add_perceive_arguments
+
+    add_perceive_arguments(pc)
+    pc.set_defaults(handler=_cmd_perceive)
 
     x = sub.add_parser("experiment", help="run one of the paper's Monte Carlo studies",
                        description="Monte Carlo studies of the paper (section V), in parallel "

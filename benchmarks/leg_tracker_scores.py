@@ -1,0 +1,115 @@
+"""Score `perceive`'s pipeline on the real laser scans of the leg_tracker bags (issue 30).
+
+Tuning uses only positive_1..4 (the full sequences, scored on their extracted labelled scans)
+and the first half of negative_2; the chosen config is then reported on the held-out
+positive_6, positive_7 and the second half of negative_2. Run from the repository root:
+
+    python benchmarks/leg_tracker_scores.py            # tune, then report held-out
+    python benchmarks/leg_tracker_scores.py --no-tune  # report the shipped defaults
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from fusion.bag_reader import read_scans
+from fusion.labelled_scans import false_tracks_per_min, pooled, read_labels, score_tracks
+from fusion.recorded_lidar import RecordedPerceptionConfig, perceive_scans
+
+ROOT = Path(__file__).resolve().parents[1] / "tests/data/rosbags/leg_tracker"
+TRAIN = (1, 2, 3, 4)
+HELD_OUT = (6, 7)
+NEG_TOPIC = "/rear_scan"
+FT_TARGET = 1.5
+
+
+def full_topic(i: int) -> str:
+    return "right_scan" if i <= 5 else "/rear_scan"
+
+
+def load(root: Path):
+    d = root / "training_scans_res=0.33"
+    pos = {i: (read_scans([d / f"positive_not_extracted/positive_{i}.bag"], full_topic(i)),
+               read_labels(d / f"positive_{i}_extracted.bag")) for i in TRAIN + HELD_OUT}
+    neg = read_scans([d / "negative_2.bag"], NEG_TOPIC)
+    mid = neg.t_s[0] + 0.5 * (neg.t_s[-1] - neg.t_s[0])
+    halves = (neg.select(neg.t_s <= mid), neg.select(neg.t_s > mid))
+    return pos, halves
+
+
+def evaluate(cfg, pos, ids, neg):
+    scores = [score_tracks(perceive_scans(pos[i][0], cfg).tracks, pos[i][1]) for i in ids]
+    nt = perceive_scans(neg, cfg).tracks
+    dur = neg.t_s[-1] - neg.t_s[0]
+    return pooled(scores), scores, false_tracks_per_min(nt, dur), nt["track_id"].nunique(), dur
+
+
+def grid():
+    base = RecordedPerceptionConfig()
+    for thr, tq, win, lam, frac in itertools.product(
+            (5.0, 10.0, 20.0), (3.0, 8.0), (float("inf"), 6.0), (0.3, 0.6),
+            (0.3, 0.6, 0.9)):
+        yield replace(base, hit_threshold=thr,
+                      dynamic_means=replace(base.dynamic_means, t_q_frames=tq, lambda_m2=lam),
+                      background=replace(base.background, window_s=win,
+                                         occupied_fraction=frac),
+                      )
+
+
+def describe(cfg) -> dict:
+    return {"hit_threshold": cfg.hit_threshold, "t_q_frames": cfg.dynamic_means.t_q_frames,
+            "window_s": cfg.background.window_s,
+            "occupied_fraction": cfg.background.occupied_fraction,
+            "require_pair": cfg.detector.require_pair,
+            "lambda_m2": cfg.dynamic_means.lambda_m2}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bags", type=Path, default=ROOT)
+    ap.add_argument("--no-tune", action="store_true")
+    ap.add_argument("--json", type=Path, help="write the result here")
+    a = ap.parse_args(argv)
+    t0 = time.time()
+    pos, (neg_train, neg_test) = load(a.bags)
+    best = RecordedPerceptionConfig()
+    if not a.no_tune:
+        rows = []
+        for cfg in grid():
+            sc, _, ft, _, _ = evaluate(cfg, pos, TRAIN, neg_train)
+            rows.append((sc.matched_share, ft, cfg))
+            print(f"train {describe(cfg)}: matched {sc.matched_share:.3f} "
+                  f"median {sc.median_error_m:.3f} m, false {ft:.2f}/min", flush=True)
+        ok = [r for r in rows if r[1] <= FT_TARGET]
+        pick = max(ok or rows, key=lambda r: (r[0], -r[1]) if ok else (-r[1], r[0]))
+        best = pick[2]
+        print(f"chosen on training: {describe(best)} (matched {pick[0]:.3f}, "
+              f"false {pick[1]:.2f}/min)")
+    tr, _, ft_tr, _, _ = evaluate(best, pos, TRAIN, neg_train)
+    ho, per, ft, nft, dur = evaluate(best, pos, HELD_OUT, neg_test)
+    out = {"config": describe(best),
+           "train": {"matched_share": tr.matched_share, "median_error_m": tr.median_error_m,
+                     "false_tracks_per_min": ft_tr},
+           "held_out": {"matched_share": ho.matched_share, "n_person_scans": ho.n_persons,
+                        "n_matched": ho.n_matched, "median_error_m": ho.median_error_m,
+                        "per_bag": {f"positive_{i}": {"matched_share": s.matched_share,
+                                                      "median_error_m": s.median_error_m,
+                                                      "n_person_scans": s.n_persons}
+                                    for i, s in zip(HELD_OUT, per, strict=True)},
+                        "negative_2_second_half": {"false_tracks": nft, "duration_s": dur,
+                                                   "false_tracks_per_min": ft}},
+           "seconds": time.time() - t0}
+    print(json.dumps(out, indent=1))
+    if a.json:
+        a.json.write_text(json.dumps(out, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
