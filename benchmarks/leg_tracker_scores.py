@@ -53,8 +53,7 @@ def evaluate(cfg, pos, ids, neg):
 def grid():
     base = RecordedPerceptionConfig()
     for thr, tq, win, lam, frac in itertools.product(
-            (5.0, 10.0, 20.0), (3.0, 8.0), (float("inf"), 6.0), (0.3, 0.6),
-            (0.3, 0.6, 0.9)):
+            (20.0, 30.0, 40.0, 60.0), (8.0, 15.0, 25.0), (float("inf"),), (0.3,), (0.9, 0.97)):
         yield replace(base, hit_threshold=thr,
                       dynamic_means=replace(base.dynamic_means, t_q_frames=tq, lambda_m2=lam),
                       background=replace(base.background, window_s=win,
@@ -86,8 +85,13 @@ def main(argv=None) -> int:
             rows.append((sc.matched_share, ft, cfg))
             print(f"train {describe(cfg)}: matched {sc.matched_share:.3f} "
                   f"median {sc.median_error_m:.3f} m, false {ft:.2f}/min", flush=True)
+        # the best matched share at the false-track target; if no config reaches it, the best
+        # matched share among the configs within twice the lowest false-track rate
         ok = [r for r in rows if r[1] <= FT_TARGET]
-        pick = max(ok or rows, key=lambda r: (r[0], -r[1]) if ok else (-r[1], r[0]))
+        if not ok:
+            low = min(r[1] for r in rows)
+            ok = [r for r in rows if r[1] <= 2 * low]
+        pick = max(ok, key=lambda r: (r[0], -r[1]))
         best = pick[2]
         print(f"chosen on training: {describe(best)} (matched {pick[0]:.3f}, "
               f"false {pick[1]:.2f}/min)")
