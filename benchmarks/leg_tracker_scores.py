@@ -6,6 +6,9 @@ positive_6, positive_7 and the second half of negative_2. Run from the repositor
 
     python benchmarks/leg_tracker_scores.py            # tune, then report held-out
     python benchmarks/leg_tracker_scores.py --no-tune  # report the shipped defaults
+
+The grid below is the last of three rounds (the earlier ones: hit_threshold 5-40, t_q_frames
+3-8, lambda 0.3/0.6, occupied_fraction 0.3-0.9, window_s inf/6), all on the training bags.
 """
 
 from __future__ import annotations

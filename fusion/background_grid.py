@@ -44,7 +44,7 @@ class BackgroundConfig:
                                 source="assumption: our choice, about a leg's width",
                                 doc="Cell size.")
     """Cell size (m)."""
-    occupied_fraction: float = param(0.2, unit="", range=PROBABILITY,
+    occupied_fraction: float = param(0.97, unit="", range=PROBABILITY,
                                      source="measured: tuned on leg_tracker positive_1..4 and "
                                             "the first half of negative_2 "
                                             "(benchmarks/leg_tracker_scores.py)",

@@ -48,7 +48,9 @@ def _error(message: str) -> FusionConfigError:
 
 
 def _default_dm() -> DynamicMeansConfig:
-    return DynamicMeansConfig(t_q_frames=5.0, max_range_m=30.0)
+    # tuned on leg_tracker positive_1..4 and the first half of negative_2
+    # (benchmarks/leg_tracker_scores.py): 8 scans (about 1 s at 7.5 Hz), lambda 0.3 m^2
+    return DynamicMeansConfig(lambda_m2=0.3, t_q_frames=8.0, max_range_m=30.0)
 
 
 @dataclass(frozen=True)
@@ -98,7 +100,7 @@ class RecordedPerceptionConfig:
     """Leg and person shapes."""
     dynamic_means: DynamicMeansConfig = field(default_factory=_default_dm)
     """Clustering (``t_q_frames`` counts scans)."""
-    hit_threshold: float = param(8.0, unit="", range=Interval(0.0, None),
+    hit_threshold: float = param(40.0, unit="", range=Interval(0.0, None),
                                  source="measured: tuned on leg_tracker positive_1..4 and "
                                         "the first half of negative_2",
                                  doc="Accumulated detection hits that confirm a track.")
