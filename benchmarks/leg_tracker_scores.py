@@ -7,8 +7,8 @@ positive_6, positive_7 and the second half of negative_2. Run from the repositor
     python benchmarks/leg_tracker_scores.py            # tune, then report held-out
     python benchmarks/leg_tracker_scores.py --no-tune  # report the shipped defaults
 
-The grid below is the last of three rounds (the earlier ones: hit_threshold 5-40, t_q_frames
-3-8, lambda 0.3/0.6, occupied_fraction 0.3-0.9, window_s inf/6), all on the training bags.
+The grid below is the last of four rounds (the earlier ones: hit_threshold 5-60, t_q_frames
+3-25, lambda 0.3/0.6, occupied_fraction 0.3-0.97, window_s inf/6), all on the training bags.
 """
 
 from __future__ import annotations
@@ -21,6 +21,10 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+from scipy.stats import poisson
+
+from fusion.background_grid import background_grids
 from fusion.bag_reader import read_scans
 from fusion.labelled_scans import false_tracks_per_min, pooled, read_labels, score_tracks
 from fusion.recorded_lidar import RecordedPerceptionConfig, perceive_scans
@@ -46,22 +50,34 @@ def load(root: Path):
     return pos, halves
 
 
+_GRIDS: dict = {}
+
+
+def _run(scans, cfg):
+    """perceive_scans, the background grids learned once per (log, background config)."""
+    key = (id(scans), cfg.background, cfg.max_range_m)
+    if key not in _GRIDS:
+        bg = replace(cfg.background, max_range_m=min(cfg.background.max_range_m,
+                                                     cfg.max_range_m))
+        _GRIDS[key] = background_grids(scans.t_s, scans.range_m, scans.angles_rad(),
+                                       np.zeros((len(scans), 3)), bg)
+    return perceive_scans(scans, cfg, background=_GRIDS[key])
+
+
 def evaluate(cfg, pos, ids, neg):
-    scores = [score_tracks(perceive_scans(pos[i][0], cfg).tracks, pos[i][1]) for i in ids]
-    nt = perceive_scans(neg, cfg).tracks
+    scores = [score_tracks(_run(pos[i][0], cfg).tracks, pos[i][1]) for i in ids]
+    nt = _run(neg, cfg).tracks
     dur = neg.t_s[-1] - neg.t_s[0]
     return pooled(scores), scores, false_tracks_per_min(nt, dur), nt["track_id"].nunique(), dur
 
 
 def grid():
     base = RecordedPerceptionConfig()
-    for thr, tq, win, lam, frac in itertools.product(
-            (20.0, 30.0, 40.0, 60.0), (8.0, 15.0, 25.0), (float("inf"),), (0.3,), (0.9, 0.97)):
-        yield replace(base, hit_threshold=thr,
-                      dynamic_means=replace(base.dynamic_means, t_q_frames=tq, lambda_m2=lam),
-                      background=replace(base.background, window_s=win,
-                                         occupied_fraction=frac),
-                      )
+    for thr, alpha, sig, pair, tq in itertools.product(
+            (15.0, 25.0, 40.0), (0.5, 0.8), (0.01, 0.05), (False, True), (8.0, 15.0)):
+        yield replace(base, hit_threshold=thr, df_sigma_rad2=sig,
+                      dynamic_means=replace(base.dynamic_means, t_q_frames=tq, alpha=alpha),
+                      detector=replace(base.detector, require_pair=pair))
 
 
 def describe(cfg) -> dict:
@@ -69,7 +85,9 @@ def describe(cfg) -> dict:
             "window_s": cfg.background.window_s,
             "occupied_fraction": cfg.background.occupied_fraction,
             "require_pair": cfg.detector.require_pair,
-            "lambda_m2": cfg.dynamic_means.lambda_m2}
+            "lambda_m2": cfg.dynamic_means.lambda_m2, "alpha": cfg.dynamic_means.alpha,
+            "df_sigma_rad2": cfg.df_sigma_rad2,
+            "hit_radius_cells": cfg.background.hit_radius_cells}
 
 
 def main(argv=None) -> int:
@@ -88,13 +106,14 @@ def main(argv=None) -> int:
             rows.append((sc.matched_share, ft, cfg))
             print(f"train {describe(cfg)}: matched {sc.matched_share:.3f} "
                   f"median {sc.median_error_m:.3f} m, false {ft:.2f}/min", flush=True)
-        # the best matched share at the false-track target; if no config reaches it, the best
-        # matched share among the configs within twice the lowest false-track rate
-        ok = [r for r in rows if r[1] <= FT_TARGET]
-        if not ok:
-            low = min(r[1] for r in rows)
-            ok = [r for r in rows if r[1] <= 2 * low]
-        pick = max(ok, key=lambda r: (r[0], -r[1]))
+        # The best matched share among the configs whose false tracks on the tuning half are
+        # consistent with the target rate: P(N >= n | 1.5/min over the half) >= 0.1 (the half
+        # lasts under half a minute, so 0, 1 and 2 false tracks all fit 1.5/min; a rate
+        # read off one such half, 2.08/min per track, is no test on its own).
+        dur_min = (neg_train.t_s[-1] - neg_train.t_s[0]) / 60.0
+        ok = [r for r in rows
+              if poisson.sf(round(r[1] * dur_min) - 1, FT_TARGET * dur_min) >= 0.1]
+        pick = max(ok or rows, key=lambda r: (r[0], -r[1]))
         best = pick[2]
         print(f"chosen on training: {describe(best)} (matched {pick[0]:.3f}, "
               f"false {pick[1]:.2f}/min)")

@@ -55,6 +55,14 @@ class BackgroundConfig:
                           source="assumption: our choice, a few scans",
                           doc="A background cell was hit at least this often.")
     """A background cell was hit at least this often."""
+    hit_radius_cells: int = param(0, unit="cells", range=Interval(0, None),
+                                  source="measured: tuned on leg_tracker positive_1..4 and "
+                                         "the first half of negative_2",
+                                  doc="A scan hits a cell when one of its returns falls "
+                                      "this many cells from it or closer.")
+    """A scan hits a cell when one of its returns falls within this many cells of it (0: in
+    it), counted once per scan: a wall that runs along a cell boundary, its returns falling
+    on either side by turns, is then hit in every scan."""
     dilation_cells: int = param(1, unit="cells", range=Interval(0, None),
                                 source="assumption: our choice, covers range noise",
                                 doc="Background cells grown by this many cells.")
@@ -135,7 +143,19 @@ def learn_background(
     ix = np.floor((px - lo[0]) / res).astype(np.int64)
     iy = np.floor((py - lo[1]) / res).astype(np.int64)
     ok = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
-    np.add.at(hits, iy[ok] * nx + ix[ok], 1)
+    rad = config.hit_radius_cells
+    if rad == 0:
+        np.add.at(hits, iy[ok] * nx + ix[ok], 1)
+    else:
+        # every cell within rad of a return, once per scan
+        off = np.arange(-rad, rad + 1)
+        ox, oy = (a.ravel() for a in np.meshgrid(off, off))
+        jx = (ix[ok][:, None] + ox).ravel()
+        jy = (iy[ok][:, None] + oy).ravel()
+        jf = np.repeat(f[ok], len(ox))
+        inb = (jx >= 0) & (jx < nx) & (jy >= 0) & (jy < ny)
+        key = np.unique(jf[inb] * (nx * ny) + jy[inb] * nx + jx[inb])
+        np.add.at(hits, key % (nx * ny), 1)
     # visits: the cells each scan's beams reach (a beam with no return reaches its reach)
     reach_b = np.where(np.isfinite(rng), rng, reach)
     for k in range(len(rng)):
@@ -154,6 +174,10 @@ def learn_background(
         visits[idx[seen]] += 1
     with np.errstate(invalid="ignore", divide="ignore"):
         frac = np.where(visits > 0, hits / np.maximum(visits, 1), 0.0)
+    if rad:
+        # a cell next to a return is hit but the beam may stop short of it: only visited
+        # cells count
+        frac = np.where(visits > 0, frac, 0.0)
     occ = ((frac >= config.occupied_fraction) & (hits >= config.min_hits)).reshape(ny, nx)
     if config.dilation_cells > 0 and occ.any():
         from scipy.ndimage import binary_dilation

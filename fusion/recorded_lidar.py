@@ -106,6 +106,11 @@ class RecordedPerceptionConfig:
                                  doc="Accumulated detection hits that confirm a track.")
     """Accumulated detection hits that confirm a track (DF hits, at most about one per scan
     per person)."""
+    df_sigma_rad2: float = param(0.01, unit="rad^2", range=POSITIVE,
+                                 source="measured: tuned on leg_tracker positive_1..4 and "
+                                        "the first half of negative_2",
+                                 doc="sigma of DF's hit h = exp(-d^2 / (2 sigma)).")
+    """sigma of DF's hit h = exp(-d^2 / (2 sigma)) (rad^2; the campus default 0.01)."""
     max_range_m: float = param(30.0, unit="m", range=POSITIVE,
                                source="setting: the campus pipeline's clustering range",
                                doc="Returns farther than this from the sensor are ignored.")
@@ -128,7 +133,8 @@ class RecordedPerceptionConfig:
         base = FusionPerceptionConfig(sensors=("lidar",), noise=False, batch_s=self.batch_s)
         return replace(base, dynamic_means=self.dynamic_means,
                        association=replace(base.association, method="df",
-                                           hit_threshold=self.hit_threshold),
+                                           hit_threshold=self.hit_threshold,
+                                           df_sigma_rad2=self.df_sigma_rad2),
                        localization=LocalizationConfig(0.0, 0.0))
 
 
@@ -311,6 +317,7 @@ def perceive_scans(
     sensor_pose: np.ndarray | None = None,
     static_map: OccupancyGrid | None = None,
     compiled: bool = True,
+    background: tuple[list[OccupancyGrid], np.ndarray] | None = None,
 ) -> PerceiveResult:
     """Run the campus pipeline (static filter, Dynamic Means, DF, hit tracker) on scans.
 
@@ -326,6 +333,9 @@ def perceive_scans(
         background.
     compiled : bool
         The pipeline's compiled kernels (same output as numpy).
+    background : (grids, grid_of_scan), optional
+        Background grids already learned from these scans with ``config.background``
+        (:func:`fusion.background_grid.background_grids`), to run many configs on one log.
     """
     from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans
     from fusion.localization import LocalizationError
@@ -338,7 +348,8 @@ def perceive_scans(
     pose = np.zeros((f, 3)) if sensor_pose is None else np.asarray(sensor_pose, float)
     bg = replace(config.background, max_range_m=min(config.background.max_range_m,
                                                     config.max_range_m))
-    grids, gos = background_grids(scans.t_s, scans.range_m, scans.angles_rad(), pose, bg)
+    grids, gos = (background if background is not None else
+                  background_grids(scans.t_s, scans.range_m, scans.angles_rad(), pose, bg))
     if static_map is not None:
         grids = [_union(g, static_map) for g in grids]
     fc = config.fusion_config()
