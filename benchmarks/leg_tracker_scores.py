@@ -73,11 +73,12 @@ def evaluate(cfg, pos, ids, neg):
 
 def grid():
     base = RecordedPerceptionConfig()
-    for thr, alpha, sig, pair, tq in itertools.product(
-            (15.0, 25.0, 40.0), (0.5, 0.8), (0.01, 0.05), (False, True), (8.0, 15.0)):
-        yield replace(base, hit_threshold=thr, df_sigma_rad2=sig,
+    for thr, alpha, frac, hr, tq in itertools.product(
+            (25.0, 40.0), (0.5, 0.8), (0.5, 0.7, 0.9), (0, 1), (8.0,)):
+        yield replace(base, hit_threshold=thr,
                       dynamic_means=replace(base.dynamic_means, t_q_frames=tq, alpha=alpha),
-                      detector=replace(base.detector, require_pair=pair))
+                      background=replace(base.background, occupied_fraction=frac,
+                                         hit_radius_cells=hr))
 
 
 def describe(cfg) -> dict:

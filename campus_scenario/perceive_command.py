@@ -2,7 +2,9 @@
 
 Reads the laser scans of ``--scan-topic`` (ROS 1 ``.bag`` files or a ROS 2 bag folder), the
 sensor's pose from ``--pose-topic`` or the transforms to ``--tf FRAME`` (none: a stationary
-sensor), runs :func:`fusion.recorded_lidar.perceive_scans` (learned background, Dynamic
+sensor), optionally a camera's person boxes (``--camera-topic`` ``vision_msgs/Detection2DArray``
+with ``--camera-info-topic`` ``sensor_msgs/CameraInfo``, the camera at ``--camera-mount`` in
+the scanner's frame), runs :func:`fusion.recorded_lidar.perceive_scans` (learned background, Dynamic
 Means, DF on the scan detector's boxes, hit tracker) and writes, in the formats ``estimate``
 reads:
 
@@ -43,6 +45,16 @@ def add_perceive_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--tf", metavar="FRAME",
                    help="the sensor's pose from the transforms whose child is FRAME")
     p.add_argument("--tf-topic", default="/tf", metavar="T", help="transform topic (/tf)")
+    p.add_argument("--camera-topic", metavar="T",
+                   help="camera person detections (vision_msgs/Detection2DArray), fused with "
+                        "the scan clusters by DF")
+    p.add_argument("--camera-info-topic", metavar="T",
+                   help="sensor_msgs/CameraInfo of that camera (the pinhole model)")
+    p.add_argument("--camera-mount", metavar="X,Y,YAW_DEG", default="0,0,0",
+                   help="the camera in the scanner's frame (m, m, deg; default 0,0,0)")
+    p.add_argument("--camera-only", action="store_true",
+                   help="only camera boxes confirm tracks (the paper's fusion), not the scan "
+                        "detector's")
     p.add_argument("--people-topic", metavar="T",
                    help="import a people tracker's output as the tracks instead "
                         "(people_msgs/People, leg_tracker/PersonArray, "
@@ -79,7 +91,14 @@ def _run(args: argparse.Namespace) -> int:
     import pandas as pd
 
     from campus_scenario.outdir import check_target, output_folder
-    from fusion.bag_reader import BagError, read_people, read_poses, read_scans, read_tf
+    from fusion.bag_reader import (
+        BagError,
+        read_camera,
+        read_people,
+        read_poses,
+        read_scans,
+        read_tf,
+    )
     from fusion.recorded_lidar import RecordedPerceptionConfig, perceive_scans, scan_rate_hz
     from fusion.tracker import TRACK_COLUMNS
 
@@ -91,7 +110,14 @@ def _run(args: argparse.Namespace) -> int:
     if args.net and not (args.pose_topic or args.tf):
         raise BagError("perceive: --net needs the sensor's pose in that map (--pose-topic or "
                        "--tf)")
+    if (args.camera_topic is None) != (args.camera_info_topic is None):
+        raise BagError("perceive: --camera-topic and --camera-info-topic go together")
+    if args.camera_only and args.camera_topic is None:
+        raise BagError("perceive: --camera-only needs --camera-topic and --camera-info-topic")
+    mount = _mount(args.camera_mount)
     cfg = RecordedPerceptionConfig()
+    if args.camera_only:
+        cfg = replace(cfg, scan_boxes=False)
     if args.window_s is not None:
         cfg = replace(cfg, background=replace(cfg.background, window_s=args.window_s))
     if args.hit_threshold is not None:
@@ -124,7 +150,13 @@ def _run(args: argparse.Namespace) -> int:
         elif args.tf:
             pose_log = read_tf(bags, args.tf, args.tf_topic)
         sensor_pose = None if pose_log is None else pose_log.at(scans.t_s)
-        res = perceive_scans(scans, cfg, sensor_pose, static_map)
+        camera = (read_camera(bags, args.camera_topic, args.camera_info_topic)
+                  if args.camera_topic else None)
+        res = perceive_scans(scans, cfg, sensor_pose, static_map, camera=camera,
+                             camera_mount=mount)
+        if camera is not None:
+            summary.update(camera_topic=args.camera_topic, n_camera_boxes=len(camera.t_s),
+                           camera_mount=list(args.camera_mount.split(",")))
         tracks = res.tracks[list(TRACK_COLUMNS)]
         p = res.sensor_pose
         poses = pd.DataFrame({"time_s": scans.t_s, "vehicle_id": VEHICLE_ID, "x_m": p[:, 0],
@@ -148,6 +180,19 @@ def _run(args: argparse.Namespace) -> int:
         print(f"campus-mod: perceive: {summary['n_tracks']} tracks ({summary['frame']} frame) "
               f"-> {args.out}", file=sys.stderr)
     return 0
+
+
+def _mount(text: str) -> tuple[float, float, float]:
+    """``X,Y,YAW_DEG`` -> (x m, y m, yaw rad)."""
+    from fusion.bag_reader import BagError
+
+    try:
+        x, y, yaw = (float(v) for v in text.split(","))
+    except ValueError:
+        raise BagError(f"--camera-mount {text!r}: expected X,Y,YAW_DEG (three numbers)") from None
+    if not all(math.isfinite(v) for v in (x, y, yaw)):
+        raise BagError(f"--camera-mount {text!r}: expected finite numbers")
+    return x, y, math.radians(yaw)
 
 
 def _jsonable(obj):

@@ -44,7 +44,7 @@ class BackgroundConfig:
                                 source="assumption: our choice, about a leg's width",
                                 doc="Cell size.")
     """Cell size (m)."""
-    occupied_fraction: float = param(0.97, unit="", range=PROBABILITY,
+    occupied_fraction: float = param(0.5, unit="", range=PROBABILITY,
                                      source="measured: tuned on leg_tracker positive_1..4 and "
                                             "the first half of negative_2 "
                                             "(benchmarks/leg_tracker_scores.py)",
@@ -145,7 +145,9 @@ def learn_background(
     ok = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
     rad = config.hit_radius_cells
     if rad == 0:
-        np.add.at(hits, iy[ok] * nx + ix[ok], 1)
+        # once per scan: several returns of one scan in a cell (near the sensor) are one hit
+        key = np.unique(f[ok] * (nx * ny) + iy[ok] * nx + ix[ok])
+        np.add.at(hits, key % (nx * ny), 1)
     else:
         # every cell within rad of a return, once per scan
         off = np.arange(-rad, rad + 1)

@@ -424,14 +424,123 @@ PEOPLE_MESSAGE_DEFINITIONS = {
 }
 
 
+#: vision_msgs (ROS 2 Humble, 4.x) definitions of camera detections, for ROS 2 bags that carry
+#: none (``rosbags``' Humble store does not include vision_msgs).
+VISION_MESSAGE_DEFINITIONS = {
+    "vision_msgs/msg/Point2D": "float64 x\nfloat64 y\n",
+    "vision_msgs/msg/Pose2D": "vision_msgs/Point2D position\nfloat64 theta\n",
+    "vision_msgs/msg/BoundingBox2D": "vision_msgs/Pose2D center\nfloat64 size_x\n"
+                                     "float64 size_y\n",
+    "vision_msgs/msg/ObjectHypothesis": "string class_id\nfloat64 score\n",
+    "vision_msgs/msg/ObjectHypothesisWithPose":
+        "vision_msgs/ObjectHypothesis hypothesis\ngeometry_msgs/PoseWithCovariance pose\n",
+    "vision_msgs/msg/Detection2D": "std_msgs/Header header\n"
+                                   "vision_msgs/ObjectHypothesisWithPose[] results\n"
+                                   "vision_msgs/BoundingBox2D bbox\nstring id\n",
+    "vision_msgs/msg/Detection2DArray": "std_msgs/Header header\n"
+                                        "vision_msgs/Detection2D[] detections\n",
+}
+
+
 def people_types() -> dict:
-    """The rosbags type definitions of :data:`PEOPLE_MESSAGE_DEFINITIONS`."""
+    """The rosbags type definitions of :data:`PEOPLE_MESSAGE_DEFINITIONS` and
+    :data:`VISION_MESSAGE_DEFINITIONS`."""
     from rosbags.typesys import get_types_from_msg
 
     out: dict = {}
-    for name, text in PEOPLE_MESSAGE_DEFINITIONS.items():
-        out.update(get_types_from_msg(text, name))
+    for defs in (VISION_MESSAGE_DEFINITIONS, PEOPLE_MESSAGE_DEFINITIONS):
+        for name, text in defs.items():
+            out.update(get_types_from_msg(text, name))
     return out
+
+
+# -------------------------------------------------------------- camera detections
+#: Message types of camera detections (``--camera-topic``) and camera models.
+DETECTION_TYPES = ("vision_msgs/msg/Detection2DArray",)
+CAMERA_INFO_TYPES = ("sensor_msgs/msg/CameraInfo",)
+
+
+@dataclass(frozen=True)
+class CameraDetections:
+    """Person boxes of a camera as horizontal image extents.
+
+    Attributes
+    ----------
+    t_s : (m,) float array
+        Stamp of each box's image (s), non-decreasing.
+    u_px : (m, 3) float array
+        Left edge, centre and right edge of each box (pixels, image x to the right).
+    fx_px, cx_px : float
+        Focal length and principal point (pixels) from the camera info.
+    frame_id : str
+    """
+
+    t_s: np.ndarray
+    u_px: np.ndarray
+    fx_px: float
+    cx_px: float
+    frame_id: str
+
+    def bearings_rad(self) -> np.ndarray:
+        """Bearings of the left edge, centre and right edge in the camera frame (rad, CCW from
+        the optical axis, left largest), pinhole model."""
+        return np.arctan2(self.cx_px - self.u_px, self.fx_px)
+
+
+def read_camera(paths: Sequence[str | Path], topic: str, info_topic: str,
+                classes: Sequence[str] | None = ("person", "pedestrian", "0", "1")
+                ) -> CameraDetections:
+    """The boxes of ``vision_msgs/Detection2DArray`` messages and the pinhole model of the
+    first ``sensor_msgs/CameraInfo``.
+
+    Parameters
+    ----------
+    classes : sequence of str, optional
+        Keep the detections whose best hypothesis is one of these class ids (and those with
+        no hypothesis); None keeps all.
+
+    Raises
+    ------
+    BagError
+        See :func:`topic_connections`; no camera info, or one with a zero focal length.
+    """
+    ps = [Path(p) for p in paths]
+    name = _names(ps)
+    t, u, frame = [], [], ""
+    fx = cx = None
+    with open_bags(ps) as reader:
+        iconns = topic_connections(reader, info_topic, CAMERA_INFO_TYPES, ps, "camera info")
+        for _, m in _messages(reader, iconns, ps, info_topic):
+            k = np.asarray(m.k if hasattr(m, "k") else m.K, float)
+            fx, cx = float(k[0]), float(k[2])
+            break
+        if fx is None or not np.isfinite(fx) or fx <= 0:
+            raise BagError(f"{name}: topic {info_topic!r}: no camera info with a focal length "
+                           f"> 0 (got {fx})")
+        conns = topic_connections(reader, topic, DETECTION_TYPES, ps, "camera detections")
+        for t_ns, m in _messages(reader, conns, ps, topic):
+            s = _stamp(m, t_ns)
+            frame = frame or m.header.frame_id
+            for d in m.detections:
+                if classes is not None and d.results:
+                    best = max(d.results, key=lambda r: _hypothesis(r)[1])
+                    if _hypothesis(best)[0] not in classes:
+                        continue
+                c = d.bbox.center
+                x = float(getattr(c, "position", c).x)
+                half = 0.5 * float(d.bbox.size_x)
+                t.append(s)
+                u.append((x - half, x, x + half))
+    order = np.argsort(np.asarray(t, float), kind="stable")
+    return CameraDetections(np.asarray(t, float)[order],
+                            np.asarray(u, float).reshape(-1, 3)[order], fx, cx, frame)
+
+
+def _hypothesis(r) -> tuple[str, float]:
+    """(class id, score) of an ObjectHypothesisWithPose of any vision_msgs version."""
+    h = getattr(r, "hypothesis", r)
+    cid = getattr(h, "class_id", getattr(h, "id", ""))
+    return str(cid), float(getattr(h, "score", 0.0))
 
 
 def read_people(paths: Sequence[str | Path], topic: str) -> dict[str, np.ndarray]:

@@ -111,6 +111,13 @@ class RecordedPerceptionConfig:
                                         "the first half of negative_2",
                                  doc="sigma of DF's hit h = exp(-d^2 / (2 sigma)).")
     """sigma of DF's hit h = exp(-d^2 / (2 sigma)) (rad^2; the campus default 0.01)."""
+    scan_boxes: bool = param(True, unit="",
+                             source="setting: off with a camera gives the paper's "
+                                    "camera-confirmed tracks",
+                             doc="The scan detector's persons give DF hits (else only "
+                                 "camera boxes do).")
+    """The scan detector's persons give DF hits; False: only a camera's boxes do (the paper's
+    LIDAR + camera fusion; without a camera nothing is then confirmed)."""
     max_range_m: float = param(30.0, unit="m", range=POSITIVE,
                                source="setting: the campus pipeline's clustering range",
                                doc="Returns farther than this from the sensor are ignored.")
@@ -279,9 +286,56 @@ class RecordedLidar:
         self.n_detections += len(det.frame)
         step = float(np.median(sub.angle_step_rad)) if len(sub) else None
         points = PointFrames(sub.t_s, xy, fr, bm, pose[:, :2], step)
+        if not self.config.scan_boxes:
+            return Measurement(points=points)
         return Measurement(points=points,
                            boxes=detection_boxes(det, pose[:, :2], sub.t_s,
                                                  self.config.person_halfwidth_m))
+
+
+class RecordedCamera:
+    """Recorded camera detections as a box sensor of the pipeline.
+
+    Parameters
+    ----------
+    detections : CameraDetections
+        Boxes with their image stamps and the pinhole model.
+    scan_t_s : (f,) float array
+        Stamps of the scanner's poses.
+    scan_pose : (f, 3) float array
+        The scanner's pose per scan (output frame); interpolated at the boxes' stamps.
+    mount : (3,) floats
+        The camera in the scanner's frame: x, y (m), yaw of the optical axis (rad).
+    reach_m : float
+        Farthest box-cluster pair that gives hits (m).
+    """
+
+    mount_xy_m = (0.0, 0.0)
+
+    def __init__(self, detections, scan_t_s: np.ndarray, scan_pose: np.ndarray,
+                 mount=(0.0, 0.0, 0.0), reach_m: float = 30.0) -> None:
+        self.detections = detections
+        self.scan_t_s = np.asarray(scan_t_s, float)
+        self.scan_pose = np.asarray(scan_pose, float).reshape(-1, 3)
+        self.mount = tuple(float(v) for v in mount)
+        t = np.unique(detections.t_s)
+        self.rate_hz = float(1.0 / np.median(np.diff(t))) if len(t) > 1 else 10.0
+        self.reach_m = float(reach_m)
+
+    def measure(self, state: WorldState, frames: SensorFrames) -> Measurement:
+        """The boxes stamped in the batch ``(t_0, t_last]``, as map-frame bearings."""
+        d = self.detections
+        a = int(np.searchsorted(d.t_s, state.step_t_s[0] + _TIME_TOL_S, "left"))
+        b = int(np.searchsorted(d.t_s, state.step_t_s[-1] + _TIME_TOL_S, "left"))
+        bt = d.t_s[a:b]
+        times, frame = np.unique(bt, return_inverse=True)
+        pose = np.column_stack([np.interp(bt, self.scan_t_s, self.scan_pose[:, i])
+                                for i in range(3)]).reshape(-1, 3)
+        mx, my, myaw = self.mount
+        c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+        origin = np.c_[pose[:, 0] + c * mx - s * my, pose[:, 1] + s * mx + c * my]
+        bearing = d.bearings_rad()[a:b] + (pose[:, 2] + myaw)[:, None]
+        return Measurement(boxes=BearingBoxes(times, frame.astype(np.int64), origin, bearing))
 
 
 # ------------------------------------------------------------------ the driver
@@ -318,6 +372,8 @@ def perceive_scans(
     static_map: OccupancyGrid | None = None,
     compiled: bool = True,
     background: tuple[list[OccupancyGrid], np.ndarray] | None = None,
+    camera=None,
+    camera_mount=(0.0, 0.0, 0.0),
 ) -> PerceiveResult:
     """Run the campus pipeline (static filter, Dynamic Means, DF, hit tracker) on scans.
 
@@ -336,6 +392,11 @@ def perceive_scans(
     background : (grids, grid_of_scan), optional
         Background grids already learned from these scans with ``config.background``
         (:func:`fusion.background_grid.background_grids`), to run many configs on one log.
+    camera : fusion.bag_reader.CameraDetections, optional
+        A camera's person boxes: a second sensor whose boxes DF fuses with the clusters
+        (``config.scan_boxes = False``: the only source of hits, as in the paper).
+    camera_mount : (3,) floats
+        The camera in the scanner's frame: x, y (m), yaw (rad).
     """
     from fusion.dynamic_means import CompiledDynamicMeans, DynamicMeans
     from fusion.localization import LocalizationError
@@ -358,8 +419,12 @@ def perceive_scans(
     dm = (CompiledDynamicMeans if compiled else DynamicMeans)(fc.dynamic_means)
     tracker = HitTracker(list(assoc), "df", fc.association.hit_threshold, compiled=compiled)
     rng = np.random.default_rng(0)  # the localization error is off: nothing is drawn
+    sensors = [sensor]
+    if camera is not None:
+        sensors.append(RecordedCamera(camera, scans.t_s, pose, camera_mount,
+                                      config.max_range_m))
     perception = FusionPerception(
-        [sensor], grids[0], dm, assoc, tracker,
+        sensors, grids[0], dm, assoc, tracker,
         LocalizationError(fc.localization, rng, noise=False, compiled=compiled),
         StaticWorld.build(()), noise=False, batch_s=config.batch_s, compiled=compiled,
         box_halfwidth_m=config.person_halfwidth_m, box_range_m=config.max_range_m)

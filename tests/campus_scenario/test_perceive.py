@@ -260,3 +260,89 @@ def test_bad_bags_topics_and_types_give_one_line(tmp_path, fails):
     fails(["perceive", str(DEMO), "-o", str(out)], "--scan-topic")
     assert not out.exists()
     assert not list(tmp_path.glob(".never*"))
+
+
+# ------------------------------------------------------------------ a camera
+def _camera_bag(tmp_path, with_camera=True):
+    """A stationary scanner (180 deg, 0.5 deg) sees a walker cross at x = 3 m (two legs) and a
+    bin (a leg-sized post at (2, 1.5) m, kept out of the learned background by
+    standing there in only the first 40 % of the scans); a camera at the scanner boxes the walker only."""
+    ts = _ros2_types()
+    T = ts.types
+    ang = np.radians(np.arange(-90, 90.01, 0.5))
+    d = np.c_[np.cos(ang), np.sin(ang)]
+    fx, cx, width = 500.0, 320.0, 640
+    msgs = []
+    n = 150
+    for k in range(n):
+        t = 50.0 + 0.1 * k
+        y = -2.0 + 4.0 * k / n
+        r = np.full(len(ang), np.inf)
+        objects = [[3.0, y - 0.12], [3.0, y + 0.12]] + ([[2.0, 1.5]] if k < 0.4 * n else [])
+        for c in objects:
+            c = np.asarray(c)
+            b = d @ c
+            disc = b ** 2 - (c @ c - 0.06 ** 2)
+            hit = disc >= 0
+            r = np.where(hit, np.minimum(r, b - np.sqrt(np.maximum(disc, 0))), r)
+        rr = np.where(np.isfinite(r), r, 8.0)
+        msgs.append(("/scan", "sensor_msgs/msg/LaserScan", t,
+                     _scan(ts, t, rr, float(ang[0]), float(ang[1] - ang[0]), 8.0)))
+        if not with_camera:
+            continue
+        theta = np.arctan2(y, 3.0)
+        u = cx - fx * np.tan(theta)
+        half = fx * 0.25 / 3.0
+        bbox = T["vision_msgs/msg/BoundingBox2D"](
+            center=T["vision_msgs/msg/Pose2D"](
+                position=T["vision_msgs/msg/Point2D"](x=float(u), y=180.0), theta=0.0),
+            size_x=float(2 * half), size_y=200.0)
+        hyp = T["vision_msgs/msg/ObjectHypothesisWithPose"](
+            hypothesis=T["vision_msgs/msg/ObjectHypothesis"](class_id="person", score=0.9),
+            pose=_odom(ts, t, (0.0, 0.0, 0.0)).pose)
+        det = T["vision_msgs/msg/Detection2D"](header=_header(ts, t, "cam"), results=[hyp],
+                                               bbox=bbox, id="")
+        msgs.append(("/det", "vision_msgs/msg/Detection2DArray", t + 0.03,
+                     T["vision_msgs/msg/Detection2DArray"](header=_header(ts, t + 0.03, "cam"),
+                                                           detections=[det])))
+        if k == 0:
+            roi = T["sensor_msgs/msg/RegionOfInterest"](x_offset=0, y_offset=0, height=0,
+                                                        width=0, do_rectify=False)
+            info = T["sensor_msgs/msg/CameraInfo"](
+                header=_header(ts, t, "cam"), height=360, width=width,
+                distortion_model="plumb_bob", d=np.zeros(5),
+                k=np.array([fx, 0, cx, 0, fx, 180.0, 0, 0, 1]), r=np.eye(3).ravel(),
+                p=np.zeros(12), binning_x=0, binning_y=0, roi=roi)
+            msgs.append(("/info", "sensor_msgs/msg/CameraInfo", t, info))
+    return write_ros2_bag(tmp_path / ("cam_bag" if with_camera else "nocam_bag"), msgs)
+
+
+def test_camera_boxes_confirm_the_walker_and_not_the_post(tmp_path, cli):
+    bag = _camera_bag(tmp_path)
+    out = tmp_path / "cam"
+    rc, err = cli(["perceive", str(bag), "--scan-topic", "/scan", "--camera-topic", "/det",
+                   "--camera-info-topic", "/info", "--camera-only", "--hit-threshold", "10",
+                   "-o", str(out)])
+    assert rc == 0, err
+    tr = pd.read_csv(out / "tracks.csv")
+    assert tr.track_id.nunique() == 1
+    assert np.median(np.abs(tr.x_m - 3.0)) < 0.15
+    # without the camera the scan detector alone confirms the post too (it is leg-sized)
+    rc, err = cli(["perceive", str(bag), "--scan-topic", "/scan", "--hit-threshold", "10",
+                   "-o", str(tmp_path / "scan")])
+    assert rc == 0, err
+    assert pd.read_csv(tmp_path / "scan/tracks.csv").track_id.nunique() == 2
+
+
+def test_camera_arguments_are_checked(tmp_path, fails):
+    bag = _camera_bag(tmp_path)
+    out = tmp_path / "never"
+    fails(["perceive", str(bag), "--scan-topic", "/scan", "--camera-topic", "/scan",
+           "--camera-info-topic", "/info", "-o", str(out)],
+          "topic '/scan' is sensor_msgs/msg/LaserScan", "camera detections")
+    fails(["perceive", str(bag), "--scan-topic", "/scan", "--camera-topic", "/det",
+           "-o", str(out)], "--camera-info-topic")
+    fails(["perceive", str(bag), "--scan-topic", "/scan", "--camera-topic", "/det",
+           "--camera-info-topic", "/info", "--camera-mount", "1,2", "-o", str(out)],
+          "X,Y,YAW_DEG")
+    assert not out.exists()
