@@ -265,8 +265,9 @@ def test_bad_bags_topics_and_types_give_one_line(tmp_path, fails):
 # ------------------------------------------------------------------ a camera
 def _camera_bag(tmp_path, with_camera=True):
     """A stationary scanner (180 deg, 0.5 deg) sees a walker cross at x = 3 m (two legs) and a
-    bin (a leg-sized post at (2, 1.5) m, kept out of the learned background by
-    standing there in only the first 40 % of the scans); a camera at the scanner boxes the walker only."""
+    bin (a leg-sized post at (2, 1.5) m, kept out of the learned background by standing
+    there in only the first 40 % of the scans); a camera at the scanner boxes the walker
+    only."""
     ts = _ros2_types()
     T = ts.types
     ang = np.radians(np.arange(-90, 90.01, 0.5))
@@ -346,3 +347,47 @@ def test_camera_arguments_are_checked(tmp_path, fails):
            "--camera-info-topic", "/info", "--camera-mount", "1,2", "-o", str(out)],
           "X,Y,YAW_DEG")
     assert not out.exists()
+
+
+def test_tf_pose_puts_tracks_in_the_parent_frame(tmp_path, cli):
+    """The walker scene with the scanner at (10, 5) m, turned 90 deg, in /tf: tracks in
+    ``odom``; the same scans in a ROS 1-style stationary run stay in the scanner frame."""
+    from rosbags.highlevel import AnyReader
+
+    src = _camera_bag(tmp_path, with_camera=False)
+    ts = _ros2_types()
+    T = ts.types
+    msgs = []
+    with AnyReader([src], default_typestore=ts) as r:
+        for c, t_ns, raw in r.messages():
+            m = r.deserialize(raw, c.msgtype)
+            t = t_ns * 1e-9
+            msgs.append((c.topic, c.msgtype, t, m))
+            q = T["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=float(np.sin(np.pi / 4)),
+                                                  w=float(np.cos(np.pi / 4)))
+            tr = T["geometry_msgs/msg/TransformStamped"](
+                header=_header(ts, t, "odom"), child_frame_id="laser",
+                transform=T["geometry_msgs/msg/Transform"](
+                    translation=T["geometry_msgs/msg/Vector3"](x=10.0, y=5.0, z=0.0),
+                    rotation=q))
+            msgs.append(("/tf", "tf2_msgs/msg/TFMessage", t,
+                         T["tf2_msgs/msg/TFMessage"](transforms=[tr])))
+    bag = write_ros2_bag(tmp_path / "tf_bag", msgs)
+    out = tmp_path / "tf"
+    rc, err = cli(["perceive", str(bag), "--scan-topic", "/scan", "--tf", "laser",
+                   "--hit-threshold", "10", "-o", str(out)])
+    assert rc == 0, err
+    tr = pd.read_csv(out / "tracks.csv")
+    poses = pd.read_csv(out / "poses.csv")
+    assert np.allclose(poses[["x_m", "y_m", "yaw_rad"]].to_numpy(), [10.0, 5.0, np.pi / 2])
+    walker = tr[np.abs(tr.y_m - 8.0) < 0.3]
+    assert len(walker) > 50 and walker.x_m.between(7.5, 12.5).all()
+    import json
+
+    s = json.loads((out / "summary.json").read_text())
+    assert s["frame"] == "odom" and s["pose_source"] == "tf laser"
+    fails_out = tmp_path / "never"
+    rc, err = cli(["perceive", str(bag), "--scan-topic", "/scan", "--tf", "base_link",
+                   "-o", str(fails_out)])
+    assert rc == 2 and "no transform to frame 'base_link'" in err and "laser" in err
+    assert not fails_out.exists()
