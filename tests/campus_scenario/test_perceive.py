@@ -180,7 +180,7 @@ def test_ros2_bag_from_a_sumo_run_reproduces_its_walkers(mini_net_path, tmp_path
     bag = write_ros2_bag(tmp_path / "run_bag", msgs)
     out = tmp_path / "out"
     rc, err = cli(["perceive", str(bag), "--scan-topic", "/scan", "--pose-topic", "/odom",
-                   "-o", str(out), "--hit-threshold", "5"])
+                   "--net", str(mini_net_path), "-o", str(out), "--hit-threshold", "5"])
     assert rc == 0, err
     tracks = pd.read_csv(out / "tracks.csv")
     poses = pd.read_csv(out / "poses.csv")
@@ -209,6 +209,14 @@ def test_ros2_bag_from_a_sumo_run_reproduces_its_walkers(mini_net_path, tmp_path
 
     summary = json.loads((out / "summary.json").read_text())
     assert summary["n_late_scans"] >= 1 and summary["pose_source"] == "topic /odom"
+    assert summary["frame"] == "map"
+    # what perceive writes is what estimate reads
+    rc, err = cli(["estimate", "--net", str(mini_net_path), "--tracks", str(out / "tracks.csv"),
+                   "--poses", str(out / "poses.csv"), "--no-figures", "--quiet",
+                   "--out", str(tmp_path / "est")])
+    assert rc == 0, err
+    est = pd.read_csv(tmp_path / "est/estimates.csv")
+    assert (est.method == "moving_observer").any()
 
 
 def test_people_messages_import_as_tracks(tmp_path, cli):
