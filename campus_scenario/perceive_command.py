@@ -66,7 +66,8 @@ def add_perceive_arguments(p: argparse.ArgumentParser) -> None:
                    help="learn the background from the scans this close in time (a slowly "
                         "moving sensor without poses; default: the whole log)")
     p.add_argument("--hit-threshold", type=float, metavar="H",
-                   help="detection hits that confirm a track (default 40)")
+                   help="detection hits that confirm a track, counted at 7.5 Hz and scaled "
+                        "to the scans' rate (default 40)")
     p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress output")
 

@@ -118,6 +118,16 @@ class RecordedPerceptionConfig:
                                  "camera boxes do).")
     """The scan detector's persons give DF hits; False: only a camera's boxes do (the paper's
     LIDAR + camera fusion; without a camera nothing is then confirmed)."""
+    tuned_rate_hz: float | None = param(7.5, unit="Hz", range=POSITIVE,
+                                        source="measured: the scan rate of the leg_tracker "
+                                               "bags the counts were tuned on",
+                                        doc="hit_threshold and t_q_frames count scans at this "
+                                            "rate; scaled to a log's own rate (None: as "
+                                            "given).")
+    """``hit_threshold`` and ``dynamic_means.t_q_frames`` count scans at this rate; a log at
+    another rate (a 40 Hz scanner) has them scaled by its rate over this one, so that they
+    keep meaning the same time (about 5.3 s of detections, 1.1 s unobserved). None: use them
+    as given."""
     max_range_m: float = param(30.0, unit="m", range=POSITIVE,
                                source="setting: the campus pipeline's clustering range",
                                doc="Returns farther than this from the sensor are ignored.")
@@ -134,13 +144,19 @@ class RecordedPerceptionConfig:
     def __post_init__(self) -> None:
         check_fields(self, "", _error)
 
-    def fusion_config(self) -> FusionPerceptionConfig:
+    def fusion_config(self, rate_hz: float | None = None) -> FusionPerceptionConfig:
         """The campus pipeline's config with this clustering and confirmation (DF), exact
-        (no emulated noise: the scans carry their own)."""
+        (no emulated noise: the scans carry their own); ``rate_hz``: the log's scan rate
+        (see ``tuned_rate_hz``)."""
+        k = 1.0
+        if self.tuned_rate_hz is not None and rate_hz is not None and math.isfinite(rate_hz):
+            k = rate_hz / self.tuned_rate_hz
+        dm = replace(self.dynamic_means,
+                     t_q_frames=max(self.dynamic_means.t_q_frames * k, 2.0))
         base = FusionPerceptionConfig(sensors=("lidar",), noise=False, batch_s=self.batch_s)
-        return replace(base, dynamic_means=self.dynamic_means,
+        return replace(base, dynamic_means=dm,
                        association=replace(base.association, method="df",
-                                           hit_threshold=self.hit_threshold,
+                                           hit_threshold=self.hit_threshold * k,
                                            df_sigma_rad2=self.df_sigma_rad2),
                        localization=LocalizationConfig(0.0, 0.0))
 
@@ -413,8 +429,8 @@ def perceive_scans(
                   background_grids(scans.t_s, scans.range_m, scans.angles_rad(), pose, bg))
     if static_map is not None:
         grids = [_union(g, static_map) for g in grids]
-    fc = config.fusion_config()
     sensor = RecordedLidar(scans, pose, grids, gos, config)
+    fc = config.fusion_config(sensor.rate_hz if f > 1 else None)
     assoc = default_associators(fc)
     dm = (CompiledDynamicMeans if compiled else DynamicMeans)(fc.dynamic_means)
     tracker = HitTracker(list(assoc), "df", fc.association.hit_threshold, compiled=compiled)
