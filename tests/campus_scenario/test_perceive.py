@@ -399,3 +399,24 @@ def test_tf_pose_puts_tracks_in_the_parent_frame(tmp_path, cli):
                    "-o", str(fails_out)])
     assert rc == 2 and "no transform to frame 'base_link'" in err and "laser" in err
     assert not fails_out.exists()
+
+
+def test_reader_drops_invalid_returns_and_orders_scans(tmp_path):
+    """NaN, inf, zero, below range_min and at range_max are no return; a clockwise scan is
+    turned CCW; a late scan is put back at its stamp; a repeated stamp is kept once."""
+    from fusion.bag_reader import read_scans
+
+    ts = _ros2_types()
+    r = [1.0, np.nan, np.inf, 0.0, 0.01, 5.0, 2.0]
+    msgs = [("/scan", "sensor_msgs/msg/LaserScan", 1.0, _scan(ts, 1.0, r, 0.0, 0.1, 5.0)),
+            ("/scan", "sensor_msgs/msg/LaserScan", 3.0, _scan(ts, 3.0, r, 0.0, 0.1, 5.0)),
+            ("/scan", "sensor_msgs/msg/LaserScan", 2.0,
+             _scan(ts, 2.0, r[::-1], 0.6, -0.1, 5.0), 1.5),  # arrives after the 3 s scan
+            ("/scan", "sensor_msgs/msg/LaserScan", 3.0, _scan(ts, 3.0, r, 0.0, 0.1, 5.0), 0.1)]
+    s = read_scans([write_ros2_bag(tmp_path / "b", msgs)], "/scan")
+    assert list(s.t_s) == [1.0, 2.0, 3.0] and s.n_late == 1 and s.n_duplicate == 1
+    want = [1.0, np.inf, np.inf, np.inf, np.inf, np.inf, 2.0]
+    assert np.array_equal(s.range_m[0], want) and np.array_equal(s.range_m[1], want)
+    # the message fields are float32
+    assert np.allclose(s.angle_min_rad, 0.0, atol=1e-6)
+    assert np.allclose(s.angle_step_rad, 0.1, atol=1e-6)
