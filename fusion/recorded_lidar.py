@@ -71,8 +71,8 @@ class ScanDetectorConfig:
                                doc="Narrowest leg segment (first to last return).")
     """Narrowest leg segment, first to last return (m)."""
     max_width_m: float = param(0.35, unit="m", range=POSITIVE,
-                               source="measured: real legs of leg_tracker positive_1..4 "
-                                      "(benchmarks/real_vs_emulated_returns.py)",
+                               source="assumption: our choice, wider than one leg, "
+                                      "narrower than a torso or a wall stub",
                                doc="Widest leg segment (first to last return).")
     """Widest leg segment, first to last return (m)."""
     pair_gap_m: float = param(0.6, unit="m", range=POSITIVE,
