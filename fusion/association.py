@@ -1,16 +1,27 @@
 """Association of camera boxes with LIDAR clusters: MLF and DF (paper III-C, eq. 1).
 
-A cluster at map position ``c`` seen from a box's origin ``o`` has three bearing vectors like
-the box's: the centre bearing and the two tangents of a circle of the pedestrian half-width
-around ``c``. The alignment distance ``d`` is the sum of the three angular differences, so it
-also compares apparent width (range). Then
+The paper: "the angular distances between the bounding box vectors and a cluster" are summed
+into ``d``; MLF gives "the cluster most aligned" with a box a hit, DF gives every cluster the
+partial hit ``h = exp(-d^2 / (2 sigma))``. The text leaves open what a cluster's vectors are
+and whether a box's partial hits are normalised; each defensible reading is a strategy here
+(registered by name in :data:`fusion.association_rules.ASSOCIATIONS`):
 
-- MLF (:class:`MaximumLikelihoodFusion`): the cluster with the smallest ``d`` gets a hit of 1
-  if ``d <= gate``; the others get nothing.
-- DF (:class:`DistributedFusion`): every cluster in range with ``d <= gate`` gets the partial
-  hit ``h = exp(-d^2 / (2 sigma))``.
+distance (``Associator.distance``)
+    ``"width"``: a cluster at ``c`` seen from the box origin ``o`` has three vectors like the
+    box's, the centre bearing and the two tangents of a circle of the pedestrian half-width
+    around ``c``; ``d`` sums the three edge-to-edge differences, so it also compares apparent
+    width (range). ``"centre"``: each of the box's three vectors is compared with the one
+    bearing of the cluster centre (the literal "between the bounding box vectors and a
+    cluster"; the smallest ``d`` is twice the box's half-angle, whatever the cluster).
+hits (``DistributedFusion.share``)
+    ``False``: every pair's ``h`` as it is (one box may hand out several near-1 hits);
+    ``True``: each box's one hit shared among its clusters, ``h / sum_box h``.
+gate (``MaximumLikelihoodFusion.gate_rad``)
+    The paper's MLF has none ("the cluster most aligned ... receives a hit"): ``inf``.
 
-Both work on flat (box, cluster) pair arrays of a whole batch.
+How hits add up over a track's life (a raw sum, or a decayed sum) is the tracker's
+(:class:`fusion.tracker.HitTracker`, ``decay_s``). All rules work on flat (box, cluster) pair
+arrays of a whole batch.
 """
 
 from __future__ import annotations
@@ -22,10 +33,22 @@ import numpy as np
 from fusion.frames import wrap_angle
 
 
+#: The alignment distances an associator may ask for (module docstring).
+DISTANCES = ("width", "centre")
+
+
 class Associator(Protocol):
-    """Turns alignment distances of (box, cluster) pairs into hits."""
+    """Turns alignment distances of (box, cluster) pairs into hits.
+
+    Attributes
+    ----------
+    name : str
+    distance : str
+        Which alignment distance of :data:`DISTANCES` :meth:`hits` is given.
+    """
 
     name: str
+    distance: str
 
     def hits(self, d_rad: np.ndarray, box: np.ndarray, n_boxes: int) -> np.ndarray:
         """Hit of each pair.
@@ -53,13 +76,18 @@ class MaximumLikelihoodFusion:
     Parameters
     ----------
     gate_rad : float
-        Largest summed angular distance that still counts (rad).
+        Largest summed angular distance that still counts (rad); ``inf`` is the paper's MLF
+        (no gate).
+    distance : str
+        Alignment distance, one of :data:`DISTANCES`.
     """
 
     name = "mlf"
 
-    def __init__(self, gate_rad: float) -> None:
+    def __init__(self, gate_rad: float, distance: str = "width") -> None:
+        _check_distance(distance)
         self.gate_rad = gate_rad
+        self.distance = distance
 
     def hits(self, d_rad: np.ndarray, box: np.ndarray, n_boxes: int) -> np.ndarray:
         out = np.zeros(len(d_rad))
@@ -86,17 +114,34 @@ class DistributedFusion:
         The variance parameter sigma (rad^2).
     gate_rad : float
         Pairs with larger ``d`` get nothing (rad); a cut-off for speed, not a decision.
+    distance : str
+        Alignment distance, one of :data:`DISTANCES`.
+    share : bool
+        Share each box's one hit among its clusters (``h / sum_box h``) instead of giving
+        every pair its ``h``.
     """
 
     name = "df"
 
-    def __init__(self, sigma_rad2: float, gate_rad: float) -> None:
+    def __init__(self, sigma_rad2: float, gate_rad: float, distance: str = "width",
+                 share: bool = False) -> None:
+        _check_distance(distance)
         self.sigma_rad2 = sigma_rad2
         self.gate_rad = gate_rad
+        self.distance = distance
+        self.share = share
 
     def hits(self, d_rad: np.ndarray, box: np.ndarray, n_boxes: int) -> np.ndarray:
-        h = np.exp(-(d_rad**2) / (2.0 * self.sigma_rad2))
-        return np.where(d_rad <= self.gate_rad, h, 0.0)
+        h = np.where(d_rad <= self.gate_rad, np.exp(-(d_rad**2) / (2.0 * self.sigma_rad2)), 0.0)
+        if not self.share or len(h) == 0:
+            return h
+        tot = np.bincount(box, h, n_boxes)[box]
+        return np.divide(h, tot, out=np.zeros(len(h)), where=tot > 0)
+
+
+def _check_distance(distance: str) -> None:
+    if distance not in DISTANCES:
+        raise ValueError(f"alignment distance must be one of {DISTANCES}, got {distance!r}")
 
 
 def alignment_distance(
@@ -132,6 +177,33 @@ def alignment_distance(
     d = (np.abs(wrap_angle(bearing_rad[:, 0] - (b + h))) + np.abs(wrap_angle(bearing_rad[:, 1] - b))
          + np.abs(wrap_angle(bearing_rad[:, 2] - (b - h))))
     return d, r
+
+
+def centre_distance(
+    origin_xy: np.ndarray,
+    bearing_rad: np.ndarray,
+    cluster_xy: np.ndarray,
+) -> np.ndarray:
+    """Summed angular distance between each box vector and the cluster centre's bearing.
+
+    Parameters
+    ----------
+    origin_xy : (p, 2) float array
+        Box origin per pair (m).
+    bearing_rad : (p, 3) float array
+        Left, middle, right box bearings per pair (rad).
+    cluster_xy : (p, 2) float array
+        Cluster centre per pair (m).
+
+    Returns
+    -------
+    (p,) float array
+        ``|bl - b| + |bm - b| + |br - b|`` with ``b`` the bearing of the centre (rad).
+    """
+    v = cluster_xy - origin_xy
+    b = np.arctan2(v[:, 1], v[:, 0])
+    return (np.abs(wrap_angle(bearing_rad[:, 0] - b)) + np.abs(wrap_angle(bearing_rad[:, 1] - b))
+            + np.abs(wrap_angle(bearing_rad[:, 2] - b)))
 
 
 def pair_boxes_with_clusters(

@@ -29,6 +29,7 @@ from campus_core.fields import (
     check_fields,
     param,
 )
+from fusion.association_rules import ASSOCIATIONS
 from fusion.errors import FusionConfigError
 from fusion.sensors import SENSORS
 
@@ -390,11 +391,14 @@ class DynamicMeansConfig:
 class AssociationConfig:
     """Association of camera boxes with LIDAR clusters (eq. 1) and track confirmation."""
 
-    method: str = param("df", unit="", choices=("df", "mlf"),
+    method: str = param("df", unit="", choices=ASSOCIATIONS,
                         source="setting: the associator that confirms tracks (the paper "
                                "proposes DF)",
-                        doc="Associator whose hits confirm the online tracks.")
-    """Associator whose hits confirm the online tracks: ``"df"`` or ``"mlf"``."""
+                        doc="Associator whose hits confirm the online tracks, by name in "
+                            "fusion.association_rules.ASSOCIATIONS.")
+    """Associator whose hits confirm the online tracks, by its name in
+    :data:`fusion.association_rules.ASSOCIATIONS` (``"df"``, ``"mlf"``, ``"mlf_nogate"``,
+    ``"df_shared"``, ``"df_centre"``, ``"df_centre_shared"``)."""
     df_sigma_rad2: float = param(0.01, unit="rad^2", range=POSITIVE,
                                  source="assumption: our choice",
                                  doc="sigma of eq. 1, h = exp(-d^2 / (2 sigma)).")
@@ -418,6 +422,19 @@ class AssociationConfig:
     """Accumulated hits that make a cluster a pedestrian track (default: DF's operating point
     at about 1.5 false tracks per minute on the synthetic ROC scene,
     :mod:`fusion.synthetic_roc`)."""
+
+    hit_decay_s: float = param(math.inf, unit="s", range=POSITIVE, finite=False,
+                               source="assumption: the paper sums hits over a track's life "
+                                      "(inf); a finite value is the reading in which "
+                                      "non-pedestrians 'become less likely over time to "
+                                      "have a high hit count'",
+                               doc="Time constant of the exponential decay of accumulated "
+                                   "hits; a cluster's score is the peak of the decayed sum "
+                                   "(inf: the raw sum).")
+    """Time constant of the exponential decay of accumulated hits (s). A cluster's score is
+    the running peak of ``sum_i h_i exp(-(t - t_i) / hit_decay_s)`` (so confirmation never
+    expires); ``inf`` gives the raw sum over the track's life. The decayed sum divided by the
+    time constant is the cluster's recent hit rate, so this is also the "hit rate" reading."""
 
     def __post_init__(self) -> None:
         check_fields(self, "association", _error)

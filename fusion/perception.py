@@ -71,11 +71,11 @@ from shapely.geometry import Polygon
 
 from fusion.association import (
     Associator,
-    DistributedFusion,
-    MaximumLikelihoodFusion,
     alignment_distance,
+    centre_distance,
     pair_boxes_with_clusters,
 )
+from fusion.association_rules import build_associators
 from fusion.camera import Calibration
 from fusion.camera_constants import AGENT_PEDESTRIAN
 from fusion.config import CameraConfig, FusionPerceptionConfig, StaticMapConfig
@@ -126,10 +126,10 @@ def _static_map(buildings: tuple[Polygon, ...], config: StaticMapConfig) -> Occu
 
 
 def default_associators(config: FusionPerceptionConfig) -> dict[str, Associator]:
-    """DF and MLF built from ``config.association``, in that order."""
-    f = config.association
-    return {"df": DistributedFusion(f.df_sigma_rad2, f.df_gate_rad),
-            "mlf": MaximumLikelihoodFusion(f.mlf_gate_rad)}
+    """DF and MLF built from ``config.association``, in that order, and the confirming
+    ``association.method`` after them when it is another rule
+    (:func:`fusion.association_rules.build_associators`)."""
+    return build_associators(config)
 
 
 def build_sensors(config: FusionPerceptionConfig, rng: np.random.Generator,
@@ -440,7 +440,8 @@ class FusionPerception:
         assoc = dict(associators or default_associators(config))
         dm = (CompiledDynamicMeans if compiled else DynamicMeans)(config.dynamic_means)
         a = config.association
-        tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled)
+        tracker = HitTracker(list(assoc), a.method, a.hit_threshold, compiled=compiled,
+                             decay_s=a.hit_decay_s)
         sensors, r_loc = build_sensors(config, rng, compiled)
         return cls(
             sensors,
@@ -820,23 +821,37 @@ class FusionPerception:
         ck = np.concatenate([self._carry.k, clusters.k])
         cid = np.concatenate([self._carry.id, clusters.id])
         cxy = np.concatenate([self._carry.xy, clusters.xy])
+        centre = any(getattr(a, "distance", "width") == "centre"
+                     for a in self.associators.values())
         if self.compiled:
-            from fusion.kernels.association import pair_distance, pair_vectors
+            from fusion.kernels.association import (
+                pair_centre_distance,
+                pair_distance,
+                pair_vectors,
+            )
 
-            bi, ci, vx, vy, r, ratio = pair_vectors(box_k, ck, origin, cxy,
-                                                     float(self.box_halfwidth_m))
-            bi, ci, d, ev_out = pair_distance(bi, ci, bearing, np.arctan2(vy, vx),
-                                              np.arcsin(ratio), r, float(self.box_range_m),
+            bi0, ci0, vx, vy, r, ratio = pair_vectors(box_k, ck, origin, cxy,
+                                                       float(self.box_halfwidth_m))
+            atan = np.arctan2(vy, vx)
+            bi, ci, d, ev_out = pair_distance(bi0, ci0, bearing, atan, np.arcsin(ratio), r,
+                                              float(self.box_range_m),
                                               batch.output_step(box_t))
+            if centre:
+                dist = {"width": d, "centre": pair_centre_distance(
+                    bi0, ci0, bearing, atan, r, float(self.box_range_m))}
         else:
             bi, ci = pair_boxes_with_clusters(box_k, ck)
             d, r = alignment_distance(origin[bi], bearing[bi], cxy[ci], self.box_halfwidth_m)
             inr = r <= self.box_range_m
             bi, ci, d = bi[inr], ci[inr], d[inr]
             ev_out = batch.output_step(box_t[bi])
+            if centre:
+                dist = {"width": d, "centre": centre_distance(origin[bi], bearing[bi], cxy[ci])}
+        if not centre:
+            dist = {"width": d}
         events = {}
         for name, assoc in self.associators.items():
-            h = assoc.hits(d, bi, len(box_t))
+            h = assoc.hits(dist[getattr(assoc, "distance", "width")], bi, len(box_t))
             nz = h > 0
             events[name] = HitEvents(cid[ci[nz]], ev_out[nz], h[nz])
         return events

@@ -2,8 +2,9 @@
 
 Every LIDAR cluster keeps its Dynamic Means id for its whole life. Each fusion method
 (:mod:`fusion.association`) turns camera boxes into *hits* on clusters; the tracker sums them
-per cluster id and method. A cluster whose accumulated hits of the confirming method reach
-``hit_threshold`` is a pedestrian track (the paper: "clusters that have accumulated high
+per cluster id and method (a raw sum over the cluster's life, or, with a finite ``decay_s``, the
+running peak of an exponentially decayed sum). A cluster whose accumulated hits of the
+confirming method reach ``hit_threshold`` is a pedestrian track (the paper: "clusters that have accumulated high
 enough hit counts are labeled as pedestrians and the cluster trajectories are recorded").
 
 The tracker works on the output steps of the perception (the SUMO step times): per step it
@@ -18,6 +19,7 @@ interval) with the cumulative hits of every method up to that step. From that hi
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -95,13 +97,35 @@ class HitTracker:
         Accumulated hits that make a cluster a pedestrian track (``fusion.hit_threshold``).
     compiled : bool
         Do the per-batch bookkeeping in compiled loops (:mod:`fusion.kernels.tracker`); the
-        same numbers.
+        same numbers. A finite decay is always accumulated in a compiled loop (a recurrence
+        over each cluster's hits).
+    decay_s : float or mapping of str to float
+        Time constant of the decay of accumulated hits (s), for every method or per method
+        (missing: ``inf``). ``inf``: the raw sum; finite: a cluster's accumulated hits at a
+        step are the peak so far of ``sum_i h_i exp(-(t - t_i) / decay_s)`` over its hits
+        ``h_i`` at step times ``t_i <= t`` (``association.hit_decay_s``).
+    history_methods : sequence of str, optional
+        Methods whose cumulative hits the history records (``hits_<name>`` columns; default
+        all). A sweep over many methods that reads only :meth:`final_hits` records none.
     """
 
     def __init__(self, methods: Sequence[str], confirm_method: str, hit_threshold: float,
-                 compiled: bool = False) -> None:
+                 compiled: bool = False, decay_s: float | Mapping[str, float] = math.inf,
+                 history_methods: Sequence[str] | None = None) -> None:
         self.methods = tuple(methods)
         self.compiled = compiled
+        dec = decay_s if isinstance(decay_s, Mapping) else dict.fromkeys(self.methods, decay_s)
+        self.decay_s = {k: float(dec.get(k, math.inf)) for k in self.methods}
+        for k, v in self.decay_s.items():
+            if not v > 0:
+                raise FusionConfigError(f"association.hit_decay_s: expected a number > 0 (s) "
+                                        f"for {k!r}, got {v!r}", field="association.hit_decay_s")
+        self.history_methods = (self.methods if history_methods is None
+                                else tuple(history_methods))
+        # Decayed methods: decayed sum at the last hit, its time, and the running peak (the
+        # accumulated hits of the method, in self._hits).
+        self._decay_state = {k: (np.zeros(0), np.zeros(0)) for k, v in self.decay_s.items()
+                             if math.isfinite(v)}
         if confirm_method not in self.methods:
             raise FusionConfigError(f"fusion.method {confirm_method!r} is not one of the "
                                     f"associators {sorted(self.methods)}", field="fusion.method")
@@ -153,7 +177,11 @@ class HitTracker:
         """
         self._grow(n_ids)
         n_out = len(step_times_s)
-        if self.compiled:
+        if self._decay_state:
+            sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
+            o_out, o_id = obs_step[sel], obs_id[sel]
+            cum = self._cumulative(o_id, o_out, n_out, events, step_times_s)
+        elif self.compiled:
             from fusion.kernels.tracker import accumulate, last_per_step_and_id
 
             sel = last_per_step_and_id(obs_step, obs_id, n_ids)
@@ -169,11 +197,22 @@ class HitTracker:
         return self._record(step_times_s, sel, o_out, o_id, obs_xy, obs_vxy, obs_n, cum,
                             online)
 
-    def _cumulative(self, o_id, o_out, n_out, events):
+    def _cumulative(self, o_id, o_out, n_out, events, step_times_s=None):
         cum = {}
         for name in self.methods:
-            base = self._hits[name][o_id] if len(o_id) else np.zeros(0)
             ev = events.get(name)
+            if name in self._decay_state:
+                from fusion.kernels.tracker import accumulate_decayed
+
+                none = HitEvents(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0))
+                val, t_last = self._decay_state[name]
+                cum[name] = accumulate_decayed(
+                    val, t_last, self._hits[name], np.ascontiguousarray(o_id, np.int64),
+                    np.ascontiguousarray(o_out, np.int64),
+                    *_event_arrays(ev if ev is not None else none),
+                    np.ascontiguousarray(step_times_s, np.float64), self.decay_s[name])
+                continue
+            base = self._hits[name][o_id] if len(o_id) else np.zeros(0)
             if ev is not None and len(ev):
                 cum[name] = base + _cumulative_at(ev.cluster_id, ev.step, ev.hits, o_id, o_out,
                                                   n_out)
@@ -188,7 +227,7 @@ class HitTracker:
         rec = {"time_s": step_times_s[o_out], "track_id": o_id, "x_m": obs_xy[sel, 0],
                "y_m": obs_xy[sel, 1], "vx_mps": obs_vxy[sel, 0], "vy_mps": obs_vxy[sel, 1],
                "n_points": obs_n[sel]}
-        for name in self.methods:
+        for name in self.history_methods:
             rec[f"hits_{name}"] = cum[name]
         self._hist.append(rec)
         if not online:
@@ -206,14 +245,19 @@ class HitTracker:
         for k, h in self._hits.items():
             if len(h) < n_ids:
                 self._hits[k] = np.concatenate([h, np.zeros(n_ids - len(h))])
+        for k, (val, t_last) in self._decay_state.items():
+            if len(val) < n_ids:
+                self._decay_state[k] = (np.concatenate([val, np.zeros(n_ids - len(val))]),
+                                        np.concatenate([t_last,
+                                                        np.full(n_ids - len(t_last), -np.inf)]))
 
     def history(self) -> pd.DataFrame:
         """Every cluster observed at every step time, with cumulative hits per method.
 
         Columns ``time_s, track_id, x_m, y_m, vx_mps, vy_mps, n_points`` and ``hits_<name>``
-        for each method (cumulative up to that step).
+        for each of ``history_methods`` (cumulative up to that step).
         """
-        cols = [*TRACK_COLUMNS, "n_points", *[f"hits_{k}" for k in self.methods]]
+        cols = [*TRACK_COLUMNS, "n_points", *[f"hits_{k}" for k in self.history_methods]]
         if not self._hist:
             return pd.DataFrame({c: [] for c in cols})
         data = {c: np.concatenate([h[c] for h in self._hist]) for c in cols}

@@ -1,6 +1,7 @@
 """Box-cluster pairs and their alignment distances in compiled loops (same values as
-:func:`fusion.association.pair_boxes_with_clusters` and
-:func:`fusion.association.alignment_distance`; numpy evaluates the arc tangents and sines)."""
+:func:`fusion.association.pair_boxes_with_clusters`,
+:func:`fusion.association.alignment_distance` and :func:`fusion.association.centre_distance`;
+numpy evaluates the arc tangents and sines)."""
 
 from __future__ import annotations
 
@@ -88,3 +89,22 @@ def pair_distance(bi, ci, bearing_rad, atan, asin, r, max_range_m, box_step):
         step[q] = box_step[b]
         q += 1
     return ob, oc, d, step
+
+
+@numba.njit(**JIT)
+def pair_centre_distance(bi, ci, bearing_rad, atan, r, max_range_m):
+    """Summed angular distance between each box vector and the cluster centre's bearing
+    (rad), for the pairs :func:`pair_distance` keeps (within ``max_range_m``), in its order."""
+    n = 0
+    for k in range(len(bi)):
+        n += r[k] <= max_range_m
+    d = np.empty(n)
+    q = 0
+    for k in range(len(bi)):
+        if not r[k] <= max_range_m:
+            continue
+        b = bi[k]
+        d[q] = (abs(_wrap(bearing_rad[b, 0] - atan[k])) + abs(_wrap(bearing_rad[b, 1] - atan[k]))
+                + abs(_wrap(bearing_rad[b, 2] - atan[k])))
+        q += 1
+    return d

@@ -59,3 +59,43 @@ def accumulate(hits, q_id, q_step, e_id, e_step, e_hits, n_out):
         for k in range(ne):
             hits[e_id[k]] += e_hits[k]
     return cum
+
+
+@numba.njit(**JIT)
+def accumulate_decayed(val, t_last, peak, q_id, q_step, e_id, e_step, e_hits, step_t_s,
+                       decay_s):
+    """Running peak of each query's (id, step) exponentially decayed hit sum.
+
+    ``val`` (decayed sum at ``t_last``), ``t_last`` (s, ``-inf`` before any hit) and ``peak``
+    (running peak) per cluster id are the state before the batch and are updated in place;
+    the batch's events at output step ``e_step`` happen at ``step_t_s[e_step]``.
+    """
+    n_out = len(step_t_s)
+    nq = len(q_id)
+    cum = np.empty(nq)
+    for i in range(nq):
+        cum[i] = peak[q_id[i]]
+    ne = len(e_id)
+    if ne:
+        key_e = e_id * (n_out + 1) + e_step
+        order = np.argsort(key_e, kind="mergesort")
+        ke = key_e[order]
+        pk = np.empty(ne)
+        for j in range(ne):
+            k = order[j]
+            c = e_id[k]
+            t = step_t_s[e_step[k]]
+            v = e_hits[k]
+            if t_last[c] > -np.inf:
+                v += val[c] * np.exp(-(t - t_last[c]) / decay_s)
+            val[c] = v
+            t_last[c] = t
+            if v > peak[c]:
+                peak[c] = v
+            pk[j] = peak[c]
+        for i in range(nq):
+            pos = _search(ke, q_id[i] * (n_out + 1) + q_step[i], True) - 1
+            start = _search(ke, q_id[i] * (n_out + 1), False) - 1
+            if pos > start:
+                cum[i] = pk[pos]
+    return cum
