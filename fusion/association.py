@@ -32,7 +32,6 @@ import numpy as np
 
 from fusion.frames import wrap_angle
 
-
 #: The alignment distances an associator may ask for (module docstring).
 DISTANCES = ("width", "centre")
 

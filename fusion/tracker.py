@@ -4,8 +4,9 @@ Every LIDAR cluster keeps its Dynamic Means id for its whole life. Each fusion m
 (:mod:`fusion.association`) turns camera boxes into *hits* on clusters; the tracker sums them
 per cluster id and method (a raw sum over the cluster's life, or, with a finite ``decay_s``, the
 running peak of an exponentially decayed sum). A cluster whose accumulated hits of the
-confirming method reach ``hit_threshold`` is a pedestrian track (the paper: "clusters that have accumulated high
-enough hit counts are labeled as pedestrians and the cluster trajectories are recorded").
+confirming method reach ``hit_threshold`` is a pedestrian track (the paper: "clusters that
+have accumulated high enough hit counts are labeled as pedestrians and the cluster
+trajectories are recorded").
 
 The tracker works on the output steps of the perception (the SUMO step times): per step it
 records every cluster observed since the previous step (its last LIDAR observation in that
