@@ -110,7 +110,8 @@ class DistributedFusion:
     Parameters
     ----------
     sigma_rad2 : float
-        The variance parameter sigma (rad^2).
+        The variance parameter sigma (rad^2); with ``share``, 0 is allowed (the limit: each
+        box's hit to its best-aligned cluster).
     gate_rad : float
         Pairs with larger ``d`` get nothing (rad); a cut-off for speed, not a decision.
     distance : str
@@ -131,11 +132,27 @@ class DistributedFusion:
         self.share = share
 
     def hits(self, d_rad: np.ndarray, box: np.ndarray, n_boxes: int) -> np.ndarray:
-        h = np.where(d_rad <= self.gate_rad, np.exp(-(d_rad**2) / (2.0 * self.sigma_rad2)), 0.0)
-        if not self.share or len(h) == 0:
-            return h
-        tot = np.bincount(box, h, n_boxes)[box]
-        return np.divide(h, tot, out=np.zeros(len(h)), where=tot > 0)
+        if not self.share:
+            return np.where(d_rad <= self.gate_rad,
+                            np.exp(-(d_rad**2) / (2.0 * self.sigma_rad2)), 0.0)
+        out = np.zeros(len(d_rad))
+        ok = d_rad <= self.gate_rad
+        if not ok.any():
+            return out
+        # h / sum_box h with each box's best pair factored out: the same ratio, without the
+        # underflow of exp() that would act as a hidden gate at small sigma. sigma = 0 is its
+        # limit: the box's hit goes to its best-aligned clusters (MLF within the gate).
+        d2 = np.where(ok, d_rad**2, np.inf)
+        best = np.full(n_boxes, np.inf)
+        np.minimum.at(best, box, d2)
+        excess = np.full(len(d2), np.inf)
+        np.subtract(d2, best[box], out=excess, where=ok)
+        if self.sigma_rad2 > 0:
+            w = np.where(ok, np.exp(-excess / (2.0 * self.sigma_rad2)), 0.0)
+        else:
+            w = (ok & (excess == 0)).astype(float)
+        tot = np.bincount(box, w, n_boxes)[box]
+        return np.divide(w, tot, out=out, where=tot > 0)
 
 
 def _check_distance(distance: str) -> None:

@@ -27,7 +27,7 @@ being the GT-set pedestrians sensed at that time, and a squared-distance gate of
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -497,3 +497,31 @@ def evaluate_perception(
         summary[name] = {"hit_rate": hr, "detected": nd, "false_tracks": nf, "threshold": th,
                          **mot, **{f"sector_{k}": v for k, v in sec.items()}}
     return curves, summary
+
+
+def roc_curves(
+    perception: FusionPerception,
+    duration_s: float,
+    methods: Sequence[str],
+    rule: MatchRule = DEFAULT_RULE,
+) -> dict[str, RocCurve]:
+    """ROC curves of many of the tracker's methods (matching done once).
+
+    Parameters
+    ----------
+    perception : FusionPerception
+        After its run.
+    duration_s : float
+        Length of the evaluated run (s).
+    methods : sequence of str
+        Methods of ``perception.tracker`` (their final hits are read).
+    rule : MatchRule
+
+    Returns
+    -------
+    dict of str to RocCurve
+    """
+    truth = perception.truth_table()
+    gt = ground_truth_set(truth, rule)
+    matches = match_tracks(perception.history(), truth, rule)
+    return {m: roc_curve(perception.final_hits(m), matches, gt, duration_s) for m in methods}

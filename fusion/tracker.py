@@ -105,6 +105,10 @@ class HitTracker:
         (missing: ``inf``). ``inf``: the raw sum; finite: a cluster's accumulated hits at a
         step are the peak so far of ``sum_i h_i exp(-(t - t_i) / decay_s)`` over its hits
         ``h_i`` at step times ``t_i <= t`` (``association.hit_decay_s``).
+    sources : mapping of str to str, optional
+        The events (the associator's name in :meth:`update`'s ``events``) each method
+        accumulates; default its own name. Several methods may accumulate one associator's
+        hits, each with its own ``decay_s``.
     history_methods : sequence of str, optional
         Methods whose cumulative hits the history records (``hits_<name>`` columns; default
         all). A sweep over many methods that reads only :meth:`final_hits` records none.
@@ -112,8 +116,10 @@ class HitTracker:
 
     def __init__(self, methods: Sequence[str], confirm_method: str, hit_threshold: float,
                  compiled: bool = False, decay_s: float | Mapping[str, float] = math.inf,
+                 sources: Mapping[str, str] | None = None,
                  history_methods: Sequence[str] | None = None) -> None:
         self.methods = tuple(methods)
+        self.sources = {k: (sources or {}).get(k, k) for k in self.methods}
         self.compiled = compiled
         dec = decay_s if isinstance(decay_s, Mapping) else dict.fromkeys(self.methods, decay_s)
         self.decay_s = {k: float(dec.get(k, math.inf)) for k in self.methods}
@@ -189,7 +195,8 @@ class HitTracker:
             o_out, o_id = obs_step[sel], obs_id[sel]
             none = HitEvents(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0))
             cum = {name: accumulate(self._hits[name], o_id, o_out,
-                                    *_event_arrays(events.get(name, none)), n_out)
+                                    *_event_arrays(events.get(self.sources[name], none)),
+                                    n_out)
                    for name in self.methods}
         else:
             sel = _last_per_step_and_id(obs_step, obs_id, n_ids)
@@ -201,7 +208,7 @@ class HitTracker:
     def _cumulative(self, o_id, o_out, n_out, events, step_times_s=None):
         cum = {}
         for name in self.methods:
-            ev = events.get(name)
+            ev = events.get(self.sources[name])
             if name in self._decay_state:
                 from fusion.kernels.tracker import accumulate_decayed
 
