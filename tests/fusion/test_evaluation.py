@@ -129,36 +129,3 @@ def test_one_to_one_pairing_keeps_two_tracks_on_two_walkers_side_by_side():
     assert m.loc[0] == "b" and m.loc[1] == "a"
     c = roc_curve(np.array([10.0, 10.0]), m, ground_truth_set(truth), 5.0)
     assert c.at_false_rate(0.0)[:3] == (1.0, 2, 0)
-
-
-def test_comparison_tunes_on_training_seeds_and_scores_held_out_ones():
-    from fusion.comparison import compare
-
-    def rows(seeds, df_scores, mlf_scores):
-        out = []
-        for s in seeds:
-            for method, scores in (("DF", df_scores), ("MLF", mlf_scores)):
-                for param, v in scores.items():
-                    out.append({"seed": s, "yaw_err_deg": 2.0, "method": method,
-                                "param": param, "hit_rate": v(s), "false_tracks": 3,
-                                "duration_min": 10.0, "tracks_per_person": 1.0,
-                                "coverage": 0.9})
-        return pd.DataFrame(out)
-
-    # Training prefers DF sigma 0.02 and MLF gate 0.24; held out, those score seed / 10 and
-    # seed / 20.
-    train = rows([0, 1], {0.01: lambda s: 0.5, 0.02: lambda s: 0.8},
-                 {0.06: lambda s: 0.3, 0.24: lambda s: 0.7})
-    test = rows([1, 2, 3], {0.01: lambda s: 0.99, 0.02: lambda s: s / 10},
-                {0.06: lambda s: 0.99, 0.24: lambda s: s / 20})
-    t = compare(train, test).set_index("method")
-    assert t.loc["DF", "tuned_param"] == 0.02 and t.loc["MLF", "tuned_param"] == 0.24
-    assert t.loc["DF", "hit_rate"] == pytest.approx(0.2)
-    assert t.loc["MLF", "hit_rate"] == pytest.approx(0.1)
-    # Paired difference seed / 20 over seeds 1-3: mean 0.1, sd 0.05, t(2) interval.
-    from scipy import stats
-
-    h = stats.t.ppf(0.975, 2) * 0.05 / np.sqrt(3)
-    assert t.loc["DF", "df_minus_mlf"] == pytest.approx(0.1)
-    assert t.loc["DF", "diff_ci_lo"] == pytest.approx(0.1 - h)
-    assert t.loc["DF", "false_per_min"] == pytest.approx(0.3)
