@@ -417,6 +417,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--groups-only", action="store_true",
                     help="groups without cyclists, and the ROC scene's memoryless detector "
                          "(only the clustering of CROWD_PERCEPTION)")
+    ap.add_argument("--lambda-m2", type=float, default=None,
+                    help="Dynamic Means lambda instead of CROWD_PERCEPTION's (m^2)")
     ap.add_argument("--workers", type=int, default=1, help="processes")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--table-from", type=Path, default=None,
@@ -430,6 +432,9 @@ def main(argv: list[str] | None = None) -> int:
         if a.groups_only:
             scene = replace(scene, cyclists_per_min=0.0)
             perception = replace(ROC_PERCEPTION, dynamic_means=CROWD_PERCEPTION.dynamic_means)
+        if a.lambda_m2 is not None:
+            perception = replace(perception, dynamic_means=replace(perception.dynamic_means,
+                                                                   lambda_m2=a.lambda_m2))
         t0 = time.perf_counter()
         tasks = [(split, s, c, scene, perception) for c in a.condition
                  for split, seeds in (("train", range(a.train)),
@@ -448,6 +453,7 @@ def main(argv: list[str] | None = None) -> int:
             (a.out / "config.json").write_text(json.dumps(
                 {"train_seeds": a.train, "test_seeds": a.test, "duration_s": a.duration,
                  "groups_only": a.groups_only, "conditions": a.condition,
+                 "lambda_m2": perception.dynamic_means.lambda_m2,
                  "grids": {g.name: [str(v) for v in g.values]
                            for g in (DF_SIGMAS_RAD2, MLF_GATES_RAD, DECAY_S)}}, indent=2))
     train, test = runs[runs["split"] == "train"], runs[runs["split"] == "test"]
