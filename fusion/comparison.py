@@ -367,6 +367,51 @@ def compare(train: pd.DataFrame, test: pd.DataFrame,
     return pd.DataFrame(out)
 
 
+def compare_pooled(train: pd.DataFrame, test: pd.DataFrame,
+                   readings: Sequence[Reading] = READINGS,
+                   reference: str = TUNED_MLF) -> pd.DataFrame:
+    """One parameter set per reading for every condition at once (what a default must be):
+    tuned on the mean training hit rate over all conditions, scored on the held-out seeds.
+
+    A held-out seed's score is its mean hit rate over the conditions (the conditions share
+    the seed's scene, so they are not independent samples); the interval is a Student-t one
+    across seeds, and the paired difference against ``reference`` (tuned the same way) is
+    taken seed by seed.
+
+    Returns
+    -------
+    DataFrame
+        One row per reading: ``sigma``, ``gate``, ``tau``, ``hit_rate`` with ``ci_lo``,
+        ``ci_hi``, the mean operating ``threshold`` on the training seeds, and
+        ``minus_ref`` with ``minus_ref_lo``, ``minus_ref_hi``; sorted by ``hit_rate``.
+    """
+    n_cond = train["condition"].nunique()
+    per, rows = {}, []
+    for r in readings:
+        tr = train[train["reading"] == r.name]
+        chosen = tune(tr, r, "all conditions pooled")
+        sel = test["reading"] == r.name
+        sel_tr = train["reading"] == r.name
+        for n, v in chosen.items():
+            sel &= test[n] == v
+            sel_tr &= train[n] == v
+        h = test[sel]
+        if h.groupby("seed").size().min() != n_cond:
+            raise ValueError(f"{r.name}: held-out seeds miss a condition")
+        per[r.name] = h.groupby("seed")["hit_rate"].mean().sort_index()
+        m, lo, hi = _ci(per[r.name].to_numpy())
+        rows.append({"reading": r.name, "family": r.family,
+                     **{k: chosen.get(k, np.nan) for k in ("sigma", "gate", "tau")},
+                     "test_seeds": len(per[r.name]), "hit_rate": m, "ci_lo": lo, "ci_hi": hi,
+                     "threshold": float(train[sel_tr]["threshold"].mean())})
+    for row in rows:
+        if reference in per:
+            d = per[row["reading"]].to_numpy() - per[reference].to_numpy()
+            m, lo, hi = _ci(d)
+            row.update({"minus_ref": m, "minus_ref_lo": lo, "minus_ref_hi": hi})
+    return pd.DataFrame(rows).sort_values("hit_rate", ascending=False, ignore_index=True)
+
+
 def _param_text(r: pd.Series) -> str:
     parts = []
     if r["sigma"] == r["sigma"]:
@@ -396,6 +441,19 @@ def markdown_table(table: pd.DataFrame, duration_min: float) -> str:
     lines.append("")
     lines.append(f"Held-out seeds: {int(table['test_seeds'].iloc[0])} scenes of "
                  f"{duration_min:g} min each per condition.")
+    return "\n".join(lines)
+
+
+def pooled_markdown(table: pd.DataFrame, reference: str = TUNED_MLF) -> str:
+    """:func:`compare_pooled` as a markdown table."""
+    lines = [f"| reading | one setting for all conditions | held-out hit rate, mean over "
+             f"conditions (95% CI) | minus {reference} (95% paired CI) | operating threshold "
+             f"(training) |", "|---|---|---|---|---|"]
+    for _, r in table.iterrows():
+        lines.append(f"| {r['reading']} | {_param_text(r)} | {r['hit_rate']:.3f} "
+                     f"({r['ci_lo']:.3f}-{r['ci_hi']:.3f}) | "
+                     f"{r['minus_ref']:+.3f} ({r['minus_ref_lo']:+.3f} to "
+                     f"{r['minus_ref_hi']:+.3f}) | {r['threshold']:.1f} |")
     return "\n".join(lines)
 
 
@@ -459,10 +517,14 @@ def main(argv: list[str] | None = None) -> int:
     train, test = runs[runs["split"] == "train"], runs[runs["split"] == "test"]
     table = compare(train, test)
     md = markdown_table(table, float(test["duration_min"].iloc[0]))
+    pooled = compare_pooled(train, test)
+    md += ("\n\nOne setting per reading for all conditions (tuned on the training seeds' mean "
+           "over conditions):\n\n" + pooled_markdown(pooled))
     print(md)
     if a.out:
         a.out.mkdir(parents=True, exist_ok=True)
         table.to_csv(a.out / "comparison.csv", index=False)
+        pooled.to_csv(a.out / "pooled.csv", index=False)
         (a.out / "comparison.md").write_text(md + "\n")
     return 0
 

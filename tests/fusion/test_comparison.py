@@ -120,3 +120,32 @@ def test_study_grids_extend_beyond_the_defaults_and_readings_are_all_there():
             assert a.gate_rad == r["gate"]
     assert (table.groupby("reading").size()["df+decay"]
             == len(DF_SIGMAS_RAD2.values) * len(DECAY_S.values))
+
+
+def test_pooled_tuning_takes_one_setting_for_all_conditions_and_pairs_by_seed():
+    from fusion.comparison import compare_pooled
+
+    def two(rows_fn):
+        a = rows_fn()
+        b = rows_fn().assign(condition="yaw 4 deg")
+        return a, b
+
+    # Condition 1 prefers sigma 0.004, condition 2 sigma 0.008 (more strongly): pooled 0.008.
+    tr1, tr2 = two(lambda: _rows([0, 1], DF, _peak(0.004)))
+    tr2 = _rows([0, 1], DF, lambda s, v: 0.9 - abs(np.log2(v / 0.008)) * 0.2).assign(
+        condition="yaw 4 deg")
+    ref = [_rows([0, 1], TUNED, lambda s, v: 0.5),
+           _rows([0, 1], TUNED, lambda s, v: 0.5).assign(condition="yaw 4 deg")]
+    train = pd.concat([tr1, tr2, *ref])
+    test = pd.concat([
+        _rows([5, 6, 7], DF, lambda s, v: s / 10),
+        _rows([5, 6, 7], DF, lambda s, v: s / 10 + 0.1).assign(condition="yaw 4 deg"),
+        _rows([5, 6, 7], TUNED, lambda s, v: 0.2),
+        _rows([5, 6, 7], TUNED, lambda s, v: 0.2).assign(condition="yaw 4 deg")])
+    t = compare_pooled(train, test, [TUNED, DF]).set_index("reading")
+    assert t.loc["df", "sigma"] == 0.008
+    # Per seed: mean of s/10 and s/10 + 0.1 -> 0.55, 0.65, 0.75.
+    assert t.loc["df", "hit_rate"] == pytest.approx(0.65)
+    assert t.loc["df", "minus_ref"] == pytest.approx(0.45)
+    h = stats.t.ppf(0.975, 2) * 0.1 / np.sqrt(3)
+    assert t.loc["df", "minus_ref_hi"] == pytest.approx(0.45 + h)
