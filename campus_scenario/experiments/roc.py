@@ -14,6 +14,10 @@ Calibration settings (the same SUMO world for each, seed by seed):
   5 cm mount and 2 % focal-length error (``fusion.synthetic_roc.ROC_PERCEPTION``);
 - ``yaw2deg_wide_mlf``: the same error with MLF's alignment gate doubled (0.06 -> 0.12 rad),
   to show how much of MLF's loss a retuned gate recovers.
+
+Besides the raw-hit DF (``df``) and the gated MLF (``mlf``), the confirming rule of
+``association.method`` is evaluated when it is another one (the default, ``df_shared``);
+every reading is compared on synthetic scenes by :mod:`fusion.comparison`.
 """
 
 from __future__ import annotations
@@ -109,7 +113,7 @@ def report_roc(df: pd.DataFrame, out: Path, tasks: list[Task], quick: bool) -> s
     for ax, setting in zip(axes[0], settings, strict=True):
         d = df[df["setting"] == setting]
         for (method, run), g in d.groupby(["method", "run"], sort=False):
-            col = "tab:blue" if method == "df" else "tab:red"
+            col = {"df": "tab:blue", "mlf": "tab:red"}.get(method, "tab:green")
             first = run == d["run"].iloc[0]
             ax.step(g["false_per_min"], g["hit_rate"], where="post", color=col, lw=1.2,
                     alpha=1.0 if first else 0.35,
