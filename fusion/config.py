@@ -391,18 +391,22 @@ class DynamicMeansConfig:
 class AssociationConfig:
     """Association of camera boxes with LIDAR clusters (eq. 1) and track confirmation."""
 
-    method: str = param("df", unit="", choices=ASSOCIATIONS,
-                        source="setting: the associator that confirms tracks (the paper "
-                               "proposes DF)",
+    method: str = param("df_shared", unit="", choices=ASSOCIATIONS,
+                        source="measured: the best reading on held-out seeds of "
+                               "fusion.comparison, one setting for all calibration "
+                               "conditions (docs/results.md, comparison)",
                         doc="Associator whose hits confirm the online tracks, by name in "
                             "fusion.association_rules.ASSOCIATIONS.")
     """Associator whose hits confirm the online tracks, by its name in
     :data:`fusion.association_rules.ASSOCIATIONS` (``"df"``, ``"mlf"``, ``"mlf_nogate"``,
     ``"df_shared"``, ``"df_centre"``, ``"df_centre_shared"``)."""
     df_sigma_rad2: float = param(0.01, unit="rad^2", range=POSITIVE,
-                                 source="assumption: our choice",
+                                 source="measured: tuned for df_shared with a 4 s decay on "
+                                        "the training seeds of fusion.comparison, all "
+                                        "conditions at once",
                                  doc="sigma of eq. 1, h = exp(-d^2 / (2 sigma)).")
-    """sigma of eq. 1, h = exp(-d^2 / (2 sigma)) (rad^2; our choice)."""
+    """sigma of eq. 1, h = exp(-d^2 / (2 sigma)) (rad^2; tuned for ``df_shared`` with a 4 s
+    decay by :mod:`fusion.comparison`)."""
     df_gate_rad: float = param(0.5, unit="rad", range=POSITIVE,
                                source="assumption: our choice",
                                doc="DF gives no hit beyond this summed angular distance.")
@@ -413,21 +417,21 @@ class AssociationConfig:
                                     "summed angular distance is below this.")
     """MLF: the best-aligned cluster gets a hit only if its summed angular distance is below
     this (rad)."""
-    hit_threshold: float = param(45.0, unit="", range=NON_NEGATIVE,
-                                 source="measured: DF's operating point at about 1.5 false "
-                                        "tracks per minute on the synthetic ROC scene "
-                                        "(fusion.synthetic_roc)",
+    hit_threshold: float = param(24.0, unit="", range=NON_NEGATIVE,
+                                 source="measured: df_shared's operating point (4 s decay) "
+                                        "at 1.5 false tracks per minute on the synthetic "
+                                        "ROC scene (fusion.synthetic_roc, seed 0: 23.65)",
                                  doc="Accumulated hits that make a cluster a pedestrian "
                                      "track.")
-    """Accumulated hits that make a cluster a pedestrian track (default: DF's operating point
-    at about 1.5 false tracks per minute on the synthetic ROC scene,
-    :mod:`fusion.synthetic_roc`)."""
-
-    hit_decay_s: float = param(math.inf, unit="s", range=POSITIVE, finite=False,
-                               source="assumption: the paper sums hits over a track's life "
-                                      "(inf); a finite value is the reading in which "
-                                      "non-pedestrians 'become less likely over time to "
-                                      "have a high hit count'",
+    """Accumulated hits that make a cluster a pedestrian track (default: the operating point
+    of ``df_shared`` with a 4 s decay at 1.5 false tracks per minute on the synthetic ROC
+    scene, :mod:`fusion.synthetic_roc`, seed 0: 23.65)."""
+    hit_decay_s: float = param(4.0, unit="s", range=POSITIVE, finite=False,
+                               source="measured: tuned for df_shared on the training seeds "
+                                      "of fusion.comparison, all conditions at once (the "
+                                      "reading in which non-pedestrians 'become less likely "
+                                      "over time to have a high hit count'; inf: the raw "
+                                      "sum)",
                                doc="Time constant of the exponential decay of accumulated "
                                    "hits; a cluster's score is the peak of the decayed sum "
                                    "(inf: the raw sum).")

@@ -14,8 +14,11 @@ calibration error: DF 0.970, MLF 0.983. MLF loses because its alignment gate
 (``fusion.mlf_gate_rad`` = 0.06 rad, summed over the three edges) is tighter than a 2 deg
 error; widened to 0.12 rad it recovers (0.970) in this scene, while DF needs no retuning.
 That comparison is one-sided (one method's parameter tuned, the other's not); the tuned,
-held-out comparison on crowded scenes with a detector that has memory is
-:mod:`fusion.comparison` (:data:`CROWD_SCENE`, :data:`CROWD_PERCEPTION`).
+held-out comparison of every reading on crowded scenes with a detector that has memory is
+:mod:`fusion.comparison` (:data:`CROWD_SCENE`, :data:`CROWD_PERCEPTION`). Those numbers are
+raw hit sums; with the default 4 s hit decay (``association.hit_decay_s``) the same run
+gives DF 0.958, MLF 0.304 and the default confirming rule ``df_shared`` 0.975 (231/237,
+threshold 23.65, the default ``hit_threshold``).
 """
 
 from __future__ import annotations

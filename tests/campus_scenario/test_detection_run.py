@@ -31,7 +31,7 @@ def test_shipped_fusion_calibration_is_binned() -> None:
 
     toml = DEFAULT_TOML.with_name("realistic_fusion.toml")
     det = load_scenario(toml)[0].perception.detection
-    assert det.binned and det.text == "1631/1729" and len(det.edges_m) == 5
+    assert det.binned and det.text == "1639/1729" and len(det.edges_m) == 5
 
 
 @pytest.mark.sumo

@@ -111,18 +111,20 @@ def test_every_registered_rule_is_a_method_choice_and_builds():
         AssociationConfig(method="nope")
 
 
-def test_default_associators_are_the_two_of_before():
+def test_default_associators_are_df_and_mlf_then_the_confirming_rule():
+    from dataclasses import replace
+
     from fusion.config import FusionPerceptionConfig
     from fusion.perception import default_associators
 
-    a = default_associators(FusionPerceptionConfig())
-    assert list(a) == ["df", "mlf"]
+    cfg = FusionPerceptionConfig()
+    a = default_associators(cfg)
+    assert list(a) == ["df", "mlf", cfg.association.method]
     assert (a["df"].sigma_rad2, a["df"].gate_rad, a["df"].distance, a["df"].share) == (
         0.01, 0.5, "width", False)
     assert a["mlf"].gate_rad == 0.06
-    cfg = FusionPerceptionConfig()
-    from dataclasses import replace
-
-    b = default_associators(replace(cfg, association=replace(cfg.association,
-                                                             method="df_shared")))
-    assert list(b) == ["df", "mlf", "df_shared"] and b["df_shared"].share
+    # The default confirms with the comparison's pooled choice: shared hits, decayed.
+    assert cfg.association.method == "df_shared" and a["df_shared"].share
+    assert cfg.association.hit_decay_s == 4.0
+    b = default_associators(replace(cfg, association=replace(cfg.association, method="df")))
+    assert list(b) == ["df", "mlf"]

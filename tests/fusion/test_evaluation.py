@@ -101,8 +101,10 @@ def test_roc_scene_df_and_a_wide_gate_mlf_both_find_walkers_under_calibration_er
     sc = make_scene(replace(ROC_SCENE, duration_s=240.0), r_scene)
     assoc = {"df": DistributedFusion(0.01, 0.5), "mlf": MaximumLikelihoodFusion(0.24),
              "mlf_tight": MaximumLikelihoodFusion(0.06)}
-    p = FusionPerception.from_config(ROC_PERCEPTION, sc.buildings, sc.clutter, r_perc,
-                                     associators=assoc)
+    # Raw hit sums, confirmed by DF (the readings this test is about).
+    cfg = replace(ROC_PERCEPTION, association=replace(ROC_PERCEPTION.association, method="df",
+                                                      hit_decay_s=float("inf")))
+    p = FusionPerception.from_config(cfg, sc.buildings, sc.clutter, r_perc, associators=assoc)
     p.process(sc.times_s, sc.poses, sc.person_ids, sc.person_xy, sc.person_vxy)
     _, s = evaluate_perception(p, 240.0, with_mot=False, with_sector=False)
     assert s["n_truth"] > 30

@@ -120,6 +120,9 @@ def test_df_and_mlf_each_separate_walkers_from_clutter_under_calibration_error()
              "mlf_tight": MaximumLikelihoodFusion(0.06)}
     times, poses, ids, xy, vxy, bld, clu = straight_scene()
     cfg = exact_config(calib_yaw_offset_deg=(2.5, -2.5, 2.5))
+    # Raw hit sums, confirmed by DF (the readings this test is about).
+    cfg = replace(cfg, association=replace(cfg.association, method="df",
+                                           hit_decay_s=float("inf")))
     p = FusionPerception.from_config(cfg, bld, clu, np.random.default_rng(0), associators=assoc)
     p.process(times, poses, ids, xy, vxy)
     for method in ("df", "mlf"):
@@ -166,7 +169,9 @@ def test_pipeline_is_composed_of_the_parts_it_is_given():
         [LidarSensor(Lidar(cfg.lidar), cfg.dynamic_means.max_range_m),
          CameraSensor(CameraRig(cfg.camera, Calibration.exact(3)))],
         rasterize(bld, cfg.static_map), DynamicMeans(cfg.dynamic_means),
-        default_associators(cfg), HitTracker(["df", "mlf"], "df", cfg.association.hit_threshold),
+        default_associators(cfg),
+        HitTracker(list(default_associators(cfg)), cfg.association.method,
+                   cfg.association.hit_threshold, decay_s=cfg.association.hit_decay_s),
         LocalizationError(cfg.localization, np.random.default_rng(1), noise=False),
         StaticWorld.build(bld, clu), noise=False, batch_s=cfg.batch_s)
     for p in (built, by_hand):
@@ -178,6 +183,7 @@ def test_pipeline_is_composed_of_the_parts_it_is_given():
                                                      default_associators(cfg)})
     stub.process(times, poses, ids, xy, vxy)
     h = stub.history()
-    assert list(h.columns)[-3:] == ["hits_all", "hits_df", "hits_mlf"]
+    assert list(h.columns)[-4:] == ["hits_all", "hits_df", "hits_mlf",
+                                    f"hits_{cfg.association.method}"]
     assert (h.hits_all >= h.hits_mlf).all() and h.hits_all.max() > h.hits_mlf.max()
     pd.testing.assert_frame_equal(h.drop(columns="hits_all"), built.history())
