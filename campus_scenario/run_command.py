@@ -56,7 +56,7 @@ from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
 from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
-from observer.rows import UNCORRECTED_COLUMNS
+from observer.rows import RELIABLE_EXPOSURE_S, UNCORRECTED_COLUMNS, reliable
 from sumo_net import stepper
 from sumo_net.net_reader import load_network
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
@@ -218,10 +218,9 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, writers: Sequence[O
     return RunOutput(sim, obs, est, record.settle())
 
 
-#: Links with less exposure than this (s) are reported apart from the headline: with about one
-#: expected walker or fewer (1.62 ped/min x 60 s = 1.6), a 0-or-1 count makes their
-#: estimate / truth ratio 0 or several, and averaging such ratios unweighted misleads.
-MIN_HEADLINE_EXPOSURE_S = 60.0
+#: Links with less exposure than this (s) are reported apart from the headline: the one
+#: exposure rule of estimates.csv's ``reliable`` column (:data:`observer.rows.RELIABLE_EXPOSURE_S`).
+MIN_HEADLINE_EXPOSURE_S = RELIABLE_EXPOSURE_S
 
 
 def detection_summary(cfg: ScenarioConfig, est: pd.DataFrame, sim: SimulationResult,
@@ -260,7 +259,7 @@ def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: floa
         g = est[est["method"] == method]
         st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"], truth)
         expo = g["exposure_s"].to_numpy(float)
-        enough = expo >= MIN_HEADLINE_EXPOSURE_S
+        enough = reliable(expo)
         lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
         expected = float((truth[enough] * expo[enough] / 60.0).sum())
         counted = float(g["count"].to_numpy()[enough].sum())

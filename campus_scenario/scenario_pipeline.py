@@ -44,6 +44,7 @@ from observer.geometry import link_geometry
 from observer.io import reads_back_unchanged, write_csv
 from observer.logs import read_table
 from observer.poisson import poisson_rate_interval
+from observer.rows import reliable
 from sumo_net.errors import InputError
 from sumo_net.net_reader import load_network
 from sumo_net.network import PedestrianNetwork
@@ -180,6 +181,7 @@ def method_rows(net_links: list, method: str, count: np.ndarray, exposure_s: np.
         "count": np.asarray(count, dtype=np.int64), "exposure_s": exposure_s,
         "observations": observations if observations is not None
         else np.ones(len(net_links), dtype=np.int64),
+        "reliable": reliable(exposure_s),
     }, columns=list(ESTIMATE_COLUMNS))
 
 

@@ -19,7 +19,34 @@ from observer.detection import RowDetection
 
 METHOD = "moving_observer"
 ESTIMATE_COLUMNS = ("link", "from_node", "to_node", "length_m", "method", "rate_per_min",
-                    "lower_per_min", "upper_per_min", "count", "exposure_s", "observations")
+                    "lower_per_min", "upper_per_min", "count", "exposure_s", "observations",
+                    "reliable")
+
+#: The exposure rule (s) that makes an estimate *reliable*: with less, a link at the default
+#: 1.62 ped/min holds about one expected walker or fewer (1.62 x 60 s / 60 = 1.6), so its
+#: 0-or-1 count makes the rate 0 or several times the truth. The headline, estimates.csv's
+#: ``reliable`` column, the figures and the view all apply it through :func:`reliable`.
+RELIABLE_EXPOSURE_S = 60.0
+
+
+def reliable(exposure_s: np.ndarray | pd.Series | float) -> np.ndarray:
+    """Whether an estimate of ``exposure_s`` (s) meets :data:`RELIABLE_EXPOSURE_S`.
+
+    Parameters
+    ----------
+    exposure_s : array_like, shape (n,)
+        Exposure (s); NaN is not reliable.
+
+    Returns
+    -------
+    ndarray of bool, shape (n,)
+
+    Examples
+    --------
+    >>> reliable([0.0, 59.9, 60.0, 3600.0]).tolist()
+    [False, False, True, True]
+    """
+    return np.asarray(exposure_s, dtype=float) >= RELIABLE_EXPOSURE_S
 #: observations.csv: one accepted window per row. t_s observation time; t1_s, t2_s projected
 #: window (s); x2_m, x1_m observed stretch (m); n walkers; speed_mps exposure speed; tau_s.
 OBSERVATION_COLUMNS = ("link", "vehicle_id", "t_s", "t1_s", "t2_s", "x2_m", "x1_m", "n",
@@ -101,6 +128,7 @@ def estimate_rows(network, count: np.ndarray, exposure_s: np.ndarray,
         "method": METHOD,
         "rate_per_min": rate, "lower_per_min": lo, "upper_per_min": hi,
         "count": count, "exposure_s": exposure_s, "observations": observations,
+        "reliable": reliable(exposure_s),
     }, columns=list(ESTIMATE_COLUMNS))
     if cfg.detection is not None:
         raw = rate_columns(count, exposure_s, phi, replace(cfg, detection=None), log_var)

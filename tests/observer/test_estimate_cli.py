@@ -35,7 +35,10 @@ def test_writes_outputs_and_is_reproducible(tmp_path, mini_net_path, logs, capsy
     est = pd.read_csv(out / "estimates.csv")
     assert list(est.columns) == ["link", "from_node", "to_node", "length_m", "method",
                                  "rate_per_min", "lower_per_min", "upper_per_min", "count",
-                                 "exposure_s", "observations"]
+                                 "exposure_s", "observations", "reliable"]
+    # the headline's exposure rule, one flag per row
+    assert est["reliable"].dtype == bool
+    assert (est["reliable"] == (est["exposure_s"] >= 60.0)).all()
     assert len(est) == 12 and (est["method"] == "moving_observer").all()
     unseen = est["exposure_s"] == 0
     assert est.loc[unseen, "rate_per_min"].isna().all()
