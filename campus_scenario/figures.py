@@ -21,6 +21,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from campus_scenario.certainty import (
+    COLOUR_QUANTILE,
+    RELIABLE_EXPOSURE_S,
+    colour_top,
+    low_exposure_text,
+    reliable,
+    scale_text,
+)
 from campus_scenario.writers import RunRecord, RunSetup, Writer
 from observer.io import atomic_write
 from sumo_net.network import PedestrianNetwork
@@ -34,10 +42,9 @@ MAX_RATE_LINKS = 80
 #: Nodes labelled with their id on the map; beyond this, nodes are plain dots.
 MAX_NODE_LABELS = 60
 
-#: Upper end of the map's colour scale: this quantile of the estimated rates. Links above it
-#: are drawn in the top colour and marked (a link seen for a few seconds can have a rate many
-#: times the others, which would leave every other link at the bottom of the scale).
-COLOR_QUANTILE = 0.95
+#: Upper end of the map's colour scale: this quantile of the reliable rates
+#: (:mod:`campus_scenario.certainty`, the rule the view shares).
+COLOR_QUANTILE = COLOUR_QUANTILE
 
 #: The figures of a run, in the order they are drawn.
 RUN_FIGURES: tuple[str, ...] = ("rates.png", "map.png")
@@ -56,20 +63,34 @@ def _plt():
     return plt
 
 
-def _errorbars(ax, x: np.ndarray, est: pd.DataFrame, links: list[str]) -> None:
-    offsets = {"moving_observer": -0.2, "stationary_counter": 0.2, "ground_truth": 0.0}
+def _errorbars(ax, y: np.ndarray, est: pd.DataFrame, links: list[str]) -> None:
+    """Each method's rate and interval per link, one row per link (``y``): reliable estimates
+    solid, the others faded and hollow, links a method did not observe as a grey cross at 0."""
+    offsets = {"moving_observer": -0.22, "stationary_counter": 0.22, "ground_truth": 0.0}
     for method, g in est.groupby("method", sort=False):
         g = g.drop_duplicates("link").set_index("link").reindex(links)
         r = g["rate_per_min"].to_numpy(float)
         lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
-        xo = x + offsets.get(method, 0.0)
+        yo = y + offsets.get(method, 0.0)
+        name = method.replace("_", " ")
         if method == "ground_truth":
-            ax.scatter(xo, r, marker="_", s=120, color=COLORS[method], label="ground truth",
+            ax.scatter(r, yo, marker="|", s=120, color=COLORS[method], label="ground truth",
                        zorder=3)
             continue
         ok = np.isfinite(lo) & np.isfinite(hi) & np.isfinite(r)
-        ax.errorbar(xo[ok], r[ok], yerr=[r[ok] - lo[ok], hi[ok] - r[ok]], fmt="o", ms=3,
-                    lw=1, capsize=2, color=COLORS.get(method), label=method.replace("_", " "))
+        sure = ok & reliable(np.nan_to_num(_exposure(g), nan=0.0))
+        faint = ok & ~sure
+        color = COLORS.get(method)
+        ax.errorbar(r[sure], yo[sure], xerr=[r[sure] - lo[sure], hi[sure] - r[sure]], fmt="o",
+                    ms=3, lw=1, capsize=2, color=color, label=name)
+        if faint.any():
+            ax.errorbar(r[faint], yo[faint], xerr=[r[faint] - lo[faint], hi[faint] - r[faint]],
+                        fmt="o", ms=3, mfc="white", lw=0.8, capsize=1.5, color=color,
+                        alpha=0.4, label=f"{name}, {low_exposure_text()}")
+        none = ~np.isfinite(r)
+        if none.any():
+            ax.scatter(np.zeros(int(none.sum())), yo[none], marker="x", s=14, color="0.5",
+                       label=f"{name}: not observed", zorder=3, clip_on=False)
 
 
 def widest_links(est: pd.DataFrame, n: int, method: str = "moving_observer") -> list[str]:
@@ -86,7 +107,7 @@ def widest_links(est: pd.DataFrame, n: int, method: str = "moving_observer") -> 
 @dataclass
 class RateAxes:
     """The part of the rate figure that depends only on the network's links: the figure and
-    its axes, and (up to ``max_links`` links) the x ticks labelled with the link ids.
+    its axes, and (up to ``max_links`` links) the y ticks labelled with the link ids.
 
     Built before the estimates exist (:func:`rate_axes`) and used once by
     :func:`plot_link_rates`.
@@ -99,20 +120,31 @@ class RateAxes:
     sc: Any
 
 
+#: Height (in) of one link's row in the rate figure: three 7-point labels' worth.
+ROW_IN = 0.16
+
+
+def _label_links(ax, links: list[str]) -> None:
+    y = np.arange(len(links))
+    ax.set_yticks(y, links, fontsize=7)
+    ax.set_ylim(len(links) - 0.5, -0.5)  # the first link on top
+    ax.set_xlabel("arrival rate (ped/min)")
+
+
 def rate_axes(links: list[str], max_links: int = MAX_RATE_LINKS) -> RateAxes:
-    """The rate figure's axes for ``links`` (in network order), ready for the estimates."""
+    """The rate figure's axes for ``links`` (in network order), ready for the estimates:
+    one row per link (its id a readable tick label), rates along x."""
     plt = _plt()
     links = list(links)
     sc = None
+    rows = min(len(links), max_links)
+    height = max(4.0, ROW_IN * rows + 1.6)
     if len(links) > max_links:
-        fig, (ax, sc) = plt.subplots(1, 2, figsize=(0.22 * max_links + 5.5, 4.6),
-                                     gridspec_kw={"width_ratios": [0.22 * max_links, 4.5]})
+        fig, (ax, sc) = plt.subplots(1, 2, figsize=(12.0, height),
+                                     gridspec_kw={"width_ratios": [7.0, 4.5]})
     else:
-        fig, ax = plt.subplots(figsize=(max(8, 0.22 * len(links)), 4.2))
-        x = np.arange(len(links))
-        ax.set_xticks(x, links, rotation=90, fontsize=6)
-        ax.set_ylabel("arrival rate (ped/min)")
-        ax.set_xlim(-1, len(links))
+        fig, ax = plt.subplots(figsize=(7.5, height))
+        _label_links(ax, links)
     return RateAxes(links, max_links, fig, ax, sc)
 
 
@@ -120,9 +152,11 @@ def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "",
                     max_links: int = MAX_RATE_LINKS, axes: RateAxes | None = None) -> None:
     """Per-link estimate and CI of each method (moving observer, counter, truth).
 
-    Up to ``max_links`` links, one column each. With more links the figure shows the
-    ``max_links`` links with the widest moving-observer intervals, and beside them every
-    link's estimate against its true rate, so its size does not grow with the network.
+    Up to ``max_links`` links, one row each (the link's id at its left). With more links the
+    figure shows the ``max_links`` links with the widest moving-observer intervals, and beside
+    them every link's estimate against its true rate, so its size does not grow with the
+    network. Estimates that are not reliable (:mod:`campus_scenario.certainty`) are drawn
+    faded and hollow, links a method did not observe as a grey cross at 0.
 
     ``axes`` (from :func:`rate_axes` for the links of ``est``, in its order) is used instead
     of building them here; the figure is the same, byte for byte.
@@ -136,23 +170,22 @@ def plot_link_rates(est: pd.DataFrame, path: Path, title: str = "",
     fig, ax, sc = axes.fig, axes.ax, axes.sc
     many = sc is not None
     links = widest_links(est, max_links) if many else all_links
-    x = np.arange(len(links))
-    _errorbars(ax, x, est, links)
+    y = np.arange(len(links))
+    _errorbars(ax, y, est, links)
     if many:  # the ticks name the links shown, known only now
-        ax.set_xticks(x, links, rotation=90, fontsize=6)
-        ax.set_ylabel("arrival rate (ped/min)")
-        ax.set_xlim(-1, len(links))
+        _label_links(ax, links)
     # links seen for a few seconds have huge upper bounds: keep the scale of the rates
     truth = est.loc[est["method"] == "ground_truth", "rate_per_min"].to_numpy(float)
     top = 4.0 * float(np.nanmax(truth)) if np.isfinite(truth).any() else None
     if top is not None and not top > 0:
         top = None
-    ax.set_ylim(0, top)
+    ax.set_xlim(0, top)
     if top is not None and np.nanmax(est["upper_per_min"].to_numpy(float), initial=0) > top:
-        ax.text(0.01, 0.97, "upper bounds above the axis are cut", transform=ax.transAxes,
-                fontsize=7, va="top", color="0.4")
-    ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
+        ax.text(0.99, 1.0, "bounds beyond the axis are cut", transform=ax.transAxes,
+                fontsize=7, va="bottom", ha="right", color="0.4")
+    ax.grid(axis="x", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.6 / ax.figure.get_figheight()
+                                                               - 0.02), ncol=2, frameon=False)
     if many:
         ax.set_title(f"{len(links)} of {len(all_links)} links: the widest moving-observer "
                      "intervals", fontsize=8)
@@ -240,20 +273,32 @@ def map_axes(net: PedestrianNetwork) -> MapAxes:
     return MapAxes(net, fig, ax, segs)
 
 
+def _exposure(df: pd.DataFrame) -> np.ndarray:
+    """The rows' exposure (s); a table without the column (a bare rate table) counts as
+    fully exposed."""
+    if "exposure_s" in df.columns:
+        return df["exposure_s"].to_numpy(float)
+    return np.full(len(df), np.inf)
+
+
 def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
                   poses: pd.DataFrame | None = None, method: str = "moving_observer",
                   quantile: float = COLOR_QUANTILE, axes: MapAxes | None = None) -> None:
     """The network with each directed link coloured by its estimated rate (ped/min).
 
     The two links of a path are drawn side by side (offset to the right of their direction).
-    The colour scale ends at the ``quantile`` of the estimated rates; links above it are drawn
-    in the top colour and marked with a red triangle at their middle.
+    The colour scale is the one of :mod:`campus_scenario.certainty` (shared with the view):
+    0 to the ``quantile`` of the reliable rates of every method in ``est``. Links whose
+    estimate is not reliable (too little exposure) are drawn thin, dashed and faded; links
+    above the scale's top are drawn in the top colour and marked with a red triangle at their
+    middle; links without an estimate are grey and dotted. The legend states each rule.
 
     ``axes`` (from :func:`map_axes` for ``net``) is used instead of building them here; the
     figure is the same, byte for byte.
     """
     plt = _plt()
     from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
 
     g = est[est["method"] == method].drop_duplicates("link").set_index("link")
     if axes is not None and axes.net is not net:
@@ -261,27 +306,48 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
         axes = None
     axes = axes or map_axes(net)
     fig, ax, segs = axes.fig, axes.ax, axes.segs
-    rates = g["rate_per_min"]
-    v = np.asarray([rates.get(lk.id, np.nan) for lk in net.links.values()], dtype=float)
+    ids = net.link_ids
+    v = g["rate_per_min"].reindex(ids).to_numpy(float)
+    e = pd.Series(_exposure(g), index=g.index).reindex(ids).to_numpy(float)
     seen = np.isfinite(v)
-    ax.add_collection(LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if not ok],
-                                     colors="0.6", linewidths=1.5, linestyles="dotted"))
-    vmax = float(np.quantile(v[seen], quantile)) if seen.any() else 1.0
-    vmax = vmax if vmax > 0 else max(float(np.max(v[seen], initial=0.0)), 1.0)
-    lc = LineCollection([sg for sg, ok in zip(segs, seen, strict=True) if ok],
-                        array=np.minimum(v[seen], vmax), cmap="viridis",
-                        linewidths=3 if len(net.links) <= 500 else 1.2)
+    sure = seen & reliable(np.nan_to_num(e, nan=0.0, posinf=np.inf))
+    faint = seen & ~sure
+    vmax = colour_top(est["rate_per_min"].to_numpy(float), _exposure(est), quantile)
+
+    def pick(mask: np.ndarray) -> list[np.ndarray]:
+        return [sg for sg, ok in zip(segs, mask, strict=True) if ok]
+
+    wide = 3 if len(net.links) <= 500 else 1.2
+    ax.add_collection(LineCollection(pick(~seen), colors="0.6", linewidths=1.5,
+                                     linestyles="dotted"))
+    lc_faint = LineCollection(pick(faint), array=np.minimum(v[faint], vmax), cmap="viridis",
+                              linewidths=max(wide / 2.5, 0.8), linestyles=(0, (2, 1.5)),
+                              alpha=0.35)
+    lc_faint.set_clim(0.0, vmax)
+    ax.add_collection(lc_faint)
+    lc = LineCollection(pick(sure), array=np.minimum(v[sure], vmax), cmap="viridis",
+                        linewidths=wide)
     lc.set_clim(0.0, vmax)
     ax.add_collection(lc)
-    high = seen & (v > vmax)
-    note = ""
+    high = sure & (v > vmax)
     if high.any():
-        mids = np.array([sg[len(sg) // 2] for sg, h in zip(segs, high, strict=True) if h])
+        mids = np.array([sg[len(sg) // 2] for sg in pick(high)])
         ax.plot(mids[:, 0], mids[:, 1], "^", color="tab:red", ms=4, ls="none")
-        note = (f"; ▲ {int(high.sum())} link(s) above the {quantile:.0%} quantile "
-                f"({vmax:.2g} ped/min)")
     fig.colorbar(lc, ax=ax, label=f"{method.replace('_', ' ')} rate (ped/min)", shrink=0.8,
-                 extend="max" if high.any() else "neither")
+                 extend="max" if (seen & (v > vmax)).any() else "neither")
+    mid = plt.get_cmap("viridis")(0.6)
+    handles = [Line2D([], [], color=mid, lw=wide,
+                      label=f"reliable: >= {RELIABLE_EXPOSURE_S:g} s of exposure "
+                      f"({int(sure.sum())})"),
+               Line2D([], [], color=mid, lw=max(wide / 2.5, 0.8), ls=(0, (2, 1.5)), alpha=0.35,
+                      label=f"{low_exposure_text()} ({int(faint.sum())})"),
+               Line2D([], [], color="0.6", lw=1.5, ls="dotted",
+                      label=f"not observed ({int((~seen).sum())})")]
+    if high.any():
+        handles.append(Line2D([], [], color="tab:red", marker="^", ls="none", ms=4,
+                              label=f"reliable, above the scale's top ({int(high.sum())})"))
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.08),
+              ncol=2, frameon=False)
     xy = np.array(list(net.nodes.values()), dtype=float).reshape(-1, 2)
     if len(net.nodes) <= MAX_NODE_LABELS:
         for n, (x, y) in net.nodes.items():
@@ -294,8 +360,8 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
                 color="tab:orange", alpha=0.4)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    ax.set_title("directed links drawn on their right-hand side; dotted: not observed" + note,
-                 fontsize=8)
+    ax.set_title(f"{scale_text(vmax, quantile)}\ndirected links drawn on the right-hand side "
+                 "of their direction", fontsize=8)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
@@ -324,7 +390,8 @@ def warm_up() -> None:
     ids = net.link_ids
     r = np.ones(len(ids))
     est = pd.concat([pd.DataFrame({"link": ids, "method": m, "rate_per_min": r * f,
-                                   "lower_per_min": r * lo, "upper_per_min": r * hi})
+                                   "lower_per_min": r * lo, "upper_per_min": r * hi,
+                                   "exposure_s": r * 600.0})
                      for m, f, lo, hi in (("moving_observer", 2.0, 1.0, 9.0),
                                           ("stationary_counter", 1.0, 0.5, 1.5),
                                           ("ground_truth", 1.0, np.nan, np.nan))],
