@@ -16,10 +16,13 @@ its estimated arrival rate, with
 The same page, fed by server-sent events instead of embedded estimates, is the live view of
 :mod:`campus_scenario.live_server` (:func:`live_page`).
 
-Colour scale (an assumption of this view, stated in the page's legend): viridis from 0 to the
-:data:`CLIP_QUANTILE` quantile of every finite whole-window rate of every method, so that one
-link with a huge rate from a few seconds of exposure does not flatten the rest; rates above it
-are drawn in the top colour. One scale for all methods and times, so colours compare.
+Colour scale and certainty (the rule of :mod:`campus_scenario.certainty`, shared with
+``map.png`` and stated in the page's legend): viridis from 0 to the :data:`CLIP_QUANTILE`
+quantile of the reliable whole-window rates (at least
+:data:`observer.rows.RELIABLE_EXPOSURE_S` of exposure) of every method; rates above it are
+drawn in the top colour. One scale for all methods and times, so colours compare. An estimate
+with less exposure (a whole-window row or a profile window) is drawn thin, dashed and faded,
+and its tooltip says it is not reliable.
 
 Numbers in the page: whole-window estimates at full precision; profile values rounded to
 :data:`PROFILE_DECIMALS` decimals (ped/min, s); coordinates to 1 cm.
@@ -36,6 +39,12 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from campus_scenario.certainty import (
+    COLOUR_QUANTILE,
+    RELIABLE_EXPOSURE_S,
+    colour_top,
+    low_exposure_text,
+)
 from observer.io import atomic_write
 from observer.poisson import poisson_rate_interval
 from sumo_net.errors import InputError
@@ -50,9 +59,9 @@ __all__ = ["CLIP_QUANTILE", "METHODS", "VIEW_FORMAT", "build_view_data", "colour
 VIEW_FORMAT = "campus-view/1"
 #: Methods in the order the page offers them.
 METHODS = ("moving_observer", "stationary_counter", "ground_truth")
-#: Quantile of all finite whole-window rates at which the colour scale is clipped (assumption:
-#: a robust top that ignores the few links whose short exposure gives extreme rates).
-CLIP_QUANTILE = 0.95
+#: Quantile of the reliable whole-window rates at which the colour scale is clipped
+#: (:data:`campus_scenario.certainty.COLOUR_QUANTILE`, the map's too).
+CLIP_QUANTILE = COLOUR_QUANTILE
 #: Entries of the colour table; the page bins rates into this many colours.
 COLOUR_STEPS = 64
 #: Spacing of the decimated shuttle trails (s): one pose per vehicle and second keeps a 1 h
@@ -305,9 +314,11 @@ def trails_payload(poses: pd.DataFrame, step_s: float = TRAIL_STEP_S, source: st
     return out
 
 
-def colour_scale(values: list[float | None] | np.ndarray, quantile: float = CLIP_QUANTILE
+def colour_scale(values: list[float | None] | np.ndarray, quantile: float = CLIP_QUANTILE,
+                 *, exposure_s: list[float | None] | np.ndarray | None = None
                  ) -> dict[str, Any]:
-    """The page's colour scale: viridis from 0 to the ``quantile`` of the finite values.
+    """The page's colour scale: viridis from 0 to
+    :func:`campus_scenario.certainty.colour_top` of the values.
 
     Parameters
     ----------
@@ -315,24 +326,29 @@ def colour_scale(values: list[float | None] | np.ndarray, quantile: float = CLIP
         Rates (ped/min); None/NaN ignored.
     quantile : float
         Clip quantile in (0, 1] (numpy's linear definition, the page uses the same).
+    exposure_s : array_like, optional
+        The rates' exposure (s): only reliable rates set the scale. Default: all are.
 
     Returns
     -------
     dict
-        ``vmax`` (ped/min; 1 when there is no positive finite value), ``quantile`` and ``lut``
-        (:data:`COLOUR_STEPS` ``#rrggbb`` strings from 0 to ``vmax``).
+        ``vmax`` (ped/min; 1 when there is no positive finite value), ``quantile``, ``lut``
+        (:data:`COLOUR_STEPS` ``#rrggbb`` strings from 0 to ``vmax``), ``min_exposure_s``
+        (the reliability rule, s) and ``low_exposure`` (the legend's words for it).
     """
     from matplotlib import colormaps
 
-    v = np.array([np.nan if x is None else x for x in values], dtype=float) \
-        if isinstance(values, list) else np.asarray(values, dtype=float)
-    v = v[np.isfinite(v)]
-    vmax = float(np.quantile(v, quantile)) if v.size else 0.0
-    if not vmax > 0:
-        vmax = float(v.max()) if v.size and v.max() > 0 else 1.0
+    def arr(x: Any) -> np.ndarray:
+        return (np.array([np.nan if e is None else e for e in x], dtype=float)
+                if isinstance(x, list) else np.asarray(x, dtype=float))
+
+    v = arr(values)
+    e = np.full(v.shape, np.inf) if exposure_s is None else arr(exposure_s)
+    vmax = colour_top(v, np.nan_to_num(e, nan=0.0), quantile)
     rgba = colormaps["viridis"](np.linspace(0.0, 1.0, COLOUR_STEPS))
     lut = ["#{:02x}{:02x}{:02x}".format(*(round(255 * c) for c in px[:3])) for px in rgba]
-    return {"vmax": vmax, "quantile": quantile, "lut": lut}
+    return {"vmax": vmax, "quantile": quantile, "lut": lut,
+            "min_exposure_s": RELIABLE_EXPOSURE_S, "low_exposure": low_exposure_text()}
 
 
 # -- whole page ----------------------------------------------------------------------------------
@@ -368,13 +384,14 @@ def build_view_data(net: PedestrianNetwork, estimates: pd.DataFrame, *,
     base = network_payload(net)
     link_ids = base["links"]["id"]
     methods = estimates_payload(estimates, link_ids)
-    allrates = [x for m in methods.values() for x in m["rate"] if x is not None]
+    allrates = [x for m in methods.values() for x in m["rate"]]
+    allexpo = [x for m in methods.values() for x in m["exposure_s"]]
     data: dict[str, Any] = {
         "format": VIEW_FORMAT, "title": title, "live": False, **base,
         "method_names": list(methods), "methods": methods,
         "confidence": confidence,
         "measurement_window_s": list(span) if span else None,
-        "colour": colour_scale(allrates),
+        "colour": colour_scale(allrates, exposure_s=allexpo),
         "profile": None, "trails": [],
     }
     if profile is not None and len(profile):
@@ -415,8 +432,8 @@ def live_page(net: PedestrianNetwork, title: str = "campus-mod live",
               quantile: float = CLIP_QUANTILE) -> str:
     """The live page: the network only; estimates arrive as server-sent events.
 
-    In live mode the colour scale is recomputed from each snapshot (0 to the ``quantile`` of
-    its finite rates), and the legend says so.
+    In live mode the colour scale is recomputed from each snapshot by the same rule (0 to the
+    ``quantile`` of its reliable rates), and the legend says so.
     """
     data: dict[str, Any] = {
         "format": VIEW_FORMAT, "title": title, "live": True, **network_payload(net),

@@ -58,17 +58,16 @@ def test_rate_figure_size_does_not_grow_with_the_network(tmp_path):
     est = _est(net)
     figures.plot_link_rates(est, tmp_path / "r.png")
     w, h = Image.open(tmp_path / "r.png").size
-    assert len(net.links) > 3000 and w < 4000 and h < 1000
+    # one row per shown link: bounded by MAX_RATE_LINKS rows, not by the 3,248 links
+    assert len(net.links) > 3000 and w < 2000 and h < 2000
     shown = figures.widest_links(est, figures.MAX_RATE_LINKS)
     width = (est[est.method == "moving_observer"].set_index("link").eval(
         "upper_per_min - lower_per_min"))
     assert set(shown) == set(width.sort_values(ascending=False).index[:figures.MAX_RATE_LINKS])
 
 
-def test_colour_scale_is_clipped_at_the_quantile(tmp_path, monkeypatch):
-    net = _net(4, spike=False)
-    est = _est(net)
-    seen = {}
+def _spy_colorbar(monkeypatch) -> dict:
+    seen: dict = {}
     real = figures._plt
 
     def spy():
@@ -84,10 +83,100 @@ def test_colour_scale_is_clipped_at_the_quantile(tmp_path, monkeypatch):
         return plt
 
     monkeypatch.setattr(figures, "_plt", spy)
+    return seen
+
+
+def _with_exposure(est: pd.DataFrame) -> pd.DataFrame:
+    """The outlier (moving observer, first link) seen for 2 s; every other row for 600 s."""
+    est = est.copy()
+    est["exposure_s"] = 600.0
+    est.loc[0, "exposure_s"] = 2.0
+    return est
+
+
+def test_colour_scale_is_the_quantile_of_the_reliable_rates(tmp_path, monkeypatch):
+    from campus_scenario.certainty import colour_top
+    from campus_scenario.view import colour_scale
+
+    net = _net(4, spike=False)
+    est = _with_exposure(_est(net))
+    seen = _spy_colorbar(monkeypatch)
     figures.plot_rate_map(net, est, tmp_path / "m.png")
-    mo = est[est.method == "moving_observer"].rate_per_min.to_numpy()
-    assert seen["clim"] == pytest.approx((0.0, np.quantile(mo, figures.COLOR_QUANTILE)))
-    assert seen["extend"] == "max" and seen["clim"][1] < 10.0
+    sure = est[est["exposure_s"] >= 60.0]
+    top = np.quantile(sure["rate_per_min"], figures.COLOR_QUANTILE)
+    assert seen["clim"] == pytest.approx((0.0, top))
+    # the 500 ped/min link seen for 2 s neither sets the scale nor counts as reliable
+    assert seen["clim"][1] < 3.0 and seen["extend"] == "max"
+    # the view computes its scale from the same rows by the same rule
+    assert colour_scale(est["rate_per_min"].tolist(),
+                        exposure_s=est["exposure_s"].tolist())["vmax"] == pytest.approx(top)
+    assert colour_top(est["rate_per_min"], est["exposure_s"]) == pytest.approx(top)
+
+
+def test_map_legend_states_the_exposure_rule_and_counts(tmp_path, monkeypatch):
+    net = _net(4, spike=False)
+    est = _with_exposure(_est(net))
+    est.loc[(est["method"] == "moving_observer") & (est["link"] == net.link_ids[1]),
+            ["rate_per_min", "exposure_s"]] = [np.nan, 0.0]
+    labels: list[str] = []
+    real = figures._plt
+
+    def spy():
+        plt = real()
+        orig = plt.Axes.legend
+
+        def legend(self, *a, **kw):
+            labels.extend(h.get_label() for h in kw.get("handles", []))
+            return orig(self, *a, **kw)
+
+        monkeypatch.setattr(plt.Axes, "legend", legend)
+        return plt
+
+    monkeypatch.setattr(figures, "_plt", spy)
+    figures.plot_rate_map(net, est, tmp_path / "m.png")
+    n = len(net.link_ids)
+    assert labels[:3] == [f"reliable: >= 60 s of exposure ({n - 2})",
+                          "faded: < 60 s of exposure (not reliable) (1)",
+                          "not observed (1)"]
+
+
+def test_rate_figure_marks_unobserved_and_low_exposure_links(tmp_path, monkeypatch):
+    net = _net(3, spike=False)
+    est = _with_exposure(_est(net))
+    est.loc[(est["method"] == "moving_observer") & (est["link"] == net.link_ids[1]),
+            ["rate_per_min", "lower_per_min", "upper_per_min", "exposure_s"]] = [
+                np.nan, np.nan, np.nan, 0.0]
+    labels: list[str] = []
+    real = figures._plt
+
+    def spy():
+        plt = real()
+        orig = plt.Axes.legend
+
+        def legend(self, *a, **kw):
+            out = orig(self, *a, **kw)
+            labels.extend(t.get_text() for t in out.get_texts())
+            return out
+
+        monkeypatch.setattr(plt.Axes, "legend", legend)
+        return plt
+
+    monkeypatch.setattr(figures, "_plt", spy)
+    figures.plot_link_rates(est, tmp_path / "r.png")
+    assert "moving observer: not observed" in labels
+    assert "moving observer, faded: < 60 s of exposure (not reliable)" in labels
+
+
+def test_rate_figure_is_readable_at_74_links(tmp_path):
+    from PIL import Image
+
+    net = _net(6, spike=False)  # 6 x 6 grid: 120 directed links; the first 74 drawn
+    est = _est(net)
+    keep = net.link_ids[:74]
+    figures.plot_link_rates(est[est["link"].isin(keep)], tmp_path / "r.png")
+    w, h = Image.open(tmp_path / "r.png").size
+    # one row per link at 130 dpi: >= 20 px per label row, the figure taller than wide
+    assert h / 74 >= 20 and w <= 1100
 
 
 def test_a_failing_figure_only_warns(tmp_path, monkeypatch):

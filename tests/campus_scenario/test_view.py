@@ -282,6 +282,32 @@ def test_page_loads_without_errors_and_draws_every_link(run_dir, estimates, page
 
 @pytest.mark.sumo
 @pytest.mark.slow
+def test_legend_states_the_exposure_rule_and_low_exposure_links_are_drawn_apart(
+        run_dir, estimates, page):
+    from campus_scenario.certainty import colour_top
+
+    page.open((run_dir / "view.html").as_uri())
+    legend = page.js("campusView.legendText()")
+    assert "Reliable: >= 60 s of exposure" in legend
+    assert "faded: < 60 s of exposure (not reliable)" in legend
+    assert "reliable whole-window rates, all methods" in legend
+    # the scale is the map's: the 95% quantile of the reliable rates of all methods
+    assert page.js("campusView.vmax()") == pytest.approx(
+        colour_top(estimates["rate_per_min"], estimates["exposure_s"]))
+    mo = estimates[estimates["method"] == "moving_observer"].set_index("link")
+    low = mo[mo["rate_per_min"].notna() & ~mo["reliable"]]
+    assert len(low) > 0  # a 600 s run sees some links only briefly
+    assert page.js("campusView.fadedCount") == len(low)
+    flags = page.js("ids => ids.map(id => campusView.linkFaded(id))", list(mo.index))
+    assert flags == [bool(r and e < 60.0) for r, e in
+                     zip(mo["rate_per_min"].notna(), mo["exposure_s"], strict=True)]
+    tip = page.hover(low.index[0])
+    assert "not reliable: < 60 s of exposure" in tip
+    assert page.errors == []
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
 def test_hovering_a_link_shows_its_interval_count_and_exposure(run_dir, estimates, page):
     page.open((run_dir / "view.html").as_uri())
     for method in ("moving_observer", "stationary_counter"):
@@ -316,16 +342,24 @@ def test_time_slider_recolours_links_from_the_profile(run_dir, page, tmp_path):
     est = pd.read_csv(run_dir / "estimates.csv", dtype={"link": str})
     mo = est[est["method"] == "moving_observer"].set_index("link")["rate_per_min"]
     ids = list(mo.index)
+    faded = "ids => ids.map(id => campusView.linkFaded(id))"
+    faded_whole = page.js(faded, ids)
     assert whole == [_expected_colour(mo[i], vmax, lut) for i in ids]
     k = 1  # the first profile time: its window holds only the first part of the run
     page.js("k => campusView.setTime(k)", k)
     at = page.js("campusView.linkColours()")
     p = prof[prof["time_s"] == times[k - 1]].set_index("link")["rate_per_min"]
     assert at == [_expected_colour(round(p[i], 4), vmax, lut) for i in ids]
+    # a profile window with less than 60 s of exposure is faded like a whole-window row
+    pe = prof[prof["time_s"] == times[k - 1]].set_index("link")["exposure_s"]
+    faded_at = page.js(faded, ids)
+    assert faded_at == [bool(np.isfinite(p[i]) and pe[i] < 60.0) for i in ids]
     changed = [i for i, (a, b) in enumerate(zip(whole, at, strict=True))
-               if a is not None and b is not None and a != b]
-    assert changed, "the slider changed no colour"
-    # the canvas shows it: a pixel on the link's centre line has the link's colour
+               if a is not None and b is not None and a != b
+               and not faded_whole[i] and not faded_at[i]]
+    assert changed, "the slider changed no colour of a reliable link"
+    # the canvas shows it: a pixel on the link's centre line has the link's colour (a
+    # reliable link is drawn opaque)
     link = ids[changed[0]]
     assert np.abs(np.subtract(page.pixel(link), _rgb(at[changed[0]]))).max() <= 2
     page.js("campusView.setTime(0)")
