@@ -1,7 +1,10 @@
 """The ``campus-mod`` command line.
 
 Every subcommand exits 0 on success and 2 on bad input, with one line on stderr that names
-the file, the field and what was expected (:class:`sumo_net.errors.InputError`).
+the file, the field and what was expected (:class:`sumo_net.errors.InputError`);
+:data:`EXIT_NOTHING_OBSERVED` when a run or an estimate observed no link (its outputs are
+written). Every ``--help`` shows each option's default. A standard output closed by its
+reader (``campus-mod net info ... | head``) ends the command quietly with status 0.
 Handlers are imported lazily so that ``campus-mod --help`` stays fast.
 """
 
@@ -10,6 +13,7 @@ from __future__ import annotations
 import argparse
 import gc
 import math
+import os
 import sys
 import typing
 from collections.abc import Sequence
@@ -31,6 +35,57 @@ def _user_errors() -> tuple[type[Exception], ...]:
 
 
 USER_ERRORS = _user_errors()
+
+#: Exit status of a run or an estimate that observed no link: its outputs are written (every
+#: moving-observer rate empty) and one line on stderr says so.
+EXIT_NOTHING_OBSERVED = 3
+
+#: The SUMO distributions installed as one set (pyproject pins them to one version).
+SUMO_PACKAGES = ("eclipse-sumo", "libsumo", "sumolib", "sumo-data")
+
+
+def version_text() -> str:
+    """``campus-mod --version``: the package's version and the SUMO distributions'."""
+    from importlib import metadata
+
+    def v(name: str) -> str:
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+
+    sumo = ", ".join(f"{name} {v(name)}" for name in SUMO_PACKAGES)
+    return f"campus-mod {v('campus-mod')} (Python {sys.version.split()[0]}; SUMO: {sumo})"
+
+
+class _Version(argparse.Action):
+    """``--version``: computed only when asked (reading the distributions' metadata)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS,
+                 help="print the package's and SUMO's versions and exit"):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit(0)
+
+
+class _Formatter(argparse.HelpFormatter):
+    """Help that shows every option's default: ``(default: X)`` is appended where the help
+    does not already say it; options whose default lives elsewhere (the scenario file, the
+    study) say so in their own help."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        d = action.default
+        if ("default" in text or d is None or d is False or d is argparse.SUPPRESS
+                or action.option_strings == [] or action.nargs == 0):
+            return text
+        return f"{text} (default: %(default)s)"
+
+
+class _RawFormatter(_Formatter, argparse.RawDescriptionHelpFormatter):
+    """:class:`_Formatter` that keeps the description's line breaks."""
 
 
 def _positive_float(text: str) -> float:
@@ -130,6 +185,15 @@ def _cmd_net_import(args: argparse.Namespace) -> int:
     return net_import_command(args)
 
 
+def _study_runs() -> str:
+    """``network 100, visits 100, ...``: each study's default number of runs, read from its
+    module only when ``experiment --help`` is built (the studies' modules are then imported;
+    other commands do not pay for it)."""
+    from campus_scenario.experiments.core import get_experiment
+
+    return ", ".join(f"{name} {get_experiment(name).default_runs}" for name in STUDIES)
+
+
 def _choices_help(what: str, registry: Registry) -> str:
     """``--help`` text listing a registry's names with their summaries (registration order),
     so a registered component shows up with no edit here."""
@@ -139,7 +203,12 @@ def _choices_help(what: str, registry: Registry) -> str:
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with the project's error contract: one line on stderr, exit 2."""
+    """argparse with the project's error contract (one line on stderr, exit 2) and help that
+    shows the defaults (:class:`_Formatter`), for the subcommands too."""
+
+    def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
+        kwargs.setdefault("formatter_class", _Formatter)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> typing.NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
@@ -152,33 +221,44 @@ def build_parser() -> argparse.ArgumentParser:
         description="Pedestrian arrival-rate estimation from campus shuttle sensors "
         "(SUMO co-simulation of the moving-observer method).",
     )
+    p.add_argument("--version", action=_Version)
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     r = sub.add_parser("run", help="simulate a scenario and estimate every link's arrival rate",
                        description="Simulate a campus scenario headless with libsumo and write "
                        "estimates.csv (moving observer, stationary counter, ground truth).")
-    r.add_argument("scenario", nargs="?", help="scenario TOML (default: the shipped campus study)")
-    r.add_argument("--net", help="SUMO .net.xml to use instead of the scenario's map")
-    r.add_argument("--duration", type=_positive_float, metavar="S", help="simulated seconds")
-    r.add_argument("--seed", type=_seed, help="root random seed (integer >= 0)")
+    r.add_argument("scenario", nargs="?", help="scenario TOML (default: the shipped campus study, "
+                   "campus_scenario/scenarios/default.toml)")
+    r.add_argument("--net", help="SUMO .net.xml to use instead of the scenario's map "
+                   "(default: the scenario's map; shipped: campus)")
+    r.add_argument("--duration", type=_positive_float, metavar="S",
+                   help="simulated seconds after the warm-up (default: the scenario's "
+                   "duration_s; shipped: 3600)")
+    r.add_argument("--seed", type=_seed, help="root random seed, an integer >= 0 (default: the "
+                   "scenario's seed; shipped: 1)")
     r.add_argument("--perception", choices=list(PERCEPTIONS.names()),
-                   help=_choices_help("perception model", PERCEPTIONS))
-    r.add_argument("--vehicles", type=_positive_int, metavar="K", help="number of shuttles")
+                   help=_choices_help("perception model", PERCEPTIONS)
+                   + " (default: the scenario's perception.mode; shipped: oracle)")
+    r.add_argument("--vehicles", type=_positive_int, metavar="K",
+                   help="number of shuttles (default: the scenario's shuttle.count; shipped: 1)")
     r.add_argument("--policy", choices=list(POLICIES.names()),
-                   help=_choices_help("shuttle routing", POLICIES))
+                   help=_choices_help("shuttle routing", POLICIES)
+                   + " (default: the scenario's shuttle.policy; shipped: least_visited)")
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
-                   help="width_gain: links to plan ahead (1..8, default 3)")
-    r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+                   help="width_gain: links to plan ahead, 1..8 (default: the scenario's "
+                   "shuttle.lookahead_links; shipped: 3)")
+    r.add_argument("--out", default="out", metavar="DIR", help="output directory")
     from campus_scenario.writers import WRITERS
 
     r.add_argument("--writers", metavar="NAME,...",
                    help="output writers to use instead of the scenario's [output] writers "
-                   f"(comma-separated; known: {', '.join(WRITERS.names())})")
+                   f"(comma-separated; known: {', '.join(WRITERS.names())}; default: the "
+                   "scenario's [output] writers)")
     r.add_argument("--quiet", action="store_true", help="no progress bar or table")
     r.add_argument("--live", action="store_true",
                    help="serve a live map of the estimates on localhost while simulating")
     r.add_argument("--port", type=_port, default=8765, metavar="N",
-                   help="--live: the localhost port (default 8765; 0: any free port)")
+                   help="--live: the localhost port (0: any free port)")
     r.add_argument("--check", action="store_true",
                    help="validate the scenario, map and output folder; simulate nothing")
     r.set_defaults(handler=_cmd_run)
@@ -197,7 +277,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--confidence", type=float, default=0.9, help="confidence level (0-1)")
     e.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
     e.add_argument("--obs-rate-hz", type=_positive_float, default=2.0,
-                   help="observation instants per second (default 2)")
+                   help="observation instants per second")
     from observer.estimate_command import add_estimator_arguments
 
     add_estimator_arguments(e)
@@ -215,11 +295,16 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--scenario", metavar="SCENARIO.toml",
                    help="the world to study (default: the shipped campus scenario), e.g. "
                    "campus_scenario/scenarios/realistic.toml")
-    x.add_argument("--runs", type=_positive_int, help="Monte Carlo runs")
-    x.add_argument("--workers", type=_positive_int, help="local worker processes")
-    x.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler address")
+    x.add_argument("--runs", type=_positive_int,
+                   help="Monte Carlo runs (default: the study's own: " + _study_runs()
+                   + "; with --quick at most 3)")
+    x.add_argument("--workers", type=_positive_int,
+                   help="local worker processes (default: one per CPU)")
+    x.add_argument("--scheduler", metavar="ADDRESS",
+                   help="dask.distributed scheduler address (default: none, local processes)")
     x.add_argument("--quick", action="store_true", help="CI-sized runs and durations")
-    x.add_argument("--out", metavar="DIR", help="output directory")
+    x.add_argument("--out", metavar="DIR",
+                   help="output directory (default: experiments/NAME[-SCENARIO][-quick])")
     x.set_defaults(handler=_cmd_experiment)
 
     v = sub.add_parser("view", help="an offline HTML map of a run's estimates",
@@ -248,16 +333,18 @@ def build_parser() -> argparse.ArgumentParser:
 
     nm = nsub.add_parser(
         "import", help="a map (OpenStreetMap, ...) -> pedestrian .net.xml + buildings",
-        description=import_description(), formatter_class=argparse.RawDescriptionHelpFormatter)
+        description=import_description(), formatter_class=_RawFormatter)
     nm.add_argument("map", nargs="+", metavar="MAP",
                     help=f"map file(s) of one source ({', '.join(MAP_SOURCES.names())}), "
                     "e.g. MAP.osm, MAP.osm.gz, MAP.osm.pbf")
-    nm.add_argument("--bbox", metavar="W,S,E,N", help="crop to this box (degrees)")
+    nm.add_argument("--bbox", metavar="W,S,E,N",
+                    help="crop to this box (degrees; default: the whole map)")
     nm.add_argument("-o", "--output", required=True, metavar="DIR|FILE.net.xml")
-    nm.add_argument("--node-rule", choices=["auto", "junctions", "decisions"])
+    nm.add_argument("--node-rule", choices=["auto", "junctions", "decisions"],
+                    help="which junctions are nodes (default: auto, decisions for OSM imports)")
     nm.set_defaults(handler=_cmd_net_import)
     ni.add_argument("--node-rule", choices=["auto", "junctions", "decisions"],
-                    help="which junctions are nodes (default auto: decisions for OSM imports)")
+                    help="which junctions are nodes (default: auto, decisions for OSM imports)")
     return p
 
 
@@ -272,18 +359,39 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     as_script = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["run"]:
-        # a run records SIGINT/SIGTERM/SIGHUP from its first moment (even while the modules it
-        # needs are still being imported) and ends cleanly at the next simulation step
-        from campus_scenario.signals import graceful_stop
+    try:
+        try:
+            if argv[:1] == ["run"]:
+                # a run records SIGINT/SIGTERM/SIGHUP from its first moment (even while the
+                # modules it needs are still being imported) and ends cleanly at the next step
+                from campus_scenario.signals import graceful_stop
 
-        with graceful_stop() as stop:
-            rc = _dispatch(argv, stop=stop)
-    else:
-        rc = _dispatch(argv)
+                with graceful_stop() as stop:
+                    rc = _dispatch(argv, stop=stop)
+            else:
+                rc = _dispatch(argv)
+        except SystemExit:  # --help, --version: what they printed is flushed here
+            sys.stdout.flush()
+            raise
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # the reader closed stdout (`| head`): what it wanted it has; nothing more to say
+        _drop_stdout()
+        rc = 0
     if as_script:
         gc.freeze()
     return rc
+
+
+def _drop_stdout() -> None:
+    """Point stdout at /dev/null, so that the interpreter's last flush at exit cannot fail
+    again on the closed pipe."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout is no file (a test's capture): nothing to flush
+        pass
 
 
 def _dispatch(argv: list[str], **extra: object) -> int:

@@ -97,8 +97,10 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
 
 def _versions() -> dict[str, str]:
     out = {"python": platform.python_version()}
-    for pkg in ("campus-mod", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy",
-                "pandas", "shapely", "networkx"):
+    from campus_scenario.cli import SUMO_PACKAGES
+
+    for pkg in ("campus-mod", *SUMO_PACKAGES, "numpy", "scipy", "pandas", "shapely",
+                "networkx"):
         try:
             out[pkg] = metadata.version(pkg)
         except metadata.PackageNotFoundError:  # pragma: no cover

@@ -40,7 +40,8 @@ def add_estimator_arguments(parser: argparse.ArgumentParser) -> None:
                         help="detection calibration of the tracks' perception (e.g. 214/237, "
                         "or a fusion run's detection.csv, binned by stretch length): rates "
                         "divided by the detection probability, intervals widened for its "
-                        "uncertainty; estimates.csv also keeps the uncorrected columns")
+                        "uncertainty; estimates.csv also keeps the uncorrected columns "
+                        "(default: none, rates as counted)")
     parser.add_argument("--legacy", action="store_true",
                         help="the estimator's rules before per-link speeds, groups and "
                         "per-link bands (pooled, garwood, no groups, network band)")

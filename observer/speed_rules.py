@@ -78,8 +78,9 @@ class SpeedRule(Protocol):
 #: speed_average name -> rule class (instantiated without arguments)
 SPEED_RULES: Registry[type[SpeedRule]] = Registry("exposure speed rule", group="speed_rules")
 SPEED_RULES.register("link", "observer.exposure:LinkSpeed",
-                     summary="each link's own snapshot mean speed over the whole log, shrunk "
-                     "toward the pooled one by its credibility (default)")
+                     summary="each link's own snapshot mean speed over the whole log (with "
+                     "speed_credibility_k > 0 or none, shrunk toward the pooled one; by "
+                     "default 0, not shrunk) (default)")
 SPEED_RULES.register("pooled", "observer.exposure:PooledSpeed",
                      summary="one arithmetic mean of every snapshot speed")
 SPEED_RULES.register("paper", "observer.exposure:PaperSpeed",
