@@ -22,6 +22,7 @@ from campus_core import Registry
 from campus_scenario.experiments.studies import STUDIES
 from campus_scenario.perceptions import PERCEPTIONS
 from campus_scenario.policies import POLICIES
+from observer.estimate_command import EXIT_NOTHING_OBSERVED
 from sumo_net.errors import InputError
 
 
@@ -36,9 +37,9 @@ def _user_errors() -> tuple[type[Exception], ...]:
 
 USER_ERRORS = _user_errors()
 
-#: Exit status of a run or an estimate that observed no link: its outputs are written (every
-#: moving-observer rate empty) and one line on stderr says so.
-EXIT_NOTHING_OBSERVED = 3
+__all__ = ["EXIT_NOTHING_OBSERVED", "SUMO_PACKAGES", "USER_ERRORS", "build_parser", "main",
+           "version_text"]
+
 
 #: The SUMO distributions installed as one set (pyproject pins them to one version).
 SUMO_PACKAGES = ("eclipse-sumo", "libsumo", "sumolib", "sumo-data")

@@ -47,6 +47,7 @@ import pandas as pd
 import shapely
 
 from campus_scenario.accuracy import estimate_stats
+from campus_scenario.budget import check_budget, check_shuttle_count
 from campus_scenario.config import OutputConfig, ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
@@ -56,6 +57,7 @@ from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
 from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
+from observer.estimate_command import EXIT_NOTHING_OBSERVED, nothing_observed
 from observer.rows import RELIABLE_EXPOSURE_S, UNCORRECTED_COLUMNS, reliable
 from sumo_net import stepper
 from sumo_net.net_reader import load_network
@@ -120,7 +122,8 @@ def make_writers(output: OutputConfig, figures: bool | None = None) -> list[Outp
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None, stop: StopRequest | None = None,
                  shown_as: Path | None = None, live_port: int | None = None,
-                 writers: Sequence[OutputWriter] | None = None) -> RunOutput:
+                 writers: Sequence[OutputWriter] | None = None,
+                 net: PedestrianNetwork | None = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -146,8 +149,10 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     writers : sequence of OutputWriter, optional
         The run's output writers, in the order they write (default: those of
         ``cfg.output``, :func:`make_writers`).
+    net : PedestrianNetwork, optional
+        The scenario's network, already loaded (default: loaded from ``cfg.map``).
     """
-    net = load_network(cfg.map_path(base))
+    net = load_network(cfg.map_path(base)) if net is None else net
     out.mkdir(parents=True, exist_ok=True)
     writers = list(make_writers(cfg.output, figures) if writers is None else writers)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
@@ -442,12 +447,22 @@ def format_table(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
-    """``run --check``: validate the scenario, its map, demand and the output folder, and
-    say what would run, without simulating or writing anything."""
-    check_target(out)
+def preflight(cfg: ScenarioConfig, base: Path) -> tuple[PedestrianNetwork, list]:
+    """Everything a run checks before any work: the shuttles' limit, the map, the scenario
+    (:func:`campus_scenario.cosim.check_scenario`) and the resource budget
+    (:func:`campus_scenario.budget.check_budget`); the network and the walkers' routes."""
+    check_shuttle_count(cfg)
     net = load_network(cfg.map_path(base))
-    _, routes = check_scenario(cfg, net)
+    resolved, routes = check_scenario(cfg, net)
+    check_budget(resolved, net, routes)
+    return net, routes
+
+
+def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
+    """``run --check``: validate the scenario, its map, demand, resource budget and the
+    output folder, and say what would run, without simulating or writing anything."""
+    check_target(out)
+    net, routes = preflight(cfg, base)
     print(f"{cfg.name}: valid; {len(net.links)} links, {len(routes)} walker routes, "
           f"{cfg.shuttle.count} shuttle(s) ({cfg.shuttle.policy}), {cfg.perception.mode} "
           f"perception, {cfg.warmup_s:g} s warm-up + {cfg.duration_s:g} s; outputs to {out}/")
@@ -469,9 +484,12 @@ def run_command(args: argparse.Namespace) -> int:
         out = Path(args.out)
         if getattr(args, "check", False):
             return check_command(cfg, base, out)
+        check_target(out)
+        net, _ = preflight(cfg, base)
         with output_folder(out) as tmp:
             res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out,
-                               live_port=args.port if getattr(args, "live", False) else None)
+                               live_port=args.port if getattr(args, "live", False) else None,
+                               net=net)
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")
@@ -484,5 +502,10 @@ def run_command(args: argparse.Namespace) -> int:
               f"{cfg.duration_s:.0f} s; wrote what exists to {out}/ (summary.json: "
               "completed = false); rerun to simulate the whole duration", file=sys.stderr)
         return stop.exit_code or 130
+    if nothing_observed(res.estimates):
+        print(f"campus-mod: the moving observer observed no link in {res.sim.measured_s:.0f} s "
+              f"(every moving_observer rate in {out}/estimates.csv is empty; the counters and "
+              f"ground truth are written; exit {EXIT_NOTHING_OBSERVED})", file=sys.stderr)
+        return EXIT_NOTHING_OBSERVED
     return 0
 

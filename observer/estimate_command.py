@@ -14,6 +14,36 @@ from observer.errors import ObserverInputError
 from observer.interval_rules import INTERVAL_RULES
 from observer.speed_rules import SPEED_RULES
 
+#: Exit status of a run or an estimate whose moving observer observed no link: the outputs are
+#: written (every moving-observer rate empty) and one line on stderr says so.
+EXIT_NOTHING_OBSERVED = 3
+
+
+def check_out_dir(out: Path) -> Path:
+    """``--out``: a folder or nothing yet, under a parent that exists or can be made; one
+    clear error otherwise (checked before any log is read).
+
+    Raises
+    ------
+    ObserverInputError
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ObserverInputError(f"{out}: exists and is not a folder (expected an output "
+                                 "folder for --out)")
+    for p in out.resolve().parents:
+        if p.exists():
+            if not p.is_dir():
+                raise ObserverInputError(f"{out}: {p} is a file, not a folder (--out)")
+            break
+    return out
+
+
+def nothing_observed(estimates) -> bool:
+    """Whether the moving observer saw no link at all (every exposure 0)."""
+    mo = estimates[estimates["method"] == "moving_observer"]
+    return not bool((mo["exposure_s"].to_numpy(float) > 0).any())
+
 
 def _choices_help(registry: Registry, default: str) -> str:
     """``default D; NAME = SUMMARY, ...`` of every registered rule (``%`` escaped for
@@ -73,7 +103,9 @@ def run_estimate(args: argparse.Namespace) -> int:
     """Handler of ``campus-mod estimate``; returns the exit status.
 
     Bad logs or config (:class:`ObserverInputError`) give one line on stderr and status 2;
-    a bad network (the network reader's own error) is left to the caller.
+    a bad network (the network reader's own error) is left to the caller. Logs that let the
+    moving observer see no link write the outputs, say so in one line and return
+    :data:`EXIT_NOTHING_OBSERVED`.
     """
     try:
         return _run(args)
@@ -92,6 +124,7 @@ def _run(args: argparse.Namespace) -> int:
 
     cfg = config_from_args(args)
     quiet = bool(getattr(args, "quiet", False))
+    out = check_out_dir(Path(getattr(args, "out", "out") or "out"))
     t0 = time.perf_counter()
     net = load_network(args.net, getattr(args, "poly", None))
     tracks = read_table(args.tracks)
@@ -100,7 +133,6 @@ def _run(args: argparse.Namespace) -> int:
                              poses_name=str(args.poses))
     for note in res.notes:
         print(f"campus-mod: note: {note}", file=sys.stderr)
-    out = Path(getattr(args, "out", "out") or "out")
     write_estimates_csv(res.estimates, out / "estimates.csv")
     write_observations_csv(res.observations, out / "observations.csv")
     write_profile_csv(res.profile, out / "profile.csv")
@@ -115,4 +147,9 @@ def _run(args: argparse.Namespace) -> int:
               + (f"rates corrected for detection {cfg.detection.describe()}; "
                  if cfg.detection is not None else "") +
               f"wrote {out}/estimates.csv, observations.csv, profile.csv")
+    if nothing_observed(res.estimates):
+        print(f"campus-mod: the logs let the moving observer observe no link (no track point "
+              f"inside the sensing region on a link); {out}/estimates.csv has every rate empty "
+              f"(exit {EXIT_NOTHING_OBSERVED})", file=sys.stderr)
+        return EXIT_NOTHING_OBSERVED
     return 0

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import pandas as pd
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
@@ -93,8 +94,14 @@ def test_estimate_ends_in_0_or_one_line_and_2(tmp_path_factory, cli, tracks: byt
                     "--poses", str(tmp / "p.csv"), "--no-figures", "--quiet",
                     "--out", str(tmp / "out")])
     event(f"exit {rc}")
-    assert rc in (0, 2), (rc, text)
+    assert rc in (0, 2, 3), (rc, text)
     assert "Traceback" not in text
     if rc == 2:
         assert text.count("\n") == 1 and text.startswith("campus-mod"), text
         assert not (tmp / "out" / "estimates.csv").exists()
+    if rc == 3:  # nothing observed: the outputs written, one line says so
+        lines = text.strip().splitlines()  # notes on the logs, then the one line
+        assert "observe no link" in lines[-1] and "observe no link" not in lines[-2:-1], text
+        assert all(line.startswith("campus-mod") for line in lines), text
+        est = pd.read_csv(tmp / "out" / "estimates.csv")
+        assert (est["exposure_s"] == 0).all()
