@@ -40,6 +40,22 @@ estimator's defaults then: pooled exposure speed, Garwood intervals); rerun them
 """
 
 
+def glossary(text: str) -> str:
+    """One explanation of every study column the document's tables use (the sections'
+    own ``**Columns**`` blocks are left out of the document); older sections print an
+    undefined value as ``nan``, newer ones as ``n/a``."""
+    from campus_scenario.experiments.base import column_notes
+
+    notes = column_notes(text)
+    return notes.replace("- `n/a`: ", "- `n/a` (`nan` in older sections): ") + "\n" if notes \
+        else ""
+
+
+#: A section's own column notes (:func:`campus_scenario.experiments.base.column_notes`), up
+#: to the next heading or the end.
+_NOTES = re.compile(r"\n\*\*Columns\*\* \(a link-run.*?(?=\n## |\Z)", re.S)
+
+
 def _sections(text: str) -> dict[str, str]:
     """An existing results document's sections by experiment folder name."""
     out: dict[str, str] = {}
@@ -77,6 +93,10 @@ def build(experiments: Path, out: Path) -> Path:
             shutil.copyfile(png, figdir / name / png.name)
             text = text.replace(f"]({png.name})", f"](figures/{name}/{png.name})")
         parts.append(text.strip() + "\n")
+    parts = [_NOTES.sub("", p).rstrip() + "\n" for p in parts]
+    notes = glossary("\n".join(parts[1:]))
+    if notes:
+        parts.insert(1, notes)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(parts))
     return out

@@ -397,6 +397,25 @@ def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str
     }
 
 
+def shuttle_line(sn: dict[str, Any]) -> str:
+    """The table's shuttle line from summary.json's ``shuttle_network``: what it drove and
+    what the moving observer saw, each subset named only where it differs from all links."""
+    links = sn["links"]
+    parts = [f"the moving observer saw {sn['observed_links']} of the {links} walking links"]
+    if sn["drivable_links"] == 0:
+        parts.append("the shuttle drives along none of them")
+    elif sn["drivable_links"] != links:
+        parts.append(f"{sn['observed_drivable_links']} of the {sn['drivable_links']} the "
+                     "shuttle drives along")
+    if sn["links_in_reach"] not in (links, sn["drivable_links"]):
+        parts.append(f"{sn['observed_links_in_reach']} of the {sn['links_in_reach']} within "
+                     f"{sn['reach_m']:g} m of its roads")
+    if sn["drivable_links"] == links and sn["links_in_reach"] == links:
+        parts[0] += " (the shuttle can drive along every one)"
+    return (f"shuttle (SUMO vClass {sn['vclass']}): drove {sn['drive_links_driven']} of its "
+            f"{sn['drive_links']} drive links; " + "; ".join(parts))
+
+
 def format_table(summary: dict[str, Any]) -> str:
     """Headline numbers as a small text table (stdout)."""
     m = summary["metrics"]
@@ -422,12 +441,7 @@ def format_table(summary: dict[str, Any]) -> str:
                  f"{gt['realised_rate_per_min']:.3f} (entries counted / measured time)")
     sn = summary.get("shuttle_network")
     if sn:
-        lines.append(f"shuttle ({sn['vclass']}): drove {sn['drive_links_driven']} of "
-                     f"{sn['drive_links']} drive links; observed {sn['observed_drivable_links']} "
-                     f"of {sn['drivable_links']} links it drives along, "
-                     f"{sn['observed_links_in_reach']} of {sn['links_in_reach']} within "
-                     f"{sn['reach_m']:g} m of its roads, {sn['observed_links']} of "
-                     f"{sn['links']} links")
+        lines.append(shuttle_line(sn))
     det = summary.get("detection") or {}
     if det.get("applied"):
         a = det["applied"]

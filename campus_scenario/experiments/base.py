@@ -268,12 +268,78 @@ def _length_ratio(g: pd.DataFrame) -> float:
         else float("nan")
 
 
+#: What a study table's columns mean (units in the names: ``_per_min`` ped/min, ``_s``
+#: seconds, ``_m`` metres, ``_mps`` m/s); :func:`column_notes` lists those a summary uses.
+#: A *link-run* is one link in one run.
+COLUMNS: dict[str, str] = {
+    "method": "the estimator: `moving_observer (RULE)` with its exposure-speed rule (`link`, "
+    "the default: each link's own walking speed; `pooled`; `paper`), or `stationary_counter` "
+    "(SUMO's E1 loops)",
+    "link_runs": "link-runs with an estimate",
+    "missing": "link-runs without one: the moving observer never saw that link in that run "
+    "(exposure 0); they are left out of every other column",
+    "mean_estimate_per_min": "mean estimated rate (ped/min)",
+    "bias_per_min": "mean of estimate - truth (ped/min)",
+    "mean_ratio": "mean of estimate / truth over link-runs (unweighted: a link seen for "
+    "seconds weighs as much as one seen for an hour)",
+    "ratio_se": "standard error of `mean_ratio` over link-runs",
+    "pooled_ratio": "sum of counts (over p where a detection calibration corrects them) / sum "
+    "of truth x exposure: the exposure-weighted estimate / truth",
+    "length_ratio": "estimate / truth weighted by each link-run's observed length (m), a "
+    "weight the estimated speed does not set; n/a for the stationary counter, which observes "
+    "no stretch",
+    "rmse_per_min": "root mean square of estimate - truth (ped/min)",
+    "coverage_90": "fraction of link-runs whose 90% interval holds the true rate (0.90 is "
+    "the nominal level)",
+    "mean_ci_width_per_min": "mean width of the 90% interval (ped/min)",
+    "link_pace_mps": "the link's mean walking pace (m/s)",
+    "group_heavy": "True: the link's share of walkers in groups is above the median over "
+    "link-runs",
+    "traversals_set": "traversals of the link the shuttle was set to make",
+    "rate": "the link's configured arrival rate (ped/min)",
+    "vehicles": "shuttles in the fleet",
+    "policy": "the shuttles' routing policy",
+    "runs": "runs in the row",
+    "runs_reaching_target": "runs in which every link's interval got narrower than the target",
+    "median_min_to_target": "median minutes until then (n/a: no run reached it)",
+    "pooled_ratio_end": "`pooled_ratio` at the end of the run",
+    "coverage_end": "`coverage_90` at the end of the run",
+}
+for _m in (15, 30, 60):
+    COLUMNS[f"max_width_{_m}min"] = (f"the widest interval over the links after {_m} min "
+                                     "(ped/min; median over runs)")
+    COLUMNS[f"mean_width_{_m}min"] = f"mean interval width after {_m} min (ped/min)"
+    COLUMNS[f"unobserved_{_m}min"] = f"links not yet observed after {_m} min (mean over runs)"
+
+#: How a table shows a value that is not defined (no estimate, one link-run, no length).
+NOT_DEFINED = "n/a"
+
+
+def column_notes(markdown: str) -> str:
+    """``**Columns.**`` and one line for each column of :data:`COLUMNS` that heads a table in
+    ``markdown`` (in order of first use), and what ``n/a`` means; "" when none."""
+    used: list[str] = []
+    for line in markdown.splitlines():
+        if line.startswith("| ") and not line.startswith("|---"):
+            for cell in line.strip("| ").split(" | "):
+                if cell in COLUMNS and cell not in used:
+                    used.append(cell)
+            continue
+    if not used:
+        return ""
+    items = "\n".join(f"- `{c}`: {COLUMNS[c]}" for c in used)
+    return (f"**Columns** (a link-run is one link in one run):\n\n{items}\n- `{NOT_DEFINED}`: "
+            "not defined for that row (no estimate, fewer than two link-runs, or a quantity "
+            "the method has not).")
+
+
 def md_table(df: pd.DataFrame, floatfmt: str = "{:.3f}") -> str:
-    """A DataFrame as a markdown table."""
+    """A DataFrame as a markdown table; NaN shows as :data:`NOT_DEFINED`."""
     cols = list(df.columns)
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in df.iterrows():
-        cells = [floatfmt.format(v) if isinstance(v, float) else str(v) for v in r]
+        cells = [NOT_DEFINED if isinstance(v, float) and v != v
+                 else floatfmt.format(v) if isinstance(v, float) else str(v) for v in r]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

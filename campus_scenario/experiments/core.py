@@ -15,7 +15,7 @@ from typing import Any
 import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, load_scenario
-from campus_scenario.experiments.base import Experiment
+from campus_scenario.experiments.base import Experiment, column_notes
 from campus_scenario.experiments.studies import STUDIES
 from campus_scenario.task_batch import Task, collect, run_tasks
 from observer.io import write_csv
@@ -69,7 +69,9 @@ def run_experiment(name: str, runs: int | None = None, workers: int | None = Non
             f"{finished} of {len(tasks)} runs finished; {len(report.failed)} failed this time. "
             f"Wall time {worked['wall_s'].sum():.0f} s in {len(worked)} invocation(s) "
             f"that ran something ({parts or 'none'}).")
-    (out / "summary.md").write_text(head + "\n\n" + body + "\n")
+    notes = column_notes(body)
+    (out / "summary.md").write_text(head + "\n\n" + body + ("\n\n" + notes if notes else "")
+                                    + "\n")
     return out, report
 
 

@@ -118,3 +118,21 @@ def test_a_closed_stdout_is_a_quiet_exit(argv):
         os.close(w)
     assert p.returncode == 0, p.stderr
     assert p.stderr == ""
+
+
+def test_shuttle_line_names_each_subset_once():
+    from campus_scenario.run_command import shuttle_line
+
+    campus = {"vclass": "delivery", "drive_links": 74, "drive_links_driven": 13,
+              "drivable_links": 74, "observed_drivable_links": 42, "links_in_reach": 74,
+              "reach_m": 20.0, "observed_links_in_reach": 42, "links": 74, "observed_links": 42}
+    assert shuttle_line(campus) == (
+        "shuttle (SUMO vClass delivery): drove 13 of its 74 drive links; the moving observer "
+        "saw 42 of the 74 walking links (the shuttle can drive along every one)")
+    osm = {**campus, "drive_links": 300, "drivable_links": 0, "observed_drivable_links": 0,
+           "links_in_reach": 86, "observed_links_in_reach": 86, "links": 252,
+           "observed_links": 90}
+    assert shuttle_line(osm) == (
+        "shuttle (SUMO vClass delivery): drove 13 of its 300 drive links; the moving observer "
+        "saw 90 of the 252 walking links; the shuttle drives along none of them; 86 of the 86 "
+        "within 20 m of its roads")

@@ -74,6 +74,23 @@ def test_quick_network_metrics_have_both_speed_averages(tmp_path):
     for label in ("moving_observer (pooled)", "moving_observer (paper)", "stationary_counter"):
         assert label in text
     assert "CI width ratio" in text
+    # every column of its tables is explained, and what n/a means (the counter's length_ratio)
+    notes = text[text.index("**Columns**"):]
+    for col in ("link_runs", "missing", "pooled_ratio", "length_ratio", "coverage_90"):
+        assert f"- `{col}`: " in notes
+    assert "- `n/a`: not defined" in notes
+    counter = next(line for line in text.splitlines() if line.startswith("| stationary_counter"))
+    assert " n/a " in counter and "nan" not in text
+
+
+def test_column_notes_explain_only_the_columns_used():
+    from campus_scenario.experiments.base import column_notes
+
+    md = "| method | link_runs | made_up |\n|---|---|---|\n| x | 1 | 2 |"
+    notes = column_notes(md)
+    assert "- `method`: " in notes and "- `link_runs`: " in notes
+    assert "made_up" not in notes and "pooled_ratio" not in notes
+    assert column_notes("no table here") == ""
 
 
 def _boom_on_second(task):
@@ -149,6 +166,21 @@ def test_report_assembles_results_doc(tmp_path):
     text = doc.read_text()
     assert "](figures/rates/rates.png)" in text and "Not run yet" in text
     assert (tmp_path / "docs" / "figures" / "rates" / "rates.png").is_file()
+
+
+def test_report_explains_the_columns_once(tmp_path):
+    from campus_scenario.experiments.base import column_notes
+    from campus_scenario.report import build
+
+    exp = tmp_path / "experiments"
+    table = "| method | link_runs | length_ratio |\n|---|---|---|\n| stationary_counter | 3 | n/a |"
+    for name in ("rates", "visits"):
+        (exp / name).mkdir(parents=True)
+        (exp / name / "summary.md").write_text(
+            f"# experiment `{name}`\n\n## {name}\n\n{table}\n\n{column_notes(table)}\n")
+    text = build(exp, tmp_path / "results.md").read_text()
+    assert text.count("**Columns**") == 1 and text.count("- `length_ratio`: ") == 1
+    assert text.index("**Columns**") < text.index("## rates")
 
 
 def _children(pid: int) -> list[int]:
