@@ -99,6 +99,16 @@ def _positive_float(text: str) -> float:
     return v
 
 
+def _non_negative_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (v >= 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return v
+
+
 def _seed(text: str) -> int:
     try:
         v = int(text)
@@ -260,6 +270,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="serve a live map of the estimates on localhost while simulating")
     r.add_argument("--port", type=_port, default=8765, metavar="N",
                    help="--live: the localhost port (0: any free port)")
+    r.add_argument("--realtime", type=_positive_float, nargs="?", const=1.0, metavar="FACTOR",
+                   help="--live: pace the measured run to FACTOR simulated seconds per wall "
+                   "second, one update a wall second (FACTOR omitted: 1, the wall clock; "
+                   "default: as fast as it runs)")
+    r.add_argument("--live-linger", type=_non_negative_float, metavar="S",
+                   help="--live: after the run, serve its final state for S seconds (0: close "
+                   "at once; default: until Ctrl-C)")
     r.add_argument("--check", action="store_true",
                    help="validate the scenario, map and output folder; simulate nothing")
     r.set_defaults(handler=_cmd_run)

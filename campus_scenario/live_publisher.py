@@ -10,11 +10,18 @@ the loop's state, so the run's outputs are the same with and without ``--live``.
 
 With fusion perception, tracks are confirmed retroactively at the end of the run, so the live
 page shows the shuttles, the counters and the truth, and the moving observer only at the end.
+
+``--realtime FACTOR`` paces the measured part of the run (the warm-up runs at full speed) to
+FACTOR simulated seconds per wall second (:class:`Pacer`; 1 = the wall clock) and publishes
+one snapshot per wall second (every FACTOR simulated seconds). Each snapshot carries the
+positions every shuttle drove through since the one before (:data:`TRAIL_STEP_S` apart), so
+the page's trail follows the driven paths.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -35,6 +42,49 @@ LIVE_EVERY_S = 5.0
 #: updates a second, and each costs the online estimator's update (see ``busy_s``).
 MIN_WALL_INTERVAL_S = 0.25
 POSE_COLUMNS = ["time_s", "vehicle_id", "x_m", "y_m", "yaw_rad"]
+#: Spacing of the trail points a snapshot carries (simulated s): at 3.5 m/s a shuttle drives
+#: 3.5 m between two, so the trail bends where the path does.
+TRAIL_STEP_S = 1.0
+
+
+class Pacer:
+    """Hold a loop to ``factor`` simulated seconds per wall second.
+
+    The first :meth:`pace` call sets the origin; every later one with simulated time ``t_s``
+    sleeps until ``factor x`` the wall time since the origin reaches ``t_s`` minus the
+    origin's simulated time (a loop that is slower than that is never made to wait).
+
+    Parameters
+    ----------
+    factor : float
+        Simulated seconds per wall second (> 0); 1 is the wall clock.
+    clock, sleep : callable
+        Wall clock (s) and sleep (s), replaceable in tests.
+    """
+
+    def __init__(self, factor: float, clock: Callable[[], float] = time.monotonic,
+                 sleep: Callable[[float], None] = time.sleep) -> None:
+        if not factor > 0:
+            raise ValueError(f"realtime factor must be > 0, got {factor!r}")
+        self.factor = float(factor)
+        self.clock, self.sleep = clock, sleep
+        self.origin: tuple[float, float] | None = None
+        #: wall seconds spent waiting (s)
+        self.waited_s = 0.0
+
+    def pace(self, t_s: float) -> float:
+        """Wait as needed for simulated time ``t_s``; the seconds waited."""
+        now = self.clock()
+        if self.origin is None:
+            self.origin = (float(t_s), now)
+            return 0.0
+        t0, w0 = self.origin
+        wait = w0 + (float(t_s) - t0) / self.factor - now
+        if wait <= 0:
+            return 0.0
+        self.sleep(wait)
+        self.waited_s += wait
+        return wait
 
 
 class LivePublisher:
@@ -52,15 +102,28 @@ class LivePublisher:
         The run's last simulated time (progress).
     every_s : float
         Simulated seconds between snapshots.
+    realtime : float, optional
+        Pace the measurement to this many simulated seconds per wall second and publish one
+        snapshot per wall second (see the module docstring).
+    warmup_s : float
+        Simulated seconds before the measurement (not paced).
     """
 
     def __init__(self, net: PedestrianNetwork, observer: ObserverConfig, server: LiveServer,
                  truth_rate_per_min: np.ndarray, t_end_s: float,
-                 every_s: float = LIVE_EVERY_S) -> None:
+                 every_s: float = LIVE_EVERY_S, realtime: float | None = None,
+                 warmup_s: float = 0.0) -> None:
         from observer import MovingObserver
 
         self.net = net
-        self.every_s = float(every_s)
+        self.realtime = None if realtime is None else float(realtime)
+        self.pacer = Pacer(self.realtime) if self.realtime is not None else None
+        self.warmup_s = float(warmup_s)
+        # paced, a tick every wall second at most (finer when a second is more than
+        # every_s simulated seconds), so that the pace is smooth
+        self.every_s = float(every_s) if self.realtime is None else min(float(every_s),
+                                                                         self.realtime)
+        self._last_t = -np.inf
         self.server = server
         self.truth = np.asarray(truth_rate_per_min, float)
         self.t_end_s = float(t_end_s)
@@ -79,10 +142,18 @@ class LivePublisher:
         self.log: list[tuple[float, float]] = []
 
     def __call__(self, loop: CoSimulation, s: Session, t_s: float) -> None:
+        paced = self.pacer is not None and t_s >= self.warmup_s - 1e-9
+        if paced:
+            assert self.pacer is not None and self.realtime is not None
+            self.pacer.pace(t_s)
         t0 = time.perf_counter()
         self._bank_counters(loop, s, t_s)  # every tick: an interval may end between snapshots
-        if t0 - self._last_wall < MIN_WALL_INTERVAL_S:
+        if paced:
+            if t_s - self._last_t < self.realtime - 1e-6:
+                return  # one snapshot per wall second: every `realtime` simulated seconds
+        elif t0 - self._last_wall < MIN_WALL_INTERVAL_S:
             return  # too soon: the next snapshot takes everything since the last one
+        self._last_t = t_s
         try:
             self._publish(loop, s, t_s)
         finally:
@@ -108,8 +179,9 @@ class LivePublisher:
             methods["stationary_counter"] = {
                 "rate_per_min": r * 60, "lower_per_min": lo * 60, "upper_per_min": hi * 60,
                 "count": n, "exposure_s": np.full(len(n), measure_t)}
-        shuttles = [(v, x, y, yaw) for _t, v, x, y, yaw in self._last_poses(loop)]
-        self._shuttles = shuttles
+        trails = trail_points(poses)
+        shuttles = [(v, x, y, yaw, trails.get(v)) for _t, v, x, y, yaw in self._last_poses(loop)]
+        self._shuttles = [sh[:4] for sh in shuttles]
         wall = time.perf_counter() - self._wall0
         self.server.publish(build_snapshot(t_s, min(1.0, t_s / self.t_end_s), methods,
                                            shuttles=shuttles, n_links=len(self.net.link_ids),
@@ -158,3 +230,19 @@ class LivePublisher:
                                            n_links=len(self.net.link_ids),
                                            wall_s=time.perf_counter() - self._wall0,
                                            done=True))
+
+
+def trail_points(poses: pd.DataFrame, step_s: float = TRAIL_STEP_S) -> dict[str, np.ndarray]:
+    """Each vehicle's positions in ``poses`` (rows since the last snapshot), one per
+    ``step_s`` of simulated time (the first of each bin) and its last, shape (m, 2) (m)."""
+    out: dict[str, np.ndarray] = {}
+    if poses.empty:
+        return out
+    for vid, g in poses.groupby("vehicle_id", sort=False):
+        t = g["time_s"].to_numpy(float)
+        xy = g[["x_m", "y_m"]].to_numpy(float)
+        b = np.floor(t / step_s + 1e-9)
+        keep = np.r_[True, b[1:] != b[:-1]]
+        keep[-1] = True
+        out[str(vid)] = xy[keep]
+    return out

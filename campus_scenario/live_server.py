@@ -26,7 +26,9 @@ Snapshot format (``VIEW_FORMAT`` of the page; arrays in the network's link order
         "stationary_counter": {...same keys...},
         "ground_truth":       {"rate_per_min": [...]}
       },
-      "shuttles": [{"id": "gem0", "x_m": 488.5, "y_m": 652.2, "yaw_rad": -1.44}],
+      "shuttles": [{"id": "gem0", "x_m": 488.5, "y_m": 652.2, "yaw_rad": -1.44,
+                    "trail": [480.1, 650.0, 484.0, 651.3]}],  # trail: optional, the
+                                    # positions driven since the last snapshot (x, y, ...)
       "done": false                 # optional: true on the last snapshot of the run
     }
 
@@ -78,7 +80,7 @@ def _array(values: Any, n: int | None, what: str) -> list:
 
 def build_snapshot(t_s: float, progress: float,
                    methods: Mapping[str, Mapping[str, Any]],
-                   shuttles: Sequence[tuple[str, float, float, float]] = (),
+                   shuttles: Sequence[tuple] = (),
                    n_links: int | None = None, wall_s: float | None = None,
                    done: bool = False) -> dict[str, Any]:
     """A snapshot dict in the live page's format (see the module docstring).
@@ -92,8 +94,10 @@ def build_snapshot(t_s: float, progress: float,
     methods : mapping
         Method name -> mapping of :data:`SNAPSHOT_METHOD_KEYS` to arrays of shape (L,)
         (ped/min, counts, s), in network link order; NaN where there is no estimate.
-    shuttles : sequence of (id, x_m, y_m, yaw_rad)
-        Current shuttle poses (map frame, m, rad).
+    shuttles : sequence of (id, x_m, y_m, yaw_rad[, trail])
+        Current shuttle poses (map frame, m, rad); ``trail``, optional: an array of shape
+        (m, 2), the positions it drove through since the last snapshot (m), so that the page
+        draws its trail along the paths it drove, not straight across buildings.
     n_links : int, optional
         Number of links; when given, every array must have this length.
     wall_s : float, optional
@@ -118,13 +122,21 @@ def build_snapshot(t_s: float, progress: float,
     snap: dict[str, Any] = {
         "t_s": float(t_s), "progress": min(1.0, max(0.0, float(progress))),
         "methods": out_methods,
-        "shuttles": [{"id": str(i), "x_m": float(x), "y_m": float(y), "yaw_rad": float(yaw)}
-                     for i, x, y, yaw in shuttles],
+        "shuttles": [_shuttle(*sh) for sh in shuttles],
         "done": bool(done),
     }
     if wall_s is not None:
         snap["wall_s"] = float(wall_s)
     return snap
+
+
+def _shuttle(vid: str, x: float, y: float, yaw: float, trail: Any = None) -> dict[str, Any]:
+    out: dict[str, Any] = {"id": str(vid), "x_m": float(x), "y_m": float(y),
+                           "yaw_rad": float(yaw)}
+    if trail is not None:
+        xy = np.asarray(trail, dtype=float).reshape(-1, 2)
+        out["trail"] = np.round(xy, 2).reshape(-1).tolist()
+    return out
 
 
 def _check_snapshot(snap: Mapping[str, Any], n_links: int | None) -> None:

@@ -36,6 +36,7 @@ import contextlib
 import platform
 import sys
 import tempfile
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import metadata
@@ -60,6 +61,7 @@ from observer.estimate import EstimateResult
 from observer.estimate_command import EXIT_NOTHING_OBSERVED, nothing_observed
 from observer.rows import RELIABLE_EXPOSURE_S, UNCORRECTED_COLUMNS, reliable
 from sumo_net import stepper
+from sumo_net.errors import InputError
 from sumo_net.net_reader import load_network
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
 
@@ -123,7 +125,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None, stop: StopRequest | None = None,
                  shown_as: Path | None = None, live_port: int | None = None,
                  writers: Sequence[OutputWriter] | None = None,
-                 net: PedestrianNetwork | None = None) -> RunOutput:
+                 net: PedestrianNetwork | None = None, publisher: Any = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -151,6 +153,9 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         ``cfg.output``, :func:`make_writers`).
     net : PedestrianNetwork, optional
         The scenario's network, already loaded (default: loaded from ``cfg.map``).
+    publisher : LivePublisher, optional
+        A live view started by the caller (:func:`start_live`), which keeps its server open
+        after the run; instead of ``live_port``.
     """
     net = load_network(cfg.map_path(base)) if net is None else net
     out.mkdir(parents=True, exist_ok=True)
@@ -161,9 +166,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         for w in writers:  # first: the figures fork before SUMO and any server thread start
             w.start(setup)
         with contextlib.ExitStack() as stack:
-            publisher = None
-            if live_port is not None:
-                publisher = _start_live(cfg, net, live_port, stack)
+            if publisher is None and live_port is not None:
+                publisher = start_live(cfg, net, live_port, stack)
             # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
             # reads them; without their writer those files go to a scratch folder
             logs_dir = out if any(isinstance(w, LogWriter) for w in writers) else Path(
@@ -182,8 +186,10 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         return _write_outputs(cfg, net, out, run, writers, calibration)
 
 
-def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
-    """Start the live page's server (closed by ``stack``) and its publisher."""
+def start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack,
+               realtime: float | None = None):
+    """Start the live page's server (closed by ``stack``) and its publisher (``realtime``:
+    simulated seconds per wall second, :class:`campus_scenario.live_publisher.Pacer`)."""
     from campus_scenario.live_publisher import LivePublisher
     from campus_scenario.live_server import LiveServer
     from campus_scenario.view import live_page
@@ -197,7 +203,25 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     truth = configured_rates(resolved, net, routes) * 60.0  # as estimates.csv's ground truth
     t_end = cfg.warmup_s + cfg.duration_s
     # the estimator of the run itself: corrected for detection under a fusion calibration
-    return LivePublisher(net, estimator_config(cfg), server, truth, t_end)
+    return LivePublisher(net, estimator_config(cfg), server, truth, t_end, realtime=realtime,
+                         warmup_s=cfg.warmup_s)
+
+
+#: Name kept for callers of the earlier private helper.
+_start_live = start_live
+
+
+def linger(publisher, stop: StopRequest, linger_s: float | None) -> None:
+    """After the run: keep serving the live page's final state until a stop signal (Ctrl-C)
+    or ``linger_s`` seconds (None: until the signal)."""
+    if linger_s is not None and linger_s <= 0:
+        return
+    until = "Ctrl-C" if linger_s is None else f"Ctrl-C or {linger_s:g} s"
+    print(f"campus-mod: the run has ended; the live view at {publisher.server.url} shows its "
+          f"final state until {until}", file=sys.stderr, flush=True)
+    t0 = time.monotonic()
+    while not stop.requested and (linger_s is None or time.monotonic() - t0 < linger_s):
+        time.sleep(0.1)
 
 
 def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, writers: Sequence[OutputWriter],
@@ -498,12 +522,28 @@ def run_command(args: argparse.Namespace) -> int:
         out = Path(args.out)
         if getattr(args, "check", False):
             return check_command(cfg, base, out)
+        live = bool(getattr(args, "live", False))
+        realtime = getattr(args, "realtime", None)
+        if realtime is not None and not live:
+            raise InputError(f"--realtime {realtime:g}: paces the live view (expected --live "
+                             "with it)")
+        if getattr(args, "live_linger", None) is not None and not live:
+            raise InputError("--live-linger: keeps the live view open (expected --live with it)")
         check_target(out)
         net, _ = preflight(cfg, base)
+        publisher = start_live(cfg, net, args.port, stack, realtime) if live else None
         with output_folder(out) as tmp:
             res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out,
-                               live_port=args.port if getattr(args, "live", False) else None,
-                               net=net)
+                               net=net, publisher=publisher)
+        rc = _finish_run(args, cfg, out, res, stop)
+        if publisher is not None and res.sim.completed:
+            linger(publisher, stop, getattr(args, "live_linger", None))
+    return rc
+
+
+def _finish_run(args: argparse.Namespace, cfg: ScenarioConfig, out: Path, res: RunOutput,
+                stop: StopRequest) -> int:
+    """The table, the notes and the exit status of a finished (or stopped) run."""
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")

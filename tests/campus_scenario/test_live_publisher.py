@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import json
 import re
+import signal
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tests.campus_scenario.test_view import _Page, browser  # noqa: F401 (fixture)
@@ -34,7 +36,7 @@ def _url(p: subprocess.Popen) -> str:
 
 
 def test_live_page_follows_the_run_and_the_outputs_do_not_change(tmp_path, browser):  # noqa: F811
-    live = _run(tmp_path / "live", "--live", "--port", "0")
+    live = _run(tmp_path / "live", "--live", "--port", "0", "--live-linger", "0")
     url = _url(live)
     p = _Page(browser).open(url)
     p.page.wait_for_function("campusView.snapshots >= 2", timeout=60_000)
@@ -60,8 +62,51 @@ def test_live_page_follows_the_run_and_the_outputs_do_not_change(tmp_path, brows
     assert s["completed"] is True
 
 
+def test_realtime_updates_once_a_wall_second_and_the_page_loads_after_the_run(
+        tmp_path, browser):  # noqa: F811
+    factor = 60.0
+    p = subprocess.Popen([sys.executable, "-m", "campus_scenario.cli", "run", "--duration",
+                          "300", "--seed", "2", "--quiet", "--out", str(tmp_path / "rt"),
+                          "--live", "--port", "0", "--realtime", str(int(factor))],
+                         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        url = _url(p)
+        page = _Page(browser).open(url)
+        # the run ends: the process says so and keeps serving (no --live-linger: until Ctrl-C)
+        line = p.stderr.readline()
+        assert "the run has ended" in line and url in line and "until Ctrl-C" in line, line
+        snaps = page.js("campusView.arrivals")
+        measured = [a for a in snaps if a["t_s"] >= 300.0 and not a["done"]]
+        # paced: one update every 60 simulated s, i.e. one a wall second at --realtime 60
+        steps = np.diff([a["t_s"] for a in measured])
+        assert len(measured) >= 3 and np.allclose(steps, factor), snaps
+        # and they arrived paced: each is at least its simulated seconds / 60 after the first
+        w = np.array([a["wall_s"] for a in measured])
+        t = np.array([a["t_s"] for a in measured])
+        assert (w[1:] - w[0] >= (t[1:] - t[0]) / factor - 0.05).all(), snaps
+        # the trail follows the driven paths: points about a second of driving apart
+        trail = np.array(page.js("campusView.liveTrail('gem0')")).reshape(-1, 2)
+        assert len(trail) > 5 * len(measured)
+        assert np.hypot(*np.diff(trail, axis=0).T).max() < 10.0
+        page.page.close()
+        # after the run a page opened now still loads and shows the final state
+        late = _Page(browser).open(url)
+        late.page.wait_for_function("campusView.snapshots >= 1")
+        final = late.js("campusView.lastSnapshot()")
+        assert final["done"] is True and final["t_s"] == pytest.approx(600.0)
+        assert late.js("campusView.linkCount") == 74 and late.errors == []
+        late.page.close()
+        p.send_signal(signal.SIGINT)  # Ctrl-C ends the lingering page: a clean exit
+        assert p.wait(timeout=60) == 0
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert json.loads((tmp_path / "rt" / "summary.json").read_text())["completed"] is True
+
+
 def test_a_port_in_use_is_one_line(tmp_path):
-    first = _run(tmp_path / "a", "--live", "--port", "0")
+    first = _run(tmp_path / "a", "--live", "--port", "0", "--live-linger", "0")
     port = _url(first).rsplit(":", 1)[1].strip("/")
     r = subprocess.run([sys.executable, "-m", "campus_scenario.cli", "run", "--duration", "60",
                         "--quiet", "--live", "--port", port, "--out", str(tmp_path / "b")],
