@@ -273,6 +273,17 @@ def map_axes(net: PedestrianNetwork) -> MapAxes:
     return MapAxes(net, fig, ax, segs)
 
 
+def _midpoint(coords: np.ndarray) -> np.ndarray:
+    """The point half way along a polyline (m), shape (2,)."""
+    pts = np.asarray(coords, dtype=float)[:, :2]
+    seg = np.hypot(*np.diff(pts, axis=0).T)
+    total = float(seg.sum())
+    if len(pts) < 2 or not total > 0:
+        return pts[0]
+    cum = np.r_[0.0, np.cumsum(seg)]
+    return np.array([np.interp(total / 2, cum, pts[:, 0]), np.interp(total / 2, cum, pts[:, 1])])
+
+
 def _exposure(df: pd.DataFrame) -> np.ndarray:
     """The rows' exposure (s); a table without the column (a bare rate table) counts as
     fully exposed."""
@@ -331,7 +342,7 @@ def plot_rate_map(net: PedestrianNetwork, est: pd.DataFrame, path: Path,
     ax.add_collection(lc)
     high = sure & (v > vmax)
     if high.any():
-        mids = np.array([sg[len(sg) // 2] for sg in pick(high)])
+        mids = np.array([_midpoint(sg) for sg in pick(high)])
         ax.plot(mids[:, 0], mids[:, 1], "^", color="tab:red", ms=4, ls="none")
     fig.colorbar(lc, ax=ax, label=f"{method.replace('_', ' ')} rate (ped/min)", shrink=0.8,
                  extend="max" if (seen & (v > vmax)).any() else "neither")
