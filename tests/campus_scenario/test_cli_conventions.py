@@ -136,3 +136,10 @@ def test_shuttle_line_names_each_subset_once():
         "shuttle (SUMO vClass delivery): drove 13 of its 300 drive links; the moving observer "
         "saw 90 of the 252 walking links; the shuttle drives along none of them; 86 of the 86 "
         "within 20 m of its roads")
+
+
+def test_the_cli_reference_is_current():
+    """docs/cli.md is what the parser gives (regenerate: python -m campus_scenario.cli_reference)."""
+    from campus_scenario.cli_reference import main as reference
+
+    assert reference(["--check"]) == 0
