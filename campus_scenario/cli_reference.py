@@ -36,12 +36,14 @@ which prints the same text as this page, each option's default included; `campus
 
 **Exit status**
 
-| status | meaning |
-|---|---|
-| 0 | success (also: the reader of standard output closed it, e.g. `campus-mod net info ... \\| head`) |
-| 2 | bad input: one line on stderr naming the file, the field and what was expected; nothing half-written |
-| 3 | a `run` or `estimate` whose moving observer observed no link: the outputs are written (every moving-observer rate empty) and one line on stderr says so |
-| 129 / 130 / 143 | a `run` stopped by SIGHUP / Ctrl-C (SIGINT) / SIGTERM: what was simulated is estimated and written, `completed: false` in `summary.json` |
+- 0: success (also when the reader of standard output closes it early, as
+  `campus-mod net info ... | head` does);
+- 2: bad input: one line on stderr naming the file, the field and what was expected; nothing
+  half-written;
+- 3: a `run` or `estimate` whose moving observer observed no link: the outputs are written
+  (every moving-observer rate empty) and one line on stderr says so;
+- 129 / 130 / 143: a `run` stopped by SIGHUP / Ctrl-C (SIGINT) / SIGTERM: what was simulated
+  is estimated and written, with `completed: false` in `summary.json`.
 
 A run refuses, before any work, a scenario beyond the resource budget
 (`campus_scenario/budget.py`: at most 100 shuttles, 20,000 walkers alive at once, 10 million

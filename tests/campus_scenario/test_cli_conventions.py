@@ -139,7 +139,7 @@ def test_shuttle_line_names_each_subset_once():
 
 
 def test_the_cli_reference_is_current():
-    """docs/cli.md is what the parser gives (regenerate: python -m campus_scenario.cli_reference)."""
+    """docs/cli.md is what the parser gives (python -m campus_scenario.cli_reference)."""
     from campus_scenario.cli_reference import main as reference
 
     assert reference(["--check"]) == 0
