@@ -22,6 +22,7 @@ from campus_core import Registry
 from campus_scenario.experiments.studies import STUDIES
 from campus_scenario.perceptions import PERCEPTIONS
 from campus_scenario.policies import POLICIES
+from campus_scenario.versions import SUMO_PACKAGES, version_text
 from observer.estimate_command import EXIT_NOTHING_OBSERVED
 from sumo_net.errors import InputError
 
@@ -39,24 +40,6 @@ USER_ERRORS = _user_errors()
 
 __all__ = ["EXIT_NOTHING_OBSERVED", "SUMO_PACKAGES", "USER_ERRORS", "build_parser", "main",
            "version_text"]
-
-
-#: The SUMO distributions installed as one set (pyproject pins them to one version).
-SUMO_PACKAGES = ("eclipse-sumo", "libsumo", "sumolib", "sumo-data")
-
-
-def version_text() -> str:
-    """``campus-mod --version``: the package's version and the SUMO distributions'."""
-    from importlib import metadata
-
-    def v(name: str) -> str:
-        try:
-            return metadata.version(name)
-        except metadata.PackageNotFoundError:
-            return "not installed"
-
-    sumo = ", ".join(f"{name} {v(name)}" for name in SUMO_PACKAGES)
-    return f"campus-mod {v('campus-mod')} (Python {sys.version.split()[0]}; SUMO: {sumo})"
 
 
 class _Version(argparse.Action):

@@ -33,13 +33,11 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import platform
 import sys
 import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +54,7 @@ from campus_scenario.progress import Progress
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
+from campus_scenario.versions import versions
 from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
 from observer.estimate_command import EXIT_NOTHING_OBSERVED, nothing_observed
@@ -100,16 +99,7 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
 
 
 def _versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    from campus_scenario.cli import SUMO_PACKAGES
-
-    for pkg in ("campus-mod", *SUMO_PACKAGES, "numpy", "scipy", "pandas", "shapely",
-                "networkx"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:  # pragma: no cover
-            out[pkg] = "not installed"
-    return out
+    return versions()
 
 
 def make_writers(output: OutputConfig, figures: bool | None = None) -> list[OutputWriter]:
@@ -448,7 +438,7 @@ def format_table(summary: dict[str, Any]) -> str:
     keys = [("pooled_ratio_to_truth", "estimate / truth (pooled)", "{:.3f}"),
             (cov, f"CI coverage of truth ({cov[2:4]}%)", "{:.2f}"),
             ("mean_ci_width_enough_exposure_per_min", "mean CI width (ped/min)", "{:.3f}"),
-            ("links_enough_exposure", "links in these three rows", "{:.0f}"),
+            ("links_enough_exposure", "reliable links (rows above)", "{:.0f}"),
             ("total_count", "pedestrians counted", "{:.0f}"),
             ("total_exposure_s", "exposure (s, all links)", "{:.0f}")]
     lines = [f"{'':28s}{'moving observer':>16s}{'stationary':>12s}"]

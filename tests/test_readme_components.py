@@ -1,5 +1,6 @@
-"""The README's "Adding a component" examples, as printed there: each registers under its
-name, and the policy, sensor and writer run in `campus-mod run`."""
+"""The "Adding a component" examples (docs/extending.md, linked from the README), as printed
+there: each registers under its name, and the policy, sensor and writer run in
+`campus-mod run`."""
 
 from __future__ import annotations
 
@@ -17,16 +18,16 @@ from fusion.sensors import SENSORS
 from observer.interval_rules import INTERVAL_RULES
 from sumo_net.map_sources import MAP_SOURCES
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = Path(__file__).resolve().parents[1] / "docs" / "extending.md"
 #: name each example registers -> its registry
 NAMES = {"random_turn": POLICIES, "near_oracle": PERCEPTIONS, "within5m": SENSORS,
          "link_count": WRITERS, "wald": INTERVAL_RULES, "toy": MAP_SOURCES}
 
 
 def examples() -> list[str]:
-    """The python blocks of the README's "Adding a component" section."""
+    """The python blocks of the "Adding a component" page."""
     text = README.read_text()
-    section = text[text.index("### Adding a component"):text.index("## Results")]
+    section = text[text.index("# Adding a component"):]
     return re.findall(r"```python\n(.*?)```", section, flags=re.S)
 
 
