@@ -12,12 +12,15 @@ import numpy as np
 import pandas as pd
 
 from observer.io import atomic_write
+from observer.rows import RELIABLE_EXPOSURE_S, reliable
 
 
 def write_figures(estimates: pd.DataFrame, profile: pd.DataFrame, out_dir: str | Path,
                   n_profile_links: int = 4) -> list[Path]:
-    """``estimates.png`` (rate and interval per link) and ``profile.png`` (the links with the
-    most observations over time, paper Fig. 5), atomically."""
+    """``estimates.png`` (rate and interval per link; estimates below the exposure rule of
+    :func:`observer.rows.reliable` faded, unobserved links a grey cross at 0) and
+    ``profile.png`` (the links with the most observations over time, paper Fig. 5),
+    atomically."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -26,10 +29,24 @@ def write_figures(estimates: pd.DataFrame, profile: pd.DataFrame, out_dir: str |
     out_dir = Path(out_dir)
     written = []
     fig, ax = plt.subplots(figsize=(max(6.0, 0.18 * len(estimates)), 3.5))
-    x = range(len(estimates))
+    x = np.arange(len(estimates))
     r = estimates["rate_per_min"]
-    ax.errorbar(x, r, yerr=[r - estimates["lower_per_min"], estimates["upper_per_min"] - r],
-                fmt="o", ms=3, capsize=2, label="moving observer")
+    rv = r.to_numpy(float)
+    lo, hi = estimates["lower_per_min"].to_numpy(float), estimates["upper_per_min"].to_numpy(float)
+    seen = np.isfinite(rv)
+    sure = seen & reliable(estimates["exposure_s"].fillna(0.0))
+    faint = seen & ~sure
+    ax.errorbar(x[sure], rv[sure], yerr=[rv[sure] - lo[sure], hi[sure] - rv[sure]], fmt="o",
+                ms=3, capsize=2, color="tab:blue",
+                label=f"moving observer, reliable (>= {RELIABLE_EXPOSURE_S:g} s of exposure)")
+    if faint.any():
+        ax.errorbar(x[faint], rv[faint], yerr=[rv[faint] - lo[faint], hi[faint] - rv[faint]],
+                    fmt="o", ms=3, mfc="white", capsize=1.5, lw=0.8, alpha=0.4,
+                    color="tab:blue",
+                    label=f"faded: < {RELIABLE_EXPOSURE_S:g} s of exposure (not reliable)")
+    if (~seen).any():
+        ax.scatter(x[~seen], np.zeros(int((~seen).sum())), marker="x", s=14, color="0.5",
+                   label="not observed", clip_on=False, zorder=3)
     ax.set_xticks(list(x), estimates["link"], rotation=90, fontsize=6)
     ax.set_ylabel("arrival rate (ped/min)")
     # clip the axis to the estimates, not to the widest interval (a link seen for a second

@@ -280,3 +280,26 @@ def _running(pid: int) -> bool:
         except ProcessLookupError:
             return False
         return True
+
+
+def test_estimate_figure_draws_reliable_faded_and_unobserved_links(tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+
+    from observer.estimate_figures import write_figures
+
+    est = pd.DataFrame({"link": ["a->b", "b->a", "b->c"], "rate_per_min": [1.5, 9.0, np.nan],
+                        "lower_per_min": [1.0, 2.0, np.nan], "upper_per_min": [2.0, 30.0, np.nan],
+                        "exposure_s": [600.0, 5.0, 0.0], "observations": [10, 1, 0]})
+    labels: list[str] = []
+    orig = plt.Axes.legend
+
+    def legend(self, *a, **kw):
+        out = orig(self, *a, **kw)
+        labels.extend(t.get_text() for t in out.get_texts())
+        return out
+
+    monkeypatch.setattr(plt.Axes, "legend", legend)
+    paths = write_figures(est, pd.DataFrame(), tmp_path)
+    assert [p.name for p in paths] == ["estimates.png", "profile.png"]
+    assert set(labels) == {"moving observer, reliable (>= 60 s of exposure)",
+                           "faded: < 60 s of exposure (not reliable)", "not observed"}
