@@ -100,7 +100,12 @@ def experiment_command(args: argparse.Namespace) -> int:
     SIGTERM and SIGHUP stop a study like Ctrl-C: running simulations are ended, every run
     already finished stays in ``OUT/runs/``, and rerunning the same command resumes.
     """
-    scenario = load_scenario(args.scenario)[0] if getattr(args, "scenario", None) else None
+    scenario = None
+    if getattr(args, "scenario", None):
+        from campus_scenario.run_command import preflight
+
+        scenario, base = load_scenario(args.scenario)
+        preflight(scenario, base)  # the map, the scenario and the resource budget, up front
     out = Path(args.out) if args.out else default_out(args.name, args.quick, scenario)
     print(f"campus-mod: experiment {args.name}: writing to {out}/", file=sys.stderr,
           flush=True)

@@ -174,3 +174,11 @@ def test_a_scenario_is_refused_or_within_every_limit(campus, count, duration_s, 
         assert u.link_minutes <= budget.MAX_LINK_MINUTES
         assert u.link_entries <= budget.MAX_LINK_ENTRIES
         assert u.walkers_alive <= MAX_WALKERS_ALIVE
+
+
+def test_an_experiment_on_a_scenario_beyond_the_budget_is_refused_up_front(tmp_path, fails):
+    (tmp_path / "big.toml").write_text("[shuttle]\ncount = 1000000000\n")
+    fails(["experiment", "network", "--quick", "--runs", "1", "--scenario",
+           str(tmp_path / "big.toml"), "--out", str(tmp_path / "x")],
+          "shuttle.count", "at most 100")
+    assert not (tmp_path / "x").exists()
