@@ -261,7 +261,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="--live: after the run, serve its final state for S seconds (0: close "
                    "at once; default: until Ctrl-C)")
     r.add_argument("--check", action="store_true",
-                   help="validate the scenario, map and output folder; simulate nothing")
+                   help="validate the scenario, map, resource budget and output folder; "
+                   "simulate nothing")
     r.set_defaults(handler=_cmd_run)
 
     e = sub.add_parser("estimate", help="estimate arrival rates from logged tracks and poses",
