@@ -27,7 +27,10 @@ def test_legacy_config_reproduces_old_outputs(tmp_path, mini_net, logs, rule, fi
     res = estimate_from_logs(mini_net, logs.tracks, logs.poses,
                              ObserverConfig.legacy(speed_average=rule))
     for name in files:
-        out = write_csv(getattr(res, name), tmp_path / f"{name}.csv")
+        # the reference files predate estimates.csv's `reliable` flag (derived from
+        # exposure_s, which they hold): the old columns must match byte for byte
+        table = getattr(res, name).drop(columns=["reliable"], errors="ignore")
+        out = write_csv(table, tmp_path / f"{name}.csv")
         assert out.read_bytes() == (LEGACY / f"mini-{rule}-{name}.csv").read_bytes(), name
 
 
