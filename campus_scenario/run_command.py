@@ -33,12 +33,11 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import platform
 import sys
 import tempfile
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -47,6 +46,7 @@ import pandas as pd
 import shapely
 
 from campus_scenario.accuracy import estimate_stats
+from campus_scenario.budget import check_budget, check_shuttle_count
 from campus_scenario.config import OutputConfig, ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
@@ -54,10 +54,13 @@ from campus_scenario.progress import Progress
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
+from campus_scenario.versions import versions
 from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
-from observer.rows import UNCORRECTED_COLUMNS
+from observer.estimate_command import EXIT_NOTHING_OBSERVED, nothing_observed
+from observer.rows import RELIABLE_EXPOSURE_S, UNCORRECTED_COLUMNS, reliable
 from sumo_net import stepper
+from sumo_net.errors import InputError
 from sumo_net.net_reader import load_network
 from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
 
@@ -96,14 +99,7 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
 
 
 def _versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for pkg in ("campus-mod", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy",
-                "pandas", "shapely", "networkx"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:  # pragma: no cover
-            out[pkg] = "not installed"
-    return out
+    return versions()
 
 
 def make_writers(output: OutputConfig, figures: bool | None = None) -> list[OutputWriter]:
@@ -118,7 +114,8 @@ def make_writers(output: OutputConfig, figures: bool | None = None) -> list[Outp
 def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
                  figures: bool | None = None, stop: StopRequest | None = None,
                  shown_as: Path | None = None, live_port: int | None = None,
-                 writers: Sequence[OutputWriter] | None = None) -> RunOutput:
+                 writers: Sequence[OutputWriter] | None = None,
+                 net: PedestrianNetwork | None = None, publisher: Any = None) -> RunOutput:
     """Simulate, estimate and write every output of one run into ``out``.
 
     Parameters
@@ -144,8 +141,13 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
     writers : sequence of OutputWriter, optional
         The run's output writers, in the order they write (default: those of
         ``cfg.output``, :func:`make_writers`).
+    net : PedestrianNetwork, optional
+        The scenario's network, already loaded (default: loaded from ``cfg.map``).
+    publisher : LivePublisher, optional
+        A live view started by the caller (:func:`start_live`), which keeps its server open
+        after the run; instead of ``live_port``.
     """
-    net = load_network(cfg.map_path(base))
+    net = load_network(cfg.map_path(base)) if net is None else net
     out.mkdir(parents=True, exist_ok=True)
     writers = list(make_writers(cfg.output, figures) if writers is None else writers)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
@@ -154,9 +156,8 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         for w in writers:  # first: the figures fork before SUMO and any server thread start
             w.start(setup)
         with contextlib.ExitStack() as stack:
-            publisher = None
-            if live_port is not None:
-                publisher = _start_live(cfg, net, live_port, stack)
+            if publisher is None and live_port is not None:
+                publisher = start_live(cfg, net, live_port, stack)
             # the observer estimates from tracks.csv and poses.csv, exactly as `estimate`
             # reads them; without their writer those files go to a scratch folder
             logs_dir = out if any(isinstance(w, LogWriter) for w in writers) else Path(
@@ -175,8 +176,10 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         return _write_outputs(cfg, net, out, run, writers, calibration)
 
 
-def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack):
-    """Start the live page's server (closed by ``stack``) and its publisher."""
+def start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack,
+               realtime: float | None = None):
+    """Start the live page's server (closed by ``stack``) and its publisher (``realtime``:
+    simulated seconds per wall second, :class:`campus_scenario.live_publisher.Pacer`)."""
     from campus_scenario.live_publisher import LivePublisher
     from campus_scenario.live_server import LiveServer
     from campus_scenario.view import live_page
@@ -190,7 +193,25 @@ def _start_live(cfg: ScenarioConfig, net, port: int, stack: contextlib.ExitStack
     truth = configured_rates(resolved, net, routes) * 60.0  # as estimates.csv's ground truth
     t_end = cfg.warmup_s + cfg.duration_s
     # the estimator of the run itself: corrected for detection under a fusion calibration
-    return LivePublisher(net, estimator_config(cfg), server, truth, t_end)
+    return LivePublisher(net, estimator_config(cfg), server, truth, t_end, realtime=realtime,
+                         warmup_s=cfg.warmup_s)
+
+
+#: Name kept for callers of the earlier private helper.
+_start_live = start_live
+
+
+def linger(publisher, stop: StopRequest, linger_s: float | None) -> None:
+    """After the run: keep serving the live page's final state until a stop signal (Ctrl-C)
+    or ``linger_s`` seconds (None: until the signal)."""
+    if linger_s is not None and linger_s <= 0:
+        return
+    until = "Ctrl-C" if linger_s is None else f"Ctrl-C or {linger_s:g} s"
+    print(f"campus-mod: the run has ended; the live view at {publisher.server.url} shows its "
+          f"final state until {until}", file=sys.stderr, flush=True)
+    t0 = time.monotonic()
+    while not stop.requested and (linger_s is None or time.monotonic() - t0 < linger_s):
+        time.sleep(0.1)
 
 
 def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, writers: Sequence[OutputWriter],
@@ -218,10 +239,9 @@ def _write_outputs(cfg: ScenarioConfig, net, out: Path, run, writers: Sequence[O
     return RunOutput(sim, obs, est, record.settle())
 
 
-#: Links with less exposure than this (s) are reported apart from the headline: with about one
-#: expected walker or fewer (1.62 ped/min x 60 s = 1.6), a 0-or-1 count makes their
-#: estimate / truth ratio 0 or several, and averaging such ratios unweighted misleads.
-MIN_HEADLINE_EXPOSURE_S = 60.0
+#: Links with less exposure than this (s) are reported apart from the headline: the one
+#: exposure rule of estimates.csv's ``reliable`` column (:data:`observer.rows.RELIABLE_EXPOSURE_S`).
+MIN_HEADLINE_EXPOSURE_S = RELIABLE_EXPOSURE_S
 
 
 def detection_summary(cfg: ScenarioConfig, est: pd.DataFrame, sim: SimulationResult,
@@ -260,7 +280,7 @@ def headline(est: pd.DataFrame, truth_rate_per_min: np.ndarray, confidence: floa
         g = est[est["method"] == method]
         st = estimate_stats(g["rate_per_min"], g["lower_per_min"], g["upper_per_min"], truth)
         expo = g["exposure_s"].to_numpy(float)
-        enough = expo >= MIN_HEADLINE_EXPOSURE_S
+        enough = reliable(expo)
         lo, hi = g["lower_per_min"].to_numpy(float), g["upper_per_min"].to_numpy(float)
         expected = float((truth[enough] * expo[enough] / 60.0).sum())
         counted = float(g["count"].to_numpy()[enough].sum())
@@ -391,6 +411,25 @@ def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str
     }
 
 
+def shuttle_line(sn: dict[str, Any]) -> str:
+    """The table's shuttle line from summary.json's ``shuttle_network``: what it drove and
+    what the moving observer saw, each subset named only where it differs from all links."""
+    links = sn["links"]
+    parts = [f"the moving observer saw {sn['observed_links']} of the {links} walking links"]
+    if sn["drivable_links"] == 0:
+        parts.append("the shuttle drives along none of them")
+    elif sn["drivable_links"] != links:
+        parts.append(f"{sn['observed_drivable_links']} of the {sn['drivable_links']} the "
+                     "shuttle drives along")
+    if sn["links_in_reach"] not in (links, sn["drivable_links"]):
+        parts.append(f"{sn['observed_links_in_reach']} of the {sn['links_in_reach']} within "
+                     f"{sn['reach_m']:g} m of its roads")
+    if sn["drivable_links"] == links and sn["links_in_reach"] == links:
+        parts[0] += " (the shuttle can drive along every one)"
+    return (f"shuttle (SUMO vClass {sn['vclass']}): drove {sn['drive_links_driven']} of its "
+            f"{sn['drive_links']} drive links; " + "; ".join(parts))
+
+
 def format_table(summary: dict[str, Any]) -> str:
     """Headline numbers as a small text table (stdout)."""
     m = summary["metrics"]
@@ -399,7 +438,7 @@ def format_table(summary: dict[str, Any]) -> str:
     keys = [("pooled_ratio_to_truth", "estimate / truth (pooled)", "{:.3f}"),
             (cov, f"CI coverage of truth ({cov[2:4]}%)", "{:.2f}"),
             ("mean_ci_width_enough_exposure_per_min", "mean CI width (ped/min)", "{:.3f}"),
-            ("links_enough_exposure", "links in these three rows", "{:.0f}"),
+            ("links_enough_exposure", "reliable links (rows above)", "{:.0f}"),
             ("total_count", "pedestrians counted", "{:.0f}"),
             ("total_exposure_s", "exposure (s, all links)", "{:.0f}")]
     lines = [f"{'':28s}{'moving observer':>16s}{'stationary':>12s}"]
@@ -416,12 +455,7 @@ def format_table(summary: dict[str, Any]) -> str:
                  f"{gt['realised_rate_per_min']:.3f} (entries counted / measured time)")
     sn = summary.get("shuttle_network")
     if sn:
-        lines.append(f"shuttle ({sn['vclass']}): drove {sn['drive_links_driven']} of "
-                     f"{sn['drive_links']} drive links; observed {sn['observed_drivable_links']} "
-                     f"of {sn['drivable_links']} links it drives along, "
-                     f"{sn['observed_links_in_reach']} of {sn['links_in_reach']} within "
-                     f"{sn['reach_m']:g} m of its roads, {sn['observed_links']} of "
-                     f"{sn['links']} links")
+        lines.append(shuttle_line(sn))
     det = summary.get("detection") or {}
     if det.get("applied"):
         a = det["applied"]
@@ -441,12 +475,22 @@ def format_table(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
-    """``run --check``: validate the scenario, its map, demand and the output folder, and
-    say what would run, without simulating or writing anything."""
-    check_target(out)
+def preflight(cfg: ScenarioConfig, base: Path) -> tuple[PedestrianNetwork, list]:
+    """Everything a run checks before any work: the shuttles' limit, the map, the scenario
+    (:func:`campus_scenario.cosim.check_scenario`) and the resource budget
+    (:func:`campus_scenario.budget.check_budget`); the network and the walkers' routes."""
+    check_shuttle_count(cfg)
     net = load_network(cfg.map_path(base))
-    _, routes = check_scenario(cfg, net)
+    resolved, routes = check_scenario(cfg, net)
+    check_budget(resolved, net, routes)
+    return net, routes
+
+
+def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
+    """``run --check``: validate the scenario, its map, demand, resource budget and the
+    output folder, and say what would run, without simulating or writing anything."""
+    check_target(out)
+    net, routes = preflight(cfg, base)
     print(f"{cfg.name}: valid; {len(net.links)} links, {len(routes)} walker routes, "
           f"{cfg.shuttle.count} shuttle(s) ({cfg.shuttle.policy}), {cfg.perception.mode} "
           f"perception, {cfg.warmup_s:g} s warm-up + {cfg.duration_s:g} s; outputs to {out}/")
@@ -468,9 +512,28 @@ def run_command(args: argparse.Namespace) -> int:
         out = Path(args.out)
         if getattr(args, "check", False):
             return check_command(cfg, base, out)
+        live = bool(getattr(args, "live", False))
+        realtime = getattr(args, "realtime", None)
+        if realtime is not None and not live:
+            raise InputError(f"--realtime {realtime:g}: paces the live view (expected --live "
+                             "with it)")
+        if getattr(args, "live_linger", None) is not None and not live:
+            raise InputError("--live-linger: keeps the live view open (expected --live with it)")
+        check_target(out)
+        net, _ = preflight(cfg, base)
+        publisher = start_live(cfg, net, args.port, stack, realtime) if live else None
         with output_folder(out) as tmp:
             res = run_scenario(cfg, base, tmp, quiet=args.quiet, stop=stop, shown_as=out,
-                               live_port=args.port if getattr(args, "live", False) else None)
+                               net=net, publisher=publisher)
+        rc = _finish_run(args, cfg, out, res, stop)
+        if publisher is not None and res.sim.completed:
+            linger(publisher, stop, getattr(args, "live_linger", None))
+    return rc
+
+
+def _finish_run(args: argparse.Namespace, cfg: ScenarioConfig, out: Path, res: RunOutput,
+                stop: StopRequest) -> int:
+    """The table, the notes and the exit status of a finished (or stopped) run."""
     if not args.quiet:
         print(format_table(res.summary))
         print(f"outputs in {out}/")
@@ -483,5 +546,10 @@ def run_command(args: argparse.Namespace) -> int:
               f"{cfg.duration_s:.0f} s; wrote what exists to {out}/ (summary.json: "
               "completed = false); rerun to simulate the whole duration", file=sys.stderr)
         return stop.exit_code or 130
+    if nothing_observed(res.estimates):
+        print(f"campus-mod: the moving observer observed no link in {res.sim.measured_s:.0f} s "
+              f"(every moving_observer rate in {out}/estimates.csv is empty; the counters and "
+              f"ground truth are written; exit {EXIT_NOTHING_OBSERVED})", file=sys.stderr)
+        return EXIT_NOTHING_OBSERVED
     return 0
 
