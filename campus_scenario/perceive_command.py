@@ -37,19 +37,22 @@ def add_perceive_arguments(p: argparse.ArgumentParser) -> None:
     """The arguments of ``perceive`` (the CLI's subparser)."""
     p.add_argument("bags", nargs="+", metavar="BAG",
                    help="ROS 1 .bag file(s) or one ROS 2 bag folder")
-    p.add_argument("--scan-topic", metavar="T", help="sensor_msgs/LaserScan topic")
+    p.add_argument("--scan-topic", metavar="T",
+                   help="sensor_msgs/LaserScan topic (default: none; needed unless "
+                        "--people-topic)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--pose-topic", metavar="T",
                    help="the sensor's pose: nav_msgs/Odometry, geometry_msgs/PoseStamped, "
                         "PoseWithCovarianceStamped or TransformStamped (default: stationary)")
     g.add_argument("--tf", metavar="FRAME",
-                   help="the sensor's pose from the transforms whose child is FRAME")
+                   help="the sensor's pose from the transforms whose child is FRAME "
+                        "(default: none)")
     p.add_argument("--tf-topic", default="/tf", metavar="T", help="transform topic (/tf)")
     p.add_argument("--camera-topic", metavar="T",
                    help="camera person detections (vision_msgs/Detection2DArray), fused with "
-                        "the scan clusters by DF")
+                        "the scan clusters by DF (default: none)")
     p.add_argument("--camera-info-topic", metavar="T",
-                   help="sensor_msgs/CameraInfo of that camera (the pinhole model)")
+                   help="sensor_msgs/CameraInfo of that camera (the pinhole model; default: none)")
     p.add_argument("--camera-mount", metavar="X,Y,YAW_DEG", default="0,0,0",
                    help="the camera in the scanner's frame (m, m, deg; default 0,0,0)")
     p.add_argument("--camera-only", action="store_true",
@@ -58,10 +61,10 @@ def add_perceive_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--people-topic", metavar="T",
                    help="import a people tracker's output as the tracks instead "
                         "(people_msgs/People, leg_tracker/PersonArray, "
-                        "spencer_tracking_msgs/TrackedPersons)")
+                        "spencer_tracking_msgs/TrackedPersons; default: none)")
     p.add_argument("--net", metavar="MAP",
                    help="the SUMO network the poses are in: output in its map frame, its "
-                        "buildings filter the scans")
+                        "buildings filter the scans (default: none, the poses' own frame)")
     p.add_argument("--window-s", type=float, metavar="S",
                    help="learn the background from the scans this close in time (a slowly "
                         "moving sensor without poses; default: the whole log)")
