@@ -30,7 +30,10 @@ def test_quick_experiment_writes_table_figures_summary(name, tmp_path):
     df = pd.read_csv(out / "results.csv")
     text = (out / "summary.md").read_text()
     if name == "roc":
-        assert {"df", "mlf"} == set(df["method"])
+        # raw-hit DF and gated MLF, plus the configured rule when it is another one
+        from fusion.config import AssociationConfig
+
+        assert {"df", "mlf", AssociationConfig().method} == set(df["method"])
         assert df["hit_rate"].between(0, 1).all() and (df["false_per_min"] >= 0).all()
         assert "hit_rate_at_1.5_per_min" in text
     else:
