@@ -33,6 +33,15 @@ def _user_errors() -> tuple[type[Exception], ...]:
 USER_ERRORS = _user_errors()
 
 
+#: SUMO's pedestrian models (campus_scenario.config.PEDESTRIAN_MODELS; not imported: the
+#: config module loads the packages, and ``--help`` stays fast without them).
+PEDESTRIAN_MODELS = ("striping", "nonInteracting")
+PEDESTRIAN_MODEL_HELP = ("SUMO's pedestrian model: striping (default; walkers interact, SUMO's "
+                         "loops count them) or nonInteracting (about 10x cheaper; walkers pass "
+                         "through each other, counters from the counting rule; see "
+                         "docs/pedestrian-models.md)")
+
+
 def _positive_float(text: str) -> float:
     try:
         v = float(text)
@@ -168,6 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help=_choices_help("shuttle routing", POLICIES))
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
                    help="width_gain: links to plan ahead (1..8, default 3)")
+    r.add_argument("--pedestrian-model", choices=list(PEDESTRIAN_MODELS),
+                   help=PEDESTRIAN_MODEL_HELP)
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     from campus_scenario.writers import WRITERS
 
@@ -219,6 +230,8 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--workers", type=_positive_int, help="local worker processes")
     x.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler address")
     x.add_argument("--quick", action="store_true", help="CI-sized runs and durations")
+    x.add_argument("--pedestrian-model", choices=list(PEDESTRIAN_MODELS),
+                   help=PEDESTRIAN_MODEL_HELP + " (over the scenario's [sumo] table)")
     x.add_argument("--out", metavar="DIR", help="output directory")
     x.set_defaults(handler=_cmd_experiment)
 

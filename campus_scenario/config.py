@@ -483,6 +483,43 @@ class OutputConfig:
         return tuple(w for w in self.writers if w not in off)
 
 
+#: SUMO's pedestrian models a scenario may use (``--pedestrian.model``).
+PEDESTRIAN_MODELS = ("striping", "nonInteracting")
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    """How SUMO simulates the walkers.
+
+    Attributes
+    ----------
+    pedestrian_model : {"striping", "nonInteracting"}
+        SUMO's pedestrian model. ``striping`` (the default) walks persons in lateral stripes
+        of a lane: they keep their lateral position, overtake, queue, and wait for the
+        shuttle at crossings; SUMO's E1 loops count them. ``nonInteracting`` moves every
+        walker along its route at its own speed, through everyone else and along the lane's
+        centre, at about a tenth of SUMO's cost (measured, ``docs/pedestrian-models.md``);
+        its E1 loops count no persons, so the stationary counters come from the counting
+        rule on the walkers' positions (:mod:`campus_scenario.counters`). What changes is
+        listed in ``docs/pedestrian-models.md``.
+    """
+
+    pedestrian_model: str = param(
+        "striping", unit="", choices=PEDESTRIAN_MODELS,
+        source="measured: striping is what SUMO's E1 loops count persons under; "
+        "nonInteracting is ~10x cheaper (docs/pedestrian-models.md)",
+        doc="SUMO's pedestrian model: striping (interacting walkers, E1 counters) or "
+        "nonInteracting (walkers pass through each other; counters from the truth rule).")
+
+    def __post_init__(self) -> None:
+        check_fields(self, "sumo", InputError)
+
+    @property
+    def interacting(self) -> bool:
+        """Walkers interact (queue, overtake, keep lateral positions, yield at crossings)."""
+        return self.pedestrian_model == "striping"
+
+
 @dataclass(frozen=True)
 class ScenarioConfig:
     """A whole scenario.
@@ -527,12 +564,21 @@ class ScenarioConfig:
     observer: ObserverConfig = field(default_factory=ObserverConfig)
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+    sumo: SumoConfig = field(default_factory=SumoConfig)
 
     def __post_init__(self) -> None:
         check_fields(self, "scenario", InputError)
         if self.warmup_s % 60 != 0:
             _fail("scenario.warmup_s", f"expected a multiple of 60 s (the counters' period), "
                   f"got {self.warmup_s!r}")
+        if (self.perception.mode == "fusion" and not self.sumo.interacting
+                and any(p > 0 for p in self.walkers.group_size_probs[1:])):
+            # every group would be one point (the model puts walkers on the lane's centre
+            # line): the LIDAR would see one walker per group, by construction
+            _fail("sumo.pedestrian_model", "expected 'striping' with fusion perception of "
+                  "walking groups (under 'nonInteracting' the members of a group walk on one "
+                  "point, so the LIDAR sees one walker per group); use oracle perception or "
+                  "the striping model")
 
     def map_path(self, base: Path | None = None) -> Path:
         """Path of the network file this scenario uses."""

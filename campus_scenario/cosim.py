@@ -44,7 +44,7 @@ from campus_scenario.demand import (
     link_rates,
     resolve_routes,
 )
-from campus_scenario.groundtruth import TruthRecorder
+from campus_scenario.groundtruth import TruthCounter, TruthRecorder
 from campus_scenario.oracle import OraclePerception
 from campus_scenario.policies import make_policy
 from campus_scenario.policy import ShuttlePolicy
@@ -52,9 +52,9 @@ from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from campus_scenario.sumo_files import (
     COUNTERS_OUTPUT,
-    SUMO_OPTIONS,
     Replay,
     edge_lane_lengths,
+    sumo_options,
     write_sumo_files,
 )
 from campus_scenario.time_profile import mean_factor
@@ -293,6 +293,10 @@ class CoSimulation:
         self.compiled = False
         #: When each shuttle was added (s): SUMO inserted it in the step that began then.
         self.departs_s: dict[str, float] = {}
+        #: Counts the counters' periods where SUMO's loops count no persons (the
+        #: non-interacting model): :meth:`run` snapshots it at every period boundary after
+        #: the warm-up.
+        self.truth_counter: TruthCounter | None = None
 
     def _choose_after(self, vid: str, did: str) -> str:
         options = self.net.drive_successors.get(did, ())
@@ -467,6 +471,9 @@ class CoSimulation:
         advance = (partial(self.step_compiled, s, stepper) if stepper is not None
                    else partial(self.step, s))
         drain_every = DRAIN_EVERY_STEPS if stepper is not None else 0
+        counter = self.truth_counter
+        count_every = (max(1, round(counter.period_s / self.truth.step_s))
+                       if counter is not None else 0)
         try:
             for k in range(n_steps):
                 if stop is not None and stop.signum:
@@ -474,6 +481,9 @@ class CoSimulation:
                 t = advance()
                 if drain_every and (k + 1) % drain_every == 0:
                     self.drain(stepper)
+                if (count_every and k + 1 > self.warmup_steps
+                        and (k + 1 - self.warmup_steps) % count_every == 0):
+                    counter.snapshot(s, t)
                 if progress is not None and (k + 1) % report_every == 0:
                     progress(t, t_end_s)
                 if tick is not None and (k + 1) % tick_every == 0:
@@ -591,10 +601,13 @@ def simulate(
     t_end = n_steps * cfg.step_s
     loop = CoSimulation(net, policy, perception, truth, starts, cfg.shuttle.speed_mps,
                         policy_rng, warm)
+    if not cfg.sumo.interacting:  # SUMO's loops count no persons: the counting rule counts
+        loop.truth_counter = TruthCounter(truth, layout.period_s)
     wall0 = time.perf_counter()
     tripinfo = workdir / "tripinfo.out.xml"
+    options = sumo_options(cfg.sumo.pedestrian_model)
     with SumoSession(net_copy, routes=[rou], additional=[add], step_s=cfg.step_s,
-                     seed=sumo_seed, options=[*SUMO_OPTIONS, "--end", f"{t_end:g}",
+                     seed=sumo_seed, options=[*options, "--end", f"{t_end:g}",
                                               "--tripinfo-output", str(tripinfo)]) as s:
         loop.counters = layout
         with _loop_gc():
@@ -607,12 +620,16 @@ def simulate(
         sumo_wall, sumo_start = s.sumo_step_wall_s, s.sumo_start_wall_s
     wall = time.perf_counter() - wall0
 
-    counts, per = read_counts(workdir / COUNTERS_OUTPUT, layout, net, t_start,
-                              max(sim_time, t_start))
     truth_df = truth.entries_frame()
     truth_df["in_window"] = (truth_df["t_s"] >= t_start) & (truth_df["t_s"] < sim_time)
     before = truth.passed_by(loop.at_start, t_start) if warm else set()
     after = truth.passed_by(at_end, sim_time)
+    if loop.truth_counter is not None:
+        counts, per = loop.truth_counter.counts(before, after, t_start, max(sim_time, t_start),
+                                                len(net.links))
+    else:
+        counts, per = read_counts(workdir / COUNTERS_OUTPUT, layout, net, t_start,
+                                  max(sim_time, t_start))
     index = {lid: i for i, lid in enumerate(net.link_ids)}
     passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
                        for p, lid in zip(truth_df["person"].tolist(), truth_df["link"].tolist(),

@@ -18,6 +18,12 @@ from 0.5 m on. 1.0 m is twice the longest inexact lane seen. A link whose pieces
 shorter lane gets no counter (:attr:`CounterLayout.uncounted`); on the shipped maps and on
 "decisions" imports (whose links have a lane of at least the 1 m glue length) every link has one.
 
+Under SUMO's non-interacting pedestrian model the loops count no persons (measured: 0 of
+every walker), so the additional file keeps them as comments and the counts come from this
+rule applied to the walkers (:class:`campus_scenario.groundtruth.TruthCounter`); under striping
+the loops and the rule agree on every link of the campus (the validation study,
+``docs/pedestrian-models.md``).
+
 Counting rule (what the tests check): a walker who entered link l is counted by l's counter iff
 it passed the middle of the lane of l's counter piece it walked (its back beyond the loop)
 during the measurement window (after the warm-up, before the run ended).
@@ -35,6 +41,13 @@ from sumo_net.output_reader import attributes
 
 #: Shortest lane (m) that gets an E1 loop; see the module notes for the measurement.
 MIN_E1_LANE_M = 1.0
+#: How the counters counted, by the run's pedestrian model (summary.json's ``counter_source``;
+#: under the non-interacting model also estimates.csv's ``notes`` of the counter rows).
+COUNTER_SOURCES = {
+    "striping": "SUMO E1 loops (detectPersons by direction, middle of the counter lane)",
+    "nonInteracting": "truth rule: walkers whose back passed the middle of the counter lane "
+                      "(SUMO's E1 loops count no persons under the nonInteracting model)",
+}
 
 
 def counter_piece(lk: Link, lane_lengths: dict[str, float],
@@ -83,7 +96,8 @@ class CounterLayout:
 
 
 def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, float],
-                   output_name: str, period_s: float, vtypes: str = "") -> CounterLayout:
+                   output_name: str, period_s: float, vtypes: str = "",
+                   loops: bool = True) -> CounterLayout:
     """Write the additional file with one E1 per (link, lane of its counter piece).
 
     Parameters
@@ -100,6 +114,10 @@ def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, f
     vtypes : str
         If given, the loops count only persons of these vTypes (SUMO's ``vTypes``; e.g. the
         walkers, not the cyclists on the same paths); empty: every person.
+    loops : bool
+        Write the loops (False: the same layout, each loop as an XML comment: SUMO's loops
+        count no persons under the non-interacting model, where
+        :class:`campus_scenario.groundtruth.TruthCounter` counts).
     """
     dets: dict[str, tuple[str, ...]] = {}
     pos: dict[str, float] = {}
@@ -117,9 +135,10 @@ def write_counters(path: Path, net: PedestrianNetwork, lane_lengths: dict[str, f
             p = lane_lengths[lane] / 2.0
             mode = "walkForward" if fwd else "walkBackward"
             only = f' vTypes="{vtypes}"' if vtypes else ""
-            lines.append(f'    <inductionLoop id="{did}" lane="{lane}" pos="{p:.3f}" '
-                         f'period="{period_s:g}" file="{output_name}" detectPersons="{mode}"'
-                         f'{only}/>')
+            loop = (f'<inductionLoop id="{did}" lane="{lane}" pos="{p:.3f}" '
+                    f'period="{period_s:g}" file="{output_name}" detectPersons="{mode}"'
+                    f'{only}/>')
+            lines.append(f"    {loop}" if loops else f"    <!-- {loop} -->")
             ids.append(did)
             pos[did] = p
         dets[lk.id] = tuple(ids)

@@ -266,3 +266,58 @@ class TruthRecorder:
             df[col] = np.array([getattr(lk, attr) for lk in links], dtype=object)[li]
         df = df.sort_values(["t_s", "person"], kind="stable").reset_index(drop=True)
         return df[["person", "link", "from_node", "to_node", "t_s", "speed_mps"]]
+
+
+class TruthCounter:
+    """Stationary counters by the counting rule (:mod:`campus_scenario.counters`) applied to
+    the walkers, for a pedestrian model under which SUMO's E1 loops count no persons.
+
+    A walker who entered link l is counted by l's counter in the period in which its back
+    passed the middle of the lane of l's counter piece, during the measurement window: what
+    the loop counts under striping. The recorder's :meth:`TruthRecorder.passed_middle` is
+    snapshotted at every period boundary (:meth:`snapshot`, called by the loop), and each
+    (walker, link) pair counted at the end is assigned to the first period after whose end it
+    had passed; so the counts add up, link by link, to what ``truth.csv``'s ``passed_counter``
+    column says.
+
+    Parameters
+    ----------
+    truth : TruthRecorder
+    period_s : float
+        The counters' period (s).
+    """
+
+    def __init__(self, truth: TruthRecorder, period_s: float) -> None:
+        self.truth = truth
+        self.period_s = float(period_s)
+        self._snapshots: list[tuple[float, set[tuple[str, int]]]] = []
+
+    def snapshot(self, s: Session, t_s: float) -> None:
+        """At a period boundary ``t_s`` (s): note which (walker, link) pairs have passed."""
+        self._snapshots.append((t_s, self.truth.passed_by(self.truth.passed_middle(s), t_s)))
+
+    def counts(self, before: set[tuple[str, int]], after: set[tuple[str, int]],
+               start_s: float, end_s: float, n_links: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per-link counts over [start_s, end_s), as :func:`campus_scenario.counters.read_counts`
+        returns them: the pairs in ``after`` (passed by ``end_s``) and not in ``before``
+        (passed by ``start_s``), each in its period.
+
+        Returns
+        -------
+        total : ndarray of int, shape (L,)
+        per_period : ndarray of int, shape (L, P)
+        """
+        n_per = max(1, int(np.ceil((end_s - start_s) / self.period_s - 1e-9)))
+        per = np.zeros((n_links, n_per), dtype=np.int64)
+        remaining = after - before
+        for t, passed in self._snapshots:
+            k = round((t - start_s) / self.period_s) - 1
+            if not (0 <= k < n_per - 1) or t >= end_s - 1e-9:
+                continue
+            hit = remaining & passed
+            for _p, li in hit:
+                per[li, k] += 1
+            remaining -= hit
+        for _p, li in remaining:
+            per[li, n_per - 1] += 1
+        return per.sum(axis=1), per

@@ -49,6 +49,7 @@ import shapely
 from campus_scenario.accuracy import estimate_stats
 from campus_scenario.config import OutputConfig, ScenarioConfig, load_scenario, replace
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
+from campus_scenario.counters import COUNTER_SOURCES
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.progress import Progress
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
@@ -89,6 +90,8 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
     if getattr(args, "writers", None):
         names = tuple(n.strip() for n in args.writers.split(",") if n.strip())
         cfg = replace(cfg, output=replace(cfg.output, writers=names))
+    if getattr(args, "pedestrian_model", None):
+        cfg = replace(cfg, sumo=replace(cfg.sumo, pedestrian_model=args.pedestrian_model))
     if getattr(args, "vehicles", None):
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
                                            start_links=()))
@@ -322,6 +325,7 @@ def _summary(cfg, sim: SimulationResult, obs: EstimateResult, est, t_sim, t_est,
             "sd": float(np.std(sim.walk_speeds_mps)) if len(sim.walk_speeds_mps) else None,
         },
         "persons_counted": int(sim.counter_count.sum()),
+        "counter_source": COUNTER_SOURCES[cfg.sumo.pedestrian_model],
         "track_rows": len(sim.tracks),
         "observations": len(obs.observations),
         "candidate_windows": obs.candidates,

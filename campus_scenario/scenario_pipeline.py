@@ -15,6 +15,7 @@ changes the simulated world.
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +25,7 @@ import pandas as pd
 
 from campus_scenario.config import ScenarioConfig, replace
 from campus_scenario.cosim import SimulationResult, Tick, simulate
+from campus_scenario.counters import COUNTER_SOURCES
 from campus_scenario.demand import cyclist_mask
 from campus_scenario.perceptions import make_perception
 from campus_scenario.policy import ShuttlePolicy
@@ -53,6 +55,24 @@ def generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     """The run's generators: (simulation, perception), children of ``default_rng(seed)``."""
     sim_rng, perception_rng = np.random.default_rng(seed).spawn(2)
     return sim_rng, perception_rng
+
+
+class PedestrianModelWarning(UserWarning):
+    """A run's pedestrian model changes what its perception sees."""
+
+
+#: Shown once per process (Python's default warning filter): fusion perception of walkers of
+#: the non-interacting model.
+FUSION_NON_INTERACTING = (
+    "fusion perception under the nonInteracting pedestrian model: walkers walk on the lane's "
+    "centre line and through one another, so two walkers passing are one LIDAR cluster until "
+    "they part; detection measured here is not that of interacting walkers "
+    "(docs/pedestrian-models.md)")
+
+
+def warn_fusion_non_interacting() -> None:
+    """Warn (once per process) that fusion sees non-interacting walkers merge laterally."""
+    warnings.warn(FUSION_NON_INTERACTING, PedestrianModelWarning, stacklevel=3)
 
 
 def estimator_config(cfg: ScenarioConfig) -> ObserverConfig:
@@ -209,6 +229,11 @@ def reference_rows(sim: SimulationResult, confidence: float) -> pd.DataFrame:
     counter = method_rows(links, "stationary_counter", sim.counter_count, T, confidence)
     truth = method_rows(links, "ground_truth", sim.truth_counts(), T, confidence,
                         rate_per_s=sim.link_rate_per_s)
+    if not sim.config.sumo.interacting:
+        # the counters are not SUMO's loops but the counting rule on the walkers: said in the
+        # table itself (a column only such runs have)
+        counter["notes"] = COUNTER_SOURCES[sim.config.sumo.pedestrian_model]
+        truth["notes"] = ""
     return pd.concat([counter, truth], ignore_index=True)
 
 
@@ -279,6 +304,8 @@ def run_pipeline(
         The simulation finished without a single shuttle pose (nothing could be observed).
     """
     net = net or load_network(cfg.map_path(base))
+    if cfg.perception.mode == "fusion" and not cfg.sumo.interacting:
+        warn_fusion_non_interacting()
     sim_rng, perception_rng = generators(cfg.seed)
     if perception is None:
         perception = make_perception(cfg, net, perception_rng)

@@ -22,13 +22,25 @@ from campus_scenario.demand import Route, shuttle_vtype, write_routes_file
 from campus_scenario.writers import RunRecord, Writer
 from sumo_net.network import PedestrianNetwork, lane_edge, natural_key
 
-#: SUMO options of every run: the striping model (E1 loops count persons only with it) without
-#: dawdling, so the configured walking-speed distribution is what walkers realise.
+#: SUMO options of a run under the default pedestrian model: striping (E1 loops count persons
+#: only with it) without dawdling, so the configured walking-speed distribution is what walkers
+#: realise.
 SUMO_OPTIONS: tuple[str, ...] = (
     "--pedestrian.model", "striping",
     "--pedestrian.striping.dawdling", "0",
     "--collision.action", "none",
 )
+#: SUMO options of a run under the non-interacting model (it has no dawdling: every walker
+#: keeps its speed on each edge).
+NON_INTERACTING_OPTIONS: tuple[str, ...] = (
+    "--pedestrian.model", "nonInteracting",
+    "--collision.action", "none",
+)
+
+
+def sumo_options(pedestrian_model: str = "striping") -> tuple[str, ...]:
+    """SUMO's options of a run under ``pedestrian_model`` (``sumo.pedestrian_model``)."""
+    return SUMO_OPTIONS if pedestrian_model == "striping" else NON_INTERACTING_OPTIONS
 #: The scenario's files that SUMO reads, in the work folder (:func:`write_sumo_files`): the
 #: walkers (and the shuttle's vType), the counters; and the shuttles as they drove, beside the
 #: demand (:func:`write_replay`).
@@ -67,20 +79,26 @@ def write_sumo_files(cfg: ScenarioConfig, net: PedestrianNetwork, routes: list[R
                       cfg.shuttle.length_m, cfg.shuttle.speed_mps, lane_len, cfg.warmup_s,
                       crowd=crowd)
     add = workdir / COUNTERS_FILE
+    # SUMO's E1 loops count persons only under striping: under the non-interacting model the
+    # counters are the counting rule applied to the walkers (campus_scenario.counters), and
+    # the file keeps the layout as a comment only
     layout = write_counters(add, net, net.lane_lengths_m, COUNTERS_OUTPUT, COUNTER_PERIOD_S,
-                            vtypes="walker" if cfg.walkers.cyclist_share > 0 else "")
+                            vtypes="walker" if cfg.walkers.cyclist_share > 0 else "",
+                            loops=cfg.sumo.interacting)
     write_sumocfg(workdir, net_copy.name, [rou.name], add.name, cfg.warmup_s + cfg.duration_s,
-                  cfg.step_s, sumo_seed)
+                  cfg.step_s, sumo_seed, options=sumo_options(cfg.sumo.pedestrian_model))
     return net_copy, rou, add, layout
 
 
 def write_sumocfg(workdir: Path, net_name: str, route_names: Sequence[str], add_name: str,
-                  end_s: float, step_s: float, sumo_seed: int, shuttles: bool = False) -> Path:
+                  end_s: float, step_s: float, sumo_seed: int, shuttles: bool = False,
+                  options: Sequence[str] = SUMO_OPTIONS) -> Path:
     """Write ``workdir/scenario.sumocfg`` for the files named (relative to ``workdir``): the
-    network, the route files, the counters; SUMO's options of the run (:data:`SUMO_OPTIONS`)
-    from 0 to ``end_s`` (s) in steps of ``step_s`` (s) with ``sumo_seed``. ``shuttles``: the
-    route files replay the shuttles too (:func:`write_replay`); the header says which."""
-    opts = dict(zip(SUMO_OPTIONS[::2], SUMO_OPTIONS[1::2], strict=True))
+    network, the route files, the counters; SUMO's options of the run (``options``, pairs of
+    option and value: :func:`sumo_options`) from 0 to ``end_s`` (s) in steps of ``step_s`` (s)
+    with ``sumo_seed``. ``shuttles``: the route files replay the shuttles too
+    (:func:`write_replay`); the header says which."""
+    opts = dict(zip(options[::2], options[1::2], strict=True))
     proc = "\n".join(f'        <{k.lstrip("-")} value="{v}"/>' for k, v in opts.items())
     what = ("the run replayed: its walkers, its counters and its shuttles on the routes they "
             "drove (where the run held a shuttle's speed or set a walker's pace online, the "
@@ -141,7 +159,8 @@ def write_replay(workdir: Path, cfg: ScenarioConfig, net_name: str, sumo_seed: i
     lines.append("</routes>")
     (workdir / SHUTTLES_FILE).write_text("\n".join(lines) + "\n")
     write_sumocfg(workdir, net_name, [ROUTES_FILE, SHUTTLES_FILE], COUNTERS_FILE,
-                  end_s, cfg.step_s, sumo_seed, shuttles=True)
+                  end_s, cfg.step_s, sumo_seed, shuttles=True,
+                  options=sumo_options(cfg.sumo.pedestrian_model))
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from typing import Any
 
 import pandas as pd
 
-from campus_scenario.config import ScenarioConfig, load_scenario
+from campus_scenario.config import ScenarioConfig, load_scenario, replace
 from campus_scenario.experiments.base import Experiment
 from campus_scenario.experiments.studies import STUDIES
 from campus_scenario.task_batch import Task, collect, run_tasks
@@ -30,9 +30,14 @@ def get_experiment(name: str) -> Experiment:
     return getattr(importlib.import_module(module), attr)
 
 
-def default_out(name: str, quick: bool, scenario: ScenarioConfig | None = None) -> Path:
-    """``experiments/NAME[-SCENARIO][-quick]``."""
+def default_out(name: str, quick: bool, scenario: ScenarioConfig | None = None,
+                pedestrian_model: str | None = None) -> Path:
+    """``experiments/NAME[-SCENARIO][-MODEL][-quick]`` (``MODEL``: a pedestrian model asked
+    for on the command line other than striping, so that its runs never resume into, or
+    mix with, those of the default model)."""
     tag = f"-{scenario.name}" if scenario is not None else ""
+    if pedestrian_model and pedestrian_model != "striping":
+        tag += f"-{pedestrian_model}"
     return Path("experiments") / (name + tag + ("-quick" if quick else ""))
 
 
@@ -99,7 +104,11 @@ def experiment_command(args: argparse.Namespace) -> int:
     already finished stays in ``OUT/runs/``, and rerunning the same command resumes.
     """
     scenario = load_scenario(args.scenario)[0] if getattr(args, "scenario", None) else None
-    out = Path(args.out) if args.out else default_out(args.name, args.quick, scenario)
+    model = getattr(args, "pedestrian_model", None)
+    out = Path(args.out) if args.out else default_out(args.name, args.quick, scenario, model)
+    if model:
+        base = scenario if scenario is not None else load_scenario()[0]
+        scenario = replace(base, sumo=replace(base.sumo, pedestrian_model=model))
     print(f"campus-mod: experiment {args.name}: writing to {out}/", file=sys.stderr,
           flush=True)
     saved = {s: signal.signal(s, _raise_interrupt) for s in (signal.SIGTERM, signal.SIGHUP)}

@@ -24,7 +24,7 @@ SECTIONS = sorted({_section(r.key) for _, r, _ in ref.reference_rows()})
 
 def test_the_sections_are_the_scenario_files_tables():
     assert SECTIONS == ["demand", "observer", "output", "perception", "perception.fusion",
-                        "scenario", "shuttle", "walkers"]
+                        "scenario", "shuttle", "sumo", "walkers"]
 
 
 @pytest.mark.parametrize("section", SECTIONS)
