@@ -99,6 +99,10 @@ class SimulationResult:
     replay : Replay or None
         The shuttles as they drove, for the replay of the run
         (:func:`campus_scenario.sumo_files.write_replay`).
+    link_exits : DataFrame or None
+        Link-exit events: person, link, t_s, passed (:meth:`TruthRecorder.exits_frame
+        <campus_scenario.groundtruth.TruthRecorder.exits_frame>`); with ``truth``, each
+        walker's time on each link.
     """
 
     net: PedestrianNetwork
@@ -127,6 +131,7 @@ class SimulationResult:
     sumo_start_wall_s: float = 0.0
     compiled_stepper: bool = False
     replay: Replay | None = None
+    link_exits: pd.DataFrame | None = None
 
     @property
     def measured_s(self) -> float:
@@ -643,7 +648,7 @@ def simulate(
         person_of_track=perception.person_of_track, truth_polls=truth.polls,
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
         sumo_step_wall_s=sumo_wall, sumo_start_wall_s=sumo_start,
-        compiled_stepper=loop.compiled,
+        compiled_stepper=loop.compiled, link_exits=truth.exits_frame(),
         replay=Replay(workdir, net_copy.name, sumo_seed, dict(loop.departs_s), driven, sim_time),
     )
 

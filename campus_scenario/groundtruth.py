@@ -119,6 +119,9 @@ class TruthRecorder:
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
         self._paced = paced
+        #: (walker, link) of the passed exits among the first :attr:`_exits_seen` exits
+        self._passed_exits: set[tuple[str, int]] = set()
+        self._exits_seen = 0
 
     def step(self, s: Session, arrived: Sequence[str] | None = None,
              departed: Sequence[str] | None = None) -> None:
@@ -253,9 +256,26 @@ class TruthRecorder:
     def passed_by(self, snapshot: dict[tuple[str, int], bool], t_s: float) -> set[tuple[str, int]]:
         """(walker, link) pairs that had passed their link's middle at ``t_s``, given the
         :meth:`passed_middle` snapshot taken then."""
-        done = {(p, li) for p, li, t, passed in self.exits if passed and t <= t_s + 1e-9}
+        ex = self.exits
+        if ex and ex[-1][2] > t_s + 1e-9:  # asked about the past: from every exit
+            done = {(p, li) for p, li, t, passed in ex if passed and t <= t_s + 1e-9}
+        else:
+            # exits are recorded in time order: those since the last call are added to the
+            # set kept (asked every counting period, this stays linear in the exits)
+            self._passed_exits.update((p, li) for p, li, _t, passed in ex[self._exits_seen:]
+                                      if passed)
+            self._exits_seen = len(ex)
+            done = set(self._passed_exits)
         done.update(k for k, v in snapshot.items() if v)
         return done
+
+    def exits_frame(self) -> pd.DataFrame:
+        """Link exits: person, link, t_s (the step it was found off its link, or arrived),
+        passed (it passed the link's counter), in time order."""
+        ids = np.array(self.net.link_ids, dtype=object)
+        df = pd.DataFrame(self.exits, columns=["person", "link_index", "t_s", "passed"])
+        df.insert(1, "link", ids[df.pop("link_index").to_numpy(np.int64)])
+        return df
 
     def entries_frame(self) -> pd.DataFrame:
         """truth.csv rows: person, link, from_node, to_node, t_s, speed_mps (time order)."""

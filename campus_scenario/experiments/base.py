@@ -15,6 +15,7 @@ import pandas as pd
 
 from campus_scenario.accuracy import estimate_stats
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
+from campus_scenario.cosim import SimulationResult
 from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from campus_scenario.task_batch import Task
 from observer.detection import Detection
@@ -101,6 +102,8 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
                           extra: dict[str, Any] | None = None,
                           keep_profile: bool = False,
                           observation_time_profile: bool = False,
+                          link_columns: Callable[[SimulationResult], dict[str, Any]]
+                          | None = None,
                           ) -> pd.DataFrame | dict[str, pd.DataFrame]:
     """Simulate ``cfg`` and estimate every link by every method.
 
@@ -113,7 +116,8 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
     time (speed_average ``"link, observation time"``), the rule before arrival binning.
     A calibration binned by stretch length adds the ``"link"`` rule under its pooled
     HITS/TOTAL (:data:`POOLED_DETECTION`), a speed gate the rule without it
-    (:data:`NO_SPEED_GATE`).
+    (:data:`NO_SPEED_GATE`). ``link_columns(sim)`` adds columns of the simulation itself:
+    ``{name: {link id: value}}`` (a link missing from a mapping gets NaN) or ``{name: value}``.
     """
     ocfg = estimator_config(cfg)  # with the scenario's detection calibration, if any
     configs = {avg: dataclasses.replace(ocfg, speed_average=avg) for avg in SPEED_AVERAGES}
@@ -166,6 +170,8 @@ def simulate_and_estimate(cfg: ScenarioConfig, links: tuple[str, ...] = (),
         t = sim.truth[sim.truth["in_window"]]
         share = (t["person"].map(size) > 1).groupby(t["link"]).mean()
         df["group_share"] = df["link"].map(share)
+    for k, v in (link_columns(sim) if link_columns is not None else {}).items():
+        df[k] = df["link"].map(v) if isinstance(v, dict) else v
     for k, v in (extra or {}).items():
         df[k] = v
     if links:

@@ -13,4 +13,5 @@ STUDIES: dict[str, str] = {
     "roc": "campus_scenario.experiments.roc:EXPERIMENT",
     "profile": "campus_scenario.experiments.profile_study:EXPERIMENT",
     "policy": "campus_scenario.experiments.policy_study:EXPERIMENT",
+    "pedestrian-models": "campus_scenario.experiments.pedmodel_study:EXPERIMENT",
 }
