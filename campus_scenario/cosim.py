@@ -103,6 +103,10 @@ class SimulationResult:
         Link-exit events: person, link, t_s, passed (:meth:`TruthRecorder.exits_frame
         <campus_scenario.groundtruth.TruthRecorder.exits_frame>`); with ``truth``, each
         walker's time on each link.
+    rule_per_period : ndarray of int or None, shape (L, P)
+        The counting rule applied to the walkers, per link and counter period
+        (:class:`campus_scenario.groundtruth.TruthCounter`): the counters under the
+        non-interacting model, what SUMO's loops count beside them under striping.
     """
 
     net: PedestrianNetwork
@@ -132,6 +136,7 @@ class SimulationResult:
     compiled_stepper: bool = False
     replay: Replay | None = None
     link_exits: pd.DataFrame | None = None
+    rule_per_period: np.ndarray | None = None
 
     @property
     def measured_s(self) -> float:
@@ -372,18 +377,30 @@ class CoSimulation:
             self.perception.observe(t, vid, pose, s.persons_near(vid))
         return t
 
-    def step_compiled(self, s: SumoSession, stepper: Any) -> float:
+    def step_compiled(self, s: SumoSession, stepper: Any, max_steps: int = 1) -> float:
         """:meth:`step` through the compiled stepper (:meth:`SumoSession.stepper
         <sumo_net.session.SumoSession.stepper>`): the same work on the same values, with the
-        poses and the persons near each shuttle kept in the stepper until :meth:`drain`."""
+        poses and the persons near each shuttle kept in the stepper until :meth:`drain`.
+
+        With ``max_steps`` > 1 it advances up to that many steps in one call, ending after the
+        first step in which the loop has something to do (a person departed or arrived, a
+        shuttle left, entered an edge or appeared, a ground-truth poll is due): in the steps
+        before it the loop would only have logged poses and persons near, which the stepper
+        keeps for every step all the same. The caller bounds ``max_steps`` by the next step at
+        which it acts itself (:meth:`_quiet_steps`)."""
         if self._k == 0 and self.warmup_steps == 0:
             self.start_shuttles(s)
         try:
-            t, departed, arrived, left, vehicles, index = stepper.step()
+            if max_steps > 1:
+                t, departed, arrived, left, vehicles, index, n = stepper.step_until(
+                    max_steps, self.truth.next_due_s())
+            else:
+                t, departed, arrived, left, vehicles, index = stepper.step()
+                n = 1
         except stepper.Error as exc:
             raise s.failure(exc) from None
         s.stepped(t)
-        self._k += 1
+        self._k += n
         self.truth.step(s, arrived, departed)
         if self._k == self.warmup_steps:
             self.begin_measurement(s)
@@ -473,25 +490,32 @@ class CoSimulation:
         tick_every = max(1, round(tick.every_s / self.truth.step_s)) if tick else 0
         stepper = self._stepper(s, tick)
         self.compiled = stepper is not None
+        multi = stepper is not None and hasattr(stepper, "step_until")
         advance = (partial(self.step_compiled, s, stepper) if stepper is not None
                    else partial(self.step, s))
         drain_every = DRAIN_EVERY_STEPS if stepper is not None else 0
         counter = self.truth_counter
         count_every = (max(1, round(counter.period_s / self.truth.step_s))
                        if counter is not None else 0)
+        # steps at which the loop acts whatever SUMO does: hand-overs, progress
+        every = [e for e in (drain_every, report_every if progress is not None else 0) if e]
+        k0 = self._k
+        k = 0
         try:
-            for k in range(n_steps):
+            while k < n_steps:
                 if stop is not None and stop.signum:
                     return False
-                t = advance()
-                if drain_every and (k + 1) % drain_every == 0:
+                t = advance(self._quiet_steps(k, n_steps, every, count_every)) if multi \
+                    else advance()
+                k = self._k - k0
+                if drain_every and k % drain_every == 0:
                     self.drain(stepper)
-                if (count_every and k + 1 > self.warmup_steps
-                        and (k + 1 - self.warmup_steps) % count_every == 0):
+                if (count_every and k > self.warmup_steps
+                        and (k - self.warmup_steps) % count_every == 0):
                     counter.snapshot(s, t)
-                if progress is not None and (k + 1) % report_every == 0:
+                if progress is not None and k % report_every == 0:
                     progress(t, t_end_s)
-                if tick is not None and (k + 1) % tick_every == 0:
+                if tick is not None and k % tick_every == 0:
                     tick(self, s, t)
         except KeyboardInterrupt:
             return False
@@ -499,6 +523,23 @@ class CoSimulation:
             if stepper is not None:
                 self.drain(stepper)
         return True
+
+    def _quiet_steps(self, k: int, n_steps: int, every: list[int], count_every: int) -> int:
+        """How many steps from step ``k`` on the compiled stepper may take in one call: up to
+        the next step at which the loop acts whatever SUMO does (the end of the run or of the
+        warm-up, a multiple of one of ``every``, a counting period's end), and one while a
+        shuttle waits for its first steering."""
+        if any(v not in self._index for v in self._subscribed):
+            return 1
+        limit = n_steps - k
+        for e in every:
+            limit = min(limit, e - k % e)
+        warm = self.warmup_steps
+        if k < warm:
+            limit = min(limit, warm - k)
+        elif count_every:
+            limit = min(limit, count_every - (k - warm) % count_every)
+        return max(1, limit)
 
     def _stepper(self, s: Session, tick: Tick | None) -> Any:
         """The compiled stepper where it can do this run's steps: a SUMO session that has one,
@@ -606,8 +647,9 @@ def simulate(
     t_end = n_steps * cfg.step_s
     loop = CoSimulation(net, policy, perception, truth, starts, cfg.shuttle.speed_mps,
                         policy_rng, warm)
-    if not cfg.sumo.interacting:  # SUMO's loops count no persons: the counting rule counts
-        loop.truth_counter = TruthCounter(truth, layout.period_s)
+    # the counting rule on the walkers: the counters where SUMO's loops count no persons (the
+    # non-interacting model), and beside the loops otherwise (only reads: SUMO is unchanged)
+    loop.truth_counter = TruthCounter(truth, layout.period_s)
     wall0 = time.perf_counter()
     tripinfo = workdir / "tripinfo.out.xml"
     options = sumo_options(cfg.sumo.pedestrian_model)
@@ -629,12 +671,13 @@ def simulate(
     truth_df["in_window"] = (truth_df["t_s"] >= t_start) & (truth_df["t_s"] < sim_time)
     before = truth.passed_by(loop.at_start, t_start) if warm else set()
     after = truth.passed_by(at_end, sim_time)
-    if loop.truth_counter is not None:
-        counts, per = loop.truth_counter.counts(before, after, t_start, max(sim_time, t_start),
-                                                len(net.links))
-    else:
+    _, rule_per = loop.truth_counter.counts(before, after, t_start, max(sim_time, t_start),
+                                            len(net.links))
+    if cfg.sumo.interacting:
         counts, per = read_counts(workdir / COUNTERS_OUTPUT, layout, net, t_start,
                                   max(sim_time, t_start))
+    else:
+        counts, per = rule_per.sum(axis=1), rule_per
     index = {lid: i for i, lid in enumerate(net.link_ids)}
     passed = np.array([(p, index[lid]) in after and (p, index[lid]) not in before
                        for p, lid in zip(truth_df["person"].tolist(), truth_df["link"].tolist(),
@@ -649,6 +692,7 @@ def simulate(
         walk_speeds_mps=realised_walk_speeds(tripinfo), perception=perception, crowd=crowd,
         sumo_step_wall_s=sumo_wall, sumo_start_wall_s=sumo_start,
         compiled_stepper=loop.compiled, link_exits=truth.exits_frame(),
+        rule_per_period=rule_per,
         replay=Replay(workdir, net_copy.name, sumo_seed, dict(loop.departs_s), driven, sim_time),
     )
 

@@ -141,6 +141,10 @@ class TruthRecorder:
             if pid in self._walkers:
                 self._poll(s, pid, t)
 
+    def next_due_s(self) -> float:
+        """When the next poll is due (s; infinity when none is scheduled)."""
+        return self._queue[0][0] if self._queue else math.inf
+
     def _road(self, s: Session, pid: str) -> str:
         """Where a walker is: its road, or its lane on an edge of several links' lanes."""
         road = s.person_road(pid)

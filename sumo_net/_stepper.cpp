@@ -138,36 +138,54 @@ PyObject* fail(const char* what) {
     return nullptr;
 }
 
-PyObject* step(PyObject*, PyObject*) {
-    try {
-        const double c0 = g_cpu_on ? thread_cpu_s() : 0.0;
-        const auto t0 = std::chrono::steady_clock::now();
-        libsumo::Simulation::step(0.0);
-        g_step_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (g_cpu_on) {
-            g_cpu_s += thread_cpu_s() - c0;
+// the route indices of the last step's vehicles (as g_last_vehicles)
+std::vector<int> g_last_index;
+
+// One SUMO step and its reads (the poses and persons near are buffered). Returns whether the
+// step holds something the loop acts on: a person departed or arrived, a vehicle arrived, the
+// running vehicles or a route index changed, or the time reached ``until_s``.
+bool advance(double until_s, double& t, std::vector<std::string>& departed,
+             std::vector<std::string>& arrived, std::vector<std::string>& left,
+             std::vector<std::string>& vehicles, std::vector<int>& index) {
+    const double c0 = g_cpu_on ? thread_cpu_s() : 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    libsumo::Simulation::step(0.0);
+    g_step_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (g_cpu_on) {
+        g_cpu_s += thread_cpu_s() - c0;
+    }
+    t = libsumo::Simulation::getTime();
+    departed = libsumo::Simulation::getDepartedPersonIDList();
+    arrived = libsumo::Simulation::getArrivedPersonIDList();
+    left = libsumo::Simulation::getArrivedIDList();
+    vehicles = libsumo::Vehicle::getIDList();
+    index.assign(vehicles.size(), 0);
+    for (size_t k = 0; k < vehicles.size(); ++k) {
+        const std::string& vid = vehicles[k];
+        const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(vid);
+        const double angle = libsumo::Vehicle::getAngle(vid);
+        index[k] = libsumo::Vehicle::getRouteIndex(vid);
+        const int vi = name_index(vid);
+        g_pose_t.push_back(t);
+        g_pose_vehicle.push_back(vi);
+        g_pose_x.push_back(p.x);
+        g_pose_y.push_back(p.y);
+        g_pose_angle.push_back(angle);
+        if (g_watched.count(vid) != 0) {
+            read_near(vid, vi, t, p.x, p.y, angle);
         }
-        const double t = libsumo::Simulation::getTime();
-        const std::vector<std::string> departed = libsumo::Simulation::getDepartedPersonIDList();
-        const std::vector<std::string> arrived = libsumo::Simulation::getArrivedPersonIDList();
-        const std::vector<std::string> left = libsumo::Simulation::getArrivedIDList();
-        std::vector<std::string> vehicles = libsumo::Vehicle::getIDList();
-        std::vector<int> index(vehicles.size());
-        for (size_t k = 0; k < vehicles.size(); ++k) {
-            const std::string& vid = vehicles[k];
-            const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(vid);
-            const double angle = libsumo::Vehicle::getAngle(vid);
-            index[k] = libsumo::Vehicle::getRouteIndex(vid);
-            const int vi = name_index(vid);
-            g_pose_t.push_back(t);
-            g_pose_vehicle.push_back(vi);
-            g_pose_x.push_back(p.x);
-            g_pose_y.push_back(p.y);
-            g_pose_angle.push_back(angle);
-            if (g_watched.count(vid) != 0) {
-                read_near(vid, vi, t, p.x, p.y, angle);
-            }
-        }
+    }
+    // the same comparison as the loop's own: a poll is due when due <= t + 1e-9
+    return !departed.empty() || !arrived.empty() || !left.empty() || vehicles != g_last_vehicles
+           || index != g_last_index || until_s <= t + 1e-9;
+}
+
+PyObject* step_result(double t, const std::vector<std::string>& departed,
+                      const std::vector<std::string>& arrived,
+                      const std::vector<std::string>& left, std::vector<std::string>& vehicles,
+                      const std::vector<int>& index, long steps) {
+    {
+        g_last_index = index;
         if (g_last_vehicle_tuple == nullptr || vehicles != g_last_vehicles) {
             PyObject* tup = str_tuple(vehicles);
             if (tup == nullptr) {
@@ -195,7 +213,48 @@ PyObject* step(PyObject*, PyObject*) {
             return nullptr;
         }
         Py_INCREF(g_last_vehicle_tuple);
-        return Py_BuildValue("(dNNNNN)", t, dep, arr, lft, g_last_vehicle_tuple, idx);
+        if (steps < 0) {
+            return Py_BuildValue("(dNNNNN)", t, dep, arr, lft, g_last_vehicle_tuple, idx);
+        }
+        return Py_BuildValue("(dNNNNNl)", t, dep, arr, lft, g_last_vehicle_tuple, idx, steps);
+    }
+}
+
+PyObject* step(PyObject*, PyObject*) {
+    try {
+        double t = 0.0;
+        std::vector<std::string> departed, arrived, left, vehicles;
+        std::vector<int> index;
+        advance(0.0, t, departed, arrived, left, vehicles, index);
+        return step_result(t, departed, arrived, left, vehicles, index, -1);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    } catch (...) {
+        return fail("SUMO failed (an unknown C++ exception)");
+    }
+}
+
+// Up to ``max_steps`` steps, ending after the first that holds something the loop acts on
+// (advance()): the steps before it hold nothing but buffered poses and persons near, so the
+// loop would have done nothing in them. Returns step()'s tuple and the number of steps.
+PyObject* step_until(PyObject*, PyObject* args) {
+    long max_steps = 1;
+    double until_s = 0.0;
+    if (!PyArg_ParseTuple(args, "ld", &max_steps, &until_s)) {
+        return nullptr;
+    }
+    try {
+        double t = 0.0;
+        std::vector<std::string> departed, arrived, left, vehicles;
+        std::vector<int> index;
+        long steps = 0;
+        do {
+            ++steps;
+            if (advance(until_s, t, departed, arrived, left, vehicles, index)) {
+                break;
+            }
+        } while (steps < max_steps);
+        return step_result(t, departed, arrived, left, vehicles, index, steps);
     } catch (const std::exception& e) {
         return fail(e.what());
     } catch (...) {
@@ -231,6 +290,7 @@ PyObject* reset(PyObject*, PyObject*) {
     g_watched.clear();
     g_names.clear();
     g_last_vehicles.clear();
+    g_last_index.clear();
     Py_CLEAR(g_last_vehicle_tuple);
     clear_poses();
     clear_near();
@@ -295,6 +355,9 @@ PyObject* drain_near(PyObject*, PyObject*) {
 PyMethodDef METHODS[] = {
     {"step", step, METH_NOARGS,
      "Advance SUMO one step: (t, departed, arrived, arrived vehicles, vehicles, route indices)."},
+    {"step_until", step_until, METH_VARARGS,
+     "step_until(max_steps, until_s): steps until one holds an event or the time reaches "
+     "until_s: step()'s tuple and the number of steps."},
     {"reset", reset, METH_NOARGS, "Forget the buffers, the watched vehicles and the step time."},
     {"watch", watch, METH_VARARGS, "Read the persons-near subscription of this vehicle."},
     {"step_seconds", step_seconds, METH_NOARGS, "Wall time inside SUMO's steps (s)."},
