@@ -29,7 +29,7 @@ import numpy as np
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.demand import resolve_routes
 from campus_scenario.scenario_pipeline import run_pipeline
-from campus_scenario.sumo_files import SUMO_OPTIONS, write_sumo_files
+from campus_scenario.sumo_files import sumo_options, write_sumo_files
 from sumo_net.net_reader import load_network
 from sumo_net.session import SumoSession
 
@@ -41,7 +41,7 @@ def stepping_only(cfg, net, workdir: Path, seed: int, detectors: bool = True) ->
     t0, c0 = time.perf_counter(), time.process_time()
     with SumoSession(net_copy, routes=[rou], additional=[add] if detectors else [],
                      step_s=cfg.step_s, seed=seed,
-                     options=[*SUMO_OPTIONS, "--end",
+                     options=[*sumo_options(cfg.sumo.pedestrian_model), "--end",
                               f"{cfg.warmup_s + cfg.duration_s:g}"]) as s:
         for _ in range(n):
             s.step()
@@ -82,13 +82,16 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=1800.0, help="simulated seconds")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--perception", choices=["oracle", "fusion"], default="oracle")
+    ap.add_argument("--pedestrian-model", choices=["striping", "nonInteracting"],
+                    default="striping", help="SUMO's pedestrian model (both sides)")
     ap.add_argument("--net", action="append", type=Path, metavar="FILE.net.xml",
                     help="run the scenario on this network instead of its own (repeatable: "
                     "one block per network, then the scaling with total path length)")
     a = ap.parse_args()
     cfg, base = load_scenario()
     cfg = replace(cfg, duration_s=a.duration,
-                  perception=replace(cfg.perception, mode=a.perception))
+                  perception=replace(cfg.perception, mode=a.perception),
+                  sumo=replace(cfg.sumo, pedestrian_model=a.pedestrian_model))
     nets = [(p.name, replace(cfg, map=str(p.resolve()))) for p in a.net] if a.net else \
         [(cfg.map, cfg)]
     rows = []

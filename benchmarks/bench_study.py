@@ -15,6 +15,8 @@ largest process and of the whole tree.
     python benchmarks/bench_study.py --runs 10 --quick          # 10-minute runs, a quick look
     python benchmarks/bench_study.py --runs 10 --repeats 3      # median of 3 studies
     python benchmarks/bench_study.py --runs 10 --tree ../other  # another checkout's code
+    python benchmarks/bench_study.py --runs 100 --pedestrian-model nonInteracting \
+        [--scenario campus_scenario/scenarios/realistic.toml]
 
 On a machine shared with other jobs both sides of the ratio slow down (SUMO's step time is
 wall time too), but not equally: quote medians, and say how loaded the machine was.
@@ -75,10 +77,12 @@ class TreeMemory:
         self._thread.join()
 
 
-def study(runs: int, workers: int, quick: bool, out: Path, tree: Path = ROOT) -> dict:
-    """One whole study; its wall time, the runs' SUMO stepping, batch wall, memory peaks."""
+def study(runs: int, workers: int, quick: bool, out: Path, tree: Path = ROOT,
+          extra: tuple[str, ...] = ()) -> dict:
+    """One whole study; its wall time, the runs' SUMO stepping, batch wall, memory peaks
+    (``extra``: more arguments, e.g. ``--pedestrian-model nonInteracting``)."""
     cmd = [sys.executable, "-m", "campus_scenario.cli", "experiment", "network",
-           "--runs", str(runs), "--workers", str(workers), "--out", str(out)]
+           "--runs", str(runs), "--workers", str(workers), "--out", str(out), *extra]
     if quick:
         cmd.append("--quick")
     t0 = time.perf_counter()
@@ -110,12 +114,20 @@ def main() -> None:
     ap.add_argument("--tree", type=Path, default=ROOT,
                     help="run the study with the code of this checkout (e.g. an earlier commit "
                     "in a git worktree, for a before/after)")
+    ap.add_argument("--pedestrian-model", choices=["striping", "nonInteracting"],
+                    help="SUMO's pedestrian model (default: the scenario's)")
+    ap.add_argument("--scenario", type=Path, help="the world to study (a scenario TOML)")
     a = ap.parse_args()
+    extra: tuple[str, ...] = ()
+    if a.pedestrian_model:
+        extra += ("--pedestrian-model", a.pedestrian_model)
+    if a.scenario:
+        extra += ("--scenario", str(a.scenario.resolve()))
     res = []
     for k in range(a.repeats):
         with tempfile.TemporaryDirectory(prefix="bench-study-") as tmp:
             load = os.getloadavg()[0]
-            r = study(a.runs, a.workers, a.quick, Path(tmp) / "study", a.tree.resolve())
+            r = study(a.runs, a.workers, a.quick, Path(tmp) / "study", a.tree.resolve(), extra)
             r["load"] = (load + os.getloadavg()[0]) / 2.0
         res.append(r)
         floor = r["step_sum"] / a.workers
@@ -125,8 +137,8 @@ def main() -> None:
     med = {key: statistics.median(r[key] for r in res) for key in res[0]}
     floor = med["step_sum"] / a.workers
     n = med["runs"]
-    print(f"experiment network, {n:.0f} runs x {med['simulated_s']:.0f} s (+ warm-up) on "
-          f"{a.workers} workers; medians of {a.repeats}:")
+    print(f"experiment network {' '.join(extra)}, {n:.0f} runs x {med['simulated_s']:.0f} s "
+          f"(+ warm-up) on {a.workers} workers; medians of {a.repeats}:")
     print(f"  study wall time (one process, end to end): {med['wall']:8.1f} s")
     print(f"  sum of the runs' SUMO stepping:            {med['step_sum']:8.1f} s "
           f"(/ {a.workers} workers = {floor:.1f} s)")
