@@ -14,6 +14,8 @@ them), SUMO's start, the loop's Python per step, the rest. Variants, alternating
 :meth:`campus_scenario.cosim.CoSimulation.step_compiled`).
 
     python benchmarks/bench_pedmodel.py run --duration 3600 --pairs 3
+    python benchmarks/bench_pedmodel.py run --pairs 3 \
+        --writers estimates,truth,tracks,observations,counters,sumo,summary   # no figures
     python benchmarks/bench_pedmodel.py loop --duration 3600 --repeats 3
 """
 
@@ -153,9 +155,12 @@ def main() -> None:
     ap.add_argument("--model", choices=MODELS, default="nonInteracting", help="loop: model")
     ap.add_argument("--perception", choices=["oracle", "fusion"], default="oracle",
                     help="run: perception")
+    ap.add_argument("--writers", metavar="NAME,...",
+                    help="run: the output writers (default: every output, figures included)")
     a = ap.parse_args()
     if a.what == "run":
-        bench_runs(a.duration, a.pairs, ["--perception", a.perception])
+        extra = ["--perception", a.perception] + (["--writers", a.writers] if a.writers else [])
+        bench_runs(a.duration, a.pairs, extra)
     else:
         bench_loop(a.model, a.duration, a.repeats)
 

@@ -43,6 +43,7 @@ from campus_scenario.experiments.base import (
     simulate_and_estimate,
     world_text,
 )
+from campus_scenario.run_command import MIN_HEADLINE_EXPOSURE_S
 from campus_scenario.task_batch import Task
 
 #: The two models compared: the reference first.
@@ -138,16 +139,32 @@ def paired_rows(df: pd.DataFrame, method: str, rule: str = "") -> pd.DataFrame:
 
 def difference_table(m: pd.DataFrame, label: str) -> list[dict[str, Any]]:
     """Per metric: each model's mean over link-runs and the paired difference (non-interacting
-    minus striping) with its interval over seeds."""
+    minus striping) with its interval over seeds; coverage and width also over the link-runs
+    with at least :data:`MIN_HEADLINE_EXPOSURE_S` of exposure under both models (a mean width
+    is dominated by the few links seen for seconds, whose exact interval for 0 or 1 walker is
+    wide and changes with every tenth of a second of exposure), and the width's relative
+    difference."""
     out = []
-    for metric, what in (("ratio", "estimate / truth"), ("cover", "coverage of truth"),
-                         ("width", "interval width (ped/min)")):
-        per_seed = (m[f"{metric}_ni"] - m[f"{metric}_st"]).groupby(m["seed"]).mean()
+    enough = m[(m["exposure_s_st"] >= MIN_HEADLINE_EXPOSURE_S)
+               & (m["exposure_s_ni"] >= MIN_HEADLINE_EXPOSURE_S)]
+    rel = m.assign(relw_st=1.0, relw_ni=m["width_ni"] / m["width_st"])
+    rel = rel[np.isfinite(rel["relw_ni"])]
+    tag = f" (exposure >= {MIN_HEADLINE_EXPOSURE_S:g} s)"
+    for metric, what, g in (("ratio", "estimate / truth", m),
+                            ("cover", "coverage of truth", m),
+                            ("width", "interval width (ped/min)", m),
+                            ("cover", "coverage of truth" + tag, enough),
+                            ("width", "interval width (ped/min)" + tag, enough),
+                            ("relw", "interval width / striping's", rel),
+                            ("exposure_s", "exposure (s)", m)):
+        if g.empty:
+            continue
+        per_seed = (g[f"{metric}_ni"] - g[f"{metric}_st"]).groupby(g["seed"]).mean()
         d, lo, hi = t_interval(per_seed)
-        out.append({"method": label, "metric": what, "link_runs": len(m),
-                    "seeds": int(m["seed"].nunique()),
-                    "striping": float(m[f"{metric}_st"].mean()),
-                    "nonInteracting": float(m[f"{metric}_ni"].mean()),
+        out.append({"method": label, "metric": what, "link_runs": len(g),
+                    "seeds": int(g["seed"].nunique()),
+                    "striping": float(g[f"{metric}_st"].mean()),
+                    "nonInteracting": float(g[f"{metric}_ni"].mean()),
                     "difference": d, "ci95_low": lo, "ci95_high": hi,
                     "within_mc_error": bool(lo <= 0 <= hi) if np.isfinite(lo) else None})
     return out
