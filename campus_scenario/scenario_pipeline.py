@@ -14,8 +14,8 @@ changes the simulated world.
 
 from __future__ import annotations
 
+import sys
 import time
-import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -57,22 +57,23 @@ def generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     return sim_rng, perception_rng
 
 
-class PedestrianModelWarning(UserWarning):
-    """A run's pedestrian model changes what its perception sees."""
-
-
-#: Shown once per process (Python's default warning filter): fusion perception of walkers of
-#: the non-interacting model.
+#: Said once per process (on stderr): fusion perception of walkers of the non-interacting model.
 FUSION_NON_INTERACTING = (
     "fusion perception under the nonInteracting pedestrian model: walkers walk on the lane's "
     "centre line and through one another, so two walkers passing are one LIDAR cluster until "
     "they part; detection measured here is not that of interacting walkers "
     "(docs/pedestrian-models.md)")
+_WARNED: set[str] = set()
 
 
-def warn_fusion_non_interacting() -> None:
-    """Warn (once per process) that fusion sees non-interacting walkers merge laterally."""
-    warnings.warn(FUSION_NON_INTERACTING, PedestrianModelWarning, stacklevel=3)
+def warn_fusion_non_interacting() -> bool:
+    """Say on stderr, once per process, that fusion sees non-interacting walkers merge
+    laterally; True when it was said now."""
+    if FUSION_NON_INTERACTING in _WARNED:
+        return False
+    _WARNED.add(FUSION_NON_INTERACTING)
+    print(f"campus-mod: warning: {FUSION_NON_INTERACTING}", file=sys.stderr, flush=True)
+    return True
 
 
 def estimator_config(cfg: ScenarioConfig) -> ObserverConfig:

@@ -198,3 +198,21 @@ def test_batched_steps_give_the_same_run_as_one_call_per_step(model, monkeypatch
         pd.testing.assert_frame_equal(x, y, check_exact=True)
     np.testing.assert_array_equal(a.counter_per_period, b.counter_per_period)
     assert a.visits == b.visits
+
+
+def test_fusion_of_lone_non_interacting_walkers_warns_once(capsys, monkeypatch):
+    from campus_scenario import scenario_pipeline as sp
+
+    monkeypatch.setattr(sp, "_WARNED", set())
+    assert sp.warn_fusion_non_interacting() and not sp.warn_fusion_non_interacting()
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("campus-mod: warning: fusion perception")
+
+
+def test_refused_fusion_is_exit_2_with_one_line(capsys, tmp_path):
+    rc = cli.main(["run", str(REALISTIC), "--perception", "fusion", "--pedestrian-model",
+                   "nonInteracting", "--duration", "60", "--quiet", "--out",
+                   str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "sumo.pedestrian_model" in err[0]
+    assert not (tmp_path / "o").exists()
