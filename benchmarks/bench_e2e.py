@@ -14,6 +14,7 @@ sandbox) every start would otherwise compile the project's sources again, about 
 installed copy does not pay. ``--no-compile`` measures that case.
 
     python benchmarks/bench_e2e.py [--duration 1800] [--repeats 3] [--no-compile]
+        [--pedestrian-model nonInteracting] [--net FILE.net.xml]
 """
 
 from __future__ import annotations
@@ -62,7 +63,16 @@ def main() -> None:
                     "worktree, for a before/after)")
     ap.add_argument("--no-compile", action="store_true",
                     help="do not byte-compile the tree's modules first")
+    ap.add_argument("--pedestrian-model", choices=["striping", "nonInteracting"],
+                    help="SUMO's pedestrian model of the run (its exported scenario has it too)")
+    ap.add_argument("--net", type=Path, metavar="FILE.net.xml",
+                    help="run on this network instead of the campus")
     a = ap.parse_args()
+    extra = []
+    if a.pedestrian_model:
+        extra += ["--pedestrian-model", a.pedestrian_model]
+    if a.net:
+        extra += ["--net", str(a.net.resolve())]
     if not a.no_compile:
         subprocess.run([sys.executable, "-m", "compileall", "-q",
                         *(str(a.tree.resolve() / pkg) for pkg in PACKAGES)], check=True)
@@ -75,7 +85,7 @@ def main() -> None:
         for _ in range(a.repeats):
             w, c = timed([sys.executable, "-m", "campus_scenario.cli", "run",
                           "--duration", f"{a.duration:g}", "--seed", str(a.seed),
-                          "--quiet", "--out", str(out)], a.tree.resolve())
+                          "--quiet", "--out", str(out), *extra], a.tree.resolve())
             runs.append(w)
             run_cpu.append(c)
             inner.append(json.loads((out / "summary.json").read_text())["timing_s"])
