@@ -72,6 +72,15 @@ class _RawFormatter(_Formatter, argparse.RawDescriptionHelpFormatter):
     """:class:`_Formatter` that keeps the description's line breaks."""
 
 
+#: SUMO's pedestrian models (campus_scenario.config.PEDESTRIAN_MODELS; not imported: the
+#: config module loads the packages, and ``--help`` stays fast without them).
+PEDESTRIAN_MODELS = ("striping", "nonInteracting")
+PEDESTRIAN_MODEL_HELP = ("SUMO's pedestrian model: striping (default; walkers interact, SUMO's "
+                         "loops count them) or nonInteracting (about 10x cheaper; walkers pass "
+                         "through each other, counters from the counting rule; see "
+                         "docs/pedestrian-models.md)")
+
+
 def _positive_float(text: str) -> float:
     try:
         v = float(text)
@@ -247,6 +256,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
                    help="width_gain: links to plan ahead, 1..8 (default: the scenario's "
                    "shuttle.lookahead_links; shipped: 3)")
+    r.add_argument("--pedestrian-model", choices=list(PEDESTRIAN_MODELS),
+                   help=PEDESTRIAN_MODEL_HELP.replace("striping (default;", "striping (")
+                   + " (default: the scenario's sumo.pedestrian_model; shipped: striping)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory")
     from campus_scenario.writers import WRITERS
 
@@ -319,8 +331,11 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--scheduler", metavar="ADDRESS",
                    help="dask.distributed scheduler address (default: none, local processes)")
     x.add_argument("--quick", action="store_true", help="CI-sized runs and durations")
+    x.add_argument("--pedestrian-model", choices=list(PEDESTRIAN_MODELS),
+                   help=PEDESTRIAN_MODEL_HELP.replace("striping (default;", "striping (")
+                   + " (default: the scenario's [sumo] table; shipped: striping)")
     x.add_argument("--out", metavar="DIR",
-                   help="output directory (default: experiments/NAME[-SCENARIO][-quick])")
+                   help="output directory (default: experiments/NAME[-SCENARIO][-MODEL][-quick])")
     x.set_defaults(handler=_cmd_experiment)
 
     v = sub.add_parser("view", help="an offline HTML map of a run's estimates",

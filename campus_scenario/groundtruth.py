@@ -119,6 +119,9 @@ class TruthRecorder:
         self._walkers: dict[str, _Walker] = {}
         self._queue: list[tuple[float, str]] = []
         self._paced = paced
+        #: (walker, link) of the passed exits among the first :attr:`_exits_seen` exits
+        self._passed_exits: set[tuple[str, int]] = set()
+        self._exits_seen = 0
 
     def step(self, s: Session, arrived: Sequence[str] | None = None,
              departed: Sequence[str] | None = None) -> None:
@@ -137,6 +140,10 @@ class TruthRecorder:
             _, pid = heapq.heappop(q)
             if pid in self._walkers:
                 self._poll(s, pid, t)
+
+    def next_due_s(self) -> float:
+        """When the next poll is due (s; infinity when none is scheduled)."""
+        return self._queue[0][0] if self._queue else math.inf
 
     def _road(self, s: Session, pid: str) -> str:
         """Where a walker is: its road, or its lane on an edge of several links' lanes."""
@@ -253,9 +260,26 @@ class TruthRecorder:
     def passed_by(self, snapshot: dict[tuple[str, int], bool], t_s: float) -> set[tuple[str, int]]:
         """(walker, link) pairs that had passed their link's middle at ``t_s``, given the
         :meth:`passed_middle` snapshot taken then."""
-        done = {(p, li) for p, li, t, passed in self.exits if passed and t <= t_s + 1e-9}
+        ex = self.exits
+        if ex and ex[-1][2] > t_s + 1e-9:  # asked about the past: from every exit
+            done = {(p, li) for p, li, t, passed in ex if passed and t <= t_s + 1e-9}
+        else:
+            # exits are recorded in time order: those since the last call are added to the
+            # set kept (asked every counting period, this stays linear in the exits)
+            self._passed_exits.update((p, li) for p, li, _t, passed in ex[self._exits_seen:]
+                                      if passed)
+            self._exits_seen = len(ex)
+            done = set(self._passed_exits)
         done.update(k for k, v in snapshot.items() if v)
         return done
+
+    def exits_frame(self) -> pd.DataFrame:
+        """Link exits: person, link, t_s (the step it was found off its link, or arrived),
+        passed (it passed the link's counter), in time order."""
+        ids = np.array(self.net.link_ids, dtype=object)
+        df = pd.DataFrame(self.exits, columns=["person", "link_index", "t_s", "passed"])
+        df.insert(1, "link", ids[df.pop("link_index").to_numpy(np.int64)])
+        return df
 
     def entries_frame(self) -> pd.DataFrame:
         """truth.csv rows: person, link, from_node, to_node, t_s, speed_mps (time order)."""
@@ -266,3 +290,58 @@ class TruthRecorder:
             df[col] = np.array([getattr(lk, attr) for lk in links], dtype=object)[li]
         df = df.sort_values(["t_s", "person"], kind="stable").reset_index(drop=True)
         return df[["person", "link", "from_node", "to_node", "t_s", "speed_mps"]]
+
+
+class TruthCounter:
+    """Stationary counters by the counting rule (:mod:`campus_scenario.counters`) applied to
+    the walkers, for a pedestrian model under which SUMO's E1 loops count no persons.
+
+    A walker who entered link l is counted by l's counter in the period in which its back
+    passed the middle of the lane of l's counter piece, during the measurement window: what
+    the loop counts under striping. The recorder's :meth:`TruthRecorder.passed_middle` is
+    snapshotted at every period boundary (:meth:`snapshot`, called by the loop), and each
+    (walker, link) pair counted at the end is assigned to the first period after whose end it
+    had passed; so the counts add up, link by link, to what ``truth.csv``'s ``passed_counter``
+    column says.
+
+    Parameters
+    ----------
+    truth : TruthRecorder
+    period_s : float
+        The counters' period (s).
+    """
+
+    def __init__(self, truth: TruthRecorder, period_s: float) -> None:
+        self.truth = truth
+        self.period_s = float(period_s)
+        self._snapshots: list[tuple[float, set[tuple[str, int]]]] = []
+
+    def snapshot(self, s: Session, t_s: float) -> None:
+        """At a period boundary ``t_s`` (s): note which (walker, link) pairs have passed."""
+        self._snapshots.append((t_s, self.truth.passed_by(self.truth.passed_middle(s), t_s)))
+
+    def counts(self, before: set[tuple[str, int]], after: set[tuple[str, int]],
+               start_s: float, end_s: float, n_links: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per-link counts over [start_s, end_s), as :func:`campus_scenario.counters.read_counts`
+        returns them: the pairs in ``after`` (passed by ``end_s``) and not in ``before``
+        (passed by ``start_s``), each in its period.
+
+        Returns
+        -------
+        total : ndarray of int, shape (L,)
+        per_period : ndarray of int, shape (L, P)
+        """
+        n_per = max(1, int(np.ceil((end_s - start_s) / self.period_s - 1e-9)))
+        per = np.zeros((n_links, n_per), dtype=np.int64)
+        remaining = after - before
+        for t, passed in self._snapshots:
+            k = round((t - start_s) / self.period_s) - 1
+            if not (0 <= k < n_per - 1) or t >= end_s - 1e-9:
+                continue
+            hit = remaining & passed
+            for _p, li in hit:
+                per[li, k] += 1
+            remaining -= hit
+        for _p, li in remaining:
+            per[li, n_per - 1] += 1
+        return per.sum(axis=1), per
