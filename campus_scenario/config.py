@@ -35,6 +35,9 @@ from observer.config import ObserverConfig
 from observer.detection import Detection
 from observer.errors import ObserverInputError
 from sumo_net.errors import InputError
+from sumo_net.net_reader import NODE_RULES
+from sumo_net.network import SHUTTLE_VCLASSES
+from sumo_net.shared_paths import MIN_PATH_WIDTH_M, SHUTTLE_DRIVES
 
 #: Longest simulated time a scenario may ask for (s): a week. Longer runs are better split into
 #: several seeds; the bound also keeps ``duration_s / step_s`` a sane number of steps.
@@ -341,6 +344,16 @@ class ShuttleConfig:
         Drive link each shuttle starts on (default: drawn from the drive links).
     length_m : float
         Vehicle length (m).
+    vclass : str
+        SUMO vehicle class it drives as: ``"auto"`` (the class of
+        :data:`sumo_net.network.SHUTTLE_VCLASSES` that drives the largest strongly connected
+        part of the map, recorded in summary.json) or one of them.
+    drive : {"roads", "paths"}
+        ``"roads"``: the lanes the map opens to ``vclass``; ``"paths"``: also the walkable paths
+        at least ``min_path_width_m`` wide, shared with the walkers (the map is rebuilt with
+        those permissions when the run loads it; the user's file is not changed).
+    min_path_width_m : float
+        ``drive = "paths"``: narrowest pedestrian lane the shuttle may drive (m).
     """
 
     count: int = param(1, unit="", range=Interval(1, None),
@@ -362,6 +375,18 @@ class ShuttleConfig:
     lookahead_links: int = param(3, unit="", range=Interval(1, 8),
                                  source="assumption: three links ahead",
                                  doc="width_gain: how many links ahead it plans.")
+    vclass: str = param("auto", unit="", choices=("auto", *SHUTTLE_VCLASSES),
+                        source="setting: the class that drives the largest strongly connected "
+                        "part of the map",
+                        doc="SUMO vehicle class of the shuttle (auto: chosen per map).")
+    drive: str = param("roads", unit="", choices=SHUTTLE_DRIVES,
+                       source="setting: the roads the map opens to the shuttle",
+                       doc="roads: lanes open to the shuttle; paths: also walkable paths "
+                       "shared with walkers.")
+    min_path_width_m: float = param(
+        MIN_PATH_WIDTH_M, unit="m", range=POSITIVE,
+        source="assumption: a GEM's 1.40 m width plus 0.25 m clearance each side",
+        doc="drive = paths: narrowest pedestrian lane the shuttle drives.")
 
     def __post_init__(self) -> None:
         check_fields(self, "shuttle", InputError)
@@ -491,8 +516,14 @@ class ScenarioConfig:
     ----------
     name : str
     map : str
-        A shipped map name (``"campus"``) or a path to a ``.net.xml`` (relative paths are
-        relative to the TOML file).
+        A shipped map name (``"campus"``) or a path to a ``.net.xml`` or ``.net.xml.gz``
+        (relative paths are relative to the TOML file). In the TOML either ``map = "..."`` or
+        a ``[map]`` table with ``source`` and ``node_rule``.
+    node_rule : {"auto", "junctions", "decisions"}
+        Which junctions are the network's nodes (:mod:`sumo_net.net_reader`); TOML
+        ``map.node_rule`` (or ``node_rule``). ``"auto"``: ``"decisions"`` on OpenStreetMap
+        imports and on maps with pedestrian lanes shorter than 1 m (too short for a counter
+        to count every walker), ``"junctions"`` otherwise.
     duration_s, step_s : float
         Measured time and SUMO step (s).
     warmup_s : float
@@ -506,7 +537,8 @@ class ScenarioConfig:
     name: str = param("campus", unit="", source="setting: the shipped campus",
                       doc="The scenario's name (summary.json, reports).")
     map: str = param("campus", unit="", source="setting: the shipped campus map",
-                     doc="A shipped map name or a .net.xml path (relative to the TOML file).")
+                     doc="A shipped map name or a .net.xml[.gz] path (relative to the TOML "
+                     "file); TOML map = \"...\" or map.source.")
     duration_s: float = param(3600.0, unit="s", range=Interval(0, MAX_DURATION_S, "right"),
                               source=f"{_SIM}: 1 hour of driving",
                               doc="Measured (simulated) time, at most a week.")
@@ -521,6 +553,10 @@ class ScenarioConfig:
                             source="assumption: 5 min fill the links to their steady state",
                             doc="Simulated time before the measurement starts (a multiple of "
                             "60 s).")
+    node_rule: str = param("auto", unit="", choices=("auto", *NODE_RULES),
+                           source="setting: decisions on OSM imports and maps with lanes "
+                           "under 1 m, else junctions",
+                           doc="Which junctions are nodes (TOML map.node_rule).")
     demand: DemandConfig = field(default_factory=DemandConfig)
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
     shuttle: ShuttleConfig = field(default_factory=ShuttleConfig)
@@ -536,7 +572,7 @@ class ScenarioConfig:
 
     def map_path(self, base: Path | None = None) -> Path:
         """Path of the network file this scenario uses."""
-        if self.map.endswith(".xml"):
+        if self.map.endswith((".xml", ".xml.gz")):
             p = Path(self.map)
             return p if p.is_absolute() or base is None else base / p
         return MAPS_DIR / self.map / f"{self.map}.net.xml"
@@ -616,6 +652,28 @@ def from_mapping(cls: type, data: dict[str, Any], where: str = "") -> Any:
     return cls(**kwargs)
 
 
+#: Keys of the TOML ``[map]`` table.
+MAP_TABLE_KEYS = ("source", "node_rule")
+
+
+def _map_table(flat: dict[str, Any]) -> dict[str, Any]:
+    """``[map] source = ..., node_rule = ...`` -> the scenario's ``map`` and ``node_rule``."""
+    table = flat.get("map")
+    if not isinstance(table, dict):
+        return flat
+    for key in table:
+        if key not in MAP_TABLE_KEYS:
+            _fail("[map]", f"unknown key {key!r}; allowed: {', '.join(MAP_TABLE_KEYS)}")
+    if "node_rule" in table and "node_rule" in flat:
+        _fail("map.node_rule", "given twice (also as node_rule); keep one")
+    out = {k: v for k, v in flat.items() if k != "map"}
+    if "source" in table:
+        out["map"] = table["source"]
+    if "node_rule" in table:
+        out["node_rule"] = table["node_rule"]
+    return out
+
+
 def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]:
     """Read a scenario TOML (default: the shipped campus study).
 
@@ -641,6 +699,7 @@ def load_scenario(path: str | Path | None = None) -> tuple[ScenarioConfig, Path]
     for k, v in data.items():
         flat[k] = v
     try:
+        flat = _map_table(flat)
         cfg = from_mapping(ScenarioConfig, flat)
     except (InputError, ObserverInputError, FusionConfigError) as exc:
         raise InputError(f"{p}: {exc}") from None

@@ -59,7 +59,7 @@ from campus_scenario.sumo_files import (
 )
 from campus_scenario.time_profile import mean_factor
 from sumo_net.errors import InputError
-from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork, natural_key
+from sumo_net.network import PedestrianNetwork, natural_key
 from sumo_net.output_reader import attributes
 from sumo_net.session import SumoSession, angle_to_yaw
 from sumo_net.session_api import Session
@@ -183,8 +183,8 @@ def start_links(cfg: ScenarioConfig, net: PedestrianNetwork,
     drivable = sorted(net.drive_links, key=natural_key)
     if not drivable:
         src = net.source or "network"
-        raise InputError(f"{src}: the shuttle can drive nowhere (no lane allows its vehicle "
-                         f"class {SHUTTLE_VCLASS!r} on a loop it can drive round)")
+        why = net.drive_note or (f"vehicle class {net.vclass!r}: no loop it can drive round")
+        raise InputError(f"{src}: the shuttle can drive nowhere ({why})")
     if cfg.shuttle.start_links:
         for lid in cfg.shuttle.start_links:
             if lid not in net.drive_links:

@@ -264,11 +264,13 @@ def _walk_lane(net: PedestrianNetwork, lid: str, lane_lengths: dict[str, float]
     return lane, j
 
 
-def shuttle_vtype(vtype_id: str, length_m: float, max_speed_mps: float) -> str:
-    """The shuttle's ``<vType>`` line: a vehicle of :data:`SHUTTLE_VCLASS`, ``length_m`` long
-    (m), at most ``max_speed_mps`` (m/s), with :data:`SHUTTLE_ACCEL_MPS2` and
-    :data:`SHUTTLE_DECEL_MPS2`, and no driver imperfection (``sigma="0"``)."""
-    return (f'    <vType id="{vtype_id}" vClass="{SHUTTLE_VCLASS}" length="{length_m:.6g}" '
+def shuttle_vtype(vtype_id: str, length_m: float, max_speed_mps: float,
+                  vclass: str = SHUTTLE_VCLASS) -> str:
+    """The shuttle's ``<vType>`` line: a vehicle of ``vclass`` (the network's, default
+    :data:`SHUTTLE_VCLASS`), ``length_m`` long (m), at most ``max_speed_mps`` (m/s), with
+    :data:`SHUTTLE_ACCEL_MPS2` and :data:`SHUTTLE_DECEL_MPS2`, and no driver imperfection
+    (``sigma="0"``)."""
+    return (f'    <vType id="{vtype_id}" vClass="{vclass}" length="{length_m:.6g}" '
             f'maxSpeed="{max_speed_mps:.6g}" accel="{SHUTTLE_ACCEL_MPS2:g}" '
             f'decel="{SHUTTLE_DECEL_MPS2:g}" sigma="0" '
             'guiShape="passenger/hatchback" color="0,120,255"/>')
@@ -298,7 +300,7 @@ def write_routes_file(
         f'desiredMaxSpeed="{m:.6g}" '
         f'speedFactor="normc(1,{w.speed_sd_mps / m:.6g},{w.speed_min_mps / m:.6g},'
         f'{w.speed_max_mps / m:.6g})" maxSpeed="{w.speed_max_mps * 1.01:.6g}"/>',
-        shuttle_vtype("gem", shuttle_length_m, max(shuttle_speed_mps, 1.0)),
+        shuttle_vtype("gem", shuttle_length_m, max(shuttle_speed_mps, 1.0), net.vclass),
     ]
     # cyclists first: their flows begin at 0, before any walker
     lines += cyclist_lines(net, routes, demand, walkers, duration_s, lane_lengths, warmup_s)

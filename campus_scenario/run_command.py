@@ -51,6 +51,7 @@ from campus_scenario.config import OutputConfig, ScenarioConfig, load_scenario, 
 from campus_scenario.cosim import SimulationResult, check_scenario, configured_rates
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.progress import Progress
+from campus_scenario.scenario_map import scenario_network
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
@@ -58,8 +59,7 @@ from campus_scenario.writers import WRITERS, OutputWriter, RunRecord, RunSetup
 from observer.estimate import EstimateResult
 from observer.rows import UNCORRECTED_COLUMNS
 from sumo_net import stepper
-from sumo_net.net_reader import load_network
-from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
+from sumo_net.network import PedestrianNetwork
 
 
 @dataclass
@@ -145,7 +145,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         The run's output writers, in the order they write (default: those of
         ``cfg.output``, :func:`make_writers`).
     """
-    net = load_network(cfg.map_path(base))
+    net = scenario_network(cfg, base)
     out.mkdir(parents=True, exist_ok=True)
     writers = list(make_writers(cfg.output, figures) if writers is None else writers)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
@@ -377,7 +377,7 @@ def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str
         near[hit] = True
         reach = [lid for lid, n in zip(net.link_ids, near, strict=True) if n]
     return {
-        "vclass": SHUTTLE_VCLASS,
+        "vclass": net.vclass,
         "drive_links": len(net.drive_links),
         "drive_links_driven": sum(1 for d in net.drive_links if visits.get(d, 0) > 0),
         "drive_length_m": round(sum(d.length_m for d in net.drive_links.values()), 3),
@@ -445,7 +445,7 @@ def check_command(cfg: ScenarioConfig, base: Path, out: Path) -> int:
     """``run --check``: validate the scenario, its map, demand and the output folder, and
     say what would run, without simulating or writing anything."""
     check_target(out)
-    net = load_network(cfg.map_path(base))
+    net = scenario_network(cfg, base)
     _, routes = check_scenario(cfg, net)
     print(f"{cfg.name}: valid; {len(net.links)} links, {len(routes)} walker routes, "
           f"{cfg.shuttle.count} shuttle(s) ({cfg.shuttle.policy}), {cfg.perception.mode} "

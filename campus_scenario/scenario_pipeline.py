@@ -27,6 +27,7 @@ from campus_scenario.cosim import SimulationResult, Tick, simulate
 from campus_scenario.demand import cyclist_mask
 from campus_scenario.perceptions import make_perception
 from campus_scenario.policy import ShuttlePolicy
+from campus_scenario.scenario_map import scenario_network
 from campus_scenario.sensing import Perception
 from campus_scenario.signals import StopRequest
 from campus_scenario.writers import OutputWriter
@@ -45,7 +46,6 @@ from observer.io import reads_back_unchanged, write_csv
 from observer.logs import read_table
 from observer.poisson import poisson_rate_interval
 from sumo_net.errors import InputError
-from sumo_net.net_reader import load_network
 from sumo_net.network import PedestrianNetwork
 
 
@@ -278,7 +278,7 @@ def run_pipeline(
     InputError
         The simulation finished without a single shuttle pose (nothing could be observed).
     """
-    net = net or load_network(cfg.map_path(base))
+    net = net or scenario_network(cfg, base)
     sim_rng, perception_rng = generators(cfg.seed)
     if perception is None:
         perception = make_perception(cfg, net, perception_rng)

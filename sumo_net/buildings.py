@@ -17,6 +17,7 @@ import shapely
 from shapely.geometry import Polygon
 
 from sumo_net.errors import InputError
+from sumo_net.net_files import open_xml
 
 
 def is_building_type(poly_type: str) -> bool:
@@ -76,9 +77,12 @@ def read_building_polygons(path: Path) -> BuildingReport:
     if not path.is_file():
         raise InputError(f"{path}: no such file (expected a SUMO .poly.xml)")
     try:
-        root = ET.parse(path).getroot()
+        with open_xml(path) as f:
+            root = ET.parse(f).getroot()
     except ET.ParseError as exc:
         raise InputError(f"{path}: unreadable polygon file (XML error: {exc})") from None
+    except (OSError, EOFError) as exc:  # a truncated or corrupt gzip stream
+        raise InputError(f"{path}: unreadable polygon file (gzip data: {exc})") from None
     if root.tag != "additional":
         raise InputError(
             f"{path}: not a SUMO polygon file (root element <{root.tag}>, expected <additional>)"

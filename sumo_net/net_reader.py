@@ -76,8 +76,10 @@ from shapely.geometry import LineString, Polygon
 
 from sumo_net.buildings import read_building_polygons
 from sumo_net.errors import InputError
+from sumo_net.net_files import open_xml, poly_beside
 from sumo_net.network import (
     SHUTTLE_VCLASS,
+    SHUTTLE_VCLASSES,
     DriveLink,
     Link,
     LinkPiece,
@@ -102,18 +104,30 @@ PAIR_TOLERANCE_M = 1.0
 GLUE_M = 1.0
 
 
-def _check_is_net(path: Path) -> None:
+def _check_is_net(path: Path) -> dict[str, str]:
+    """Check that ``path`` is a SUMO network (plain or gzipped) and return the attributes of
+    its ``<location>`` element (empty when it has none)."""
     if not path.is_file():
         raise InputError(f"{path}: no such file (expected a SUMO .net.xml)")
     try:
-        for _event, elem in ET.iterparse(path, events=("start",)):
-            if elem.tag != "net":
-                raise InputError(
-                    f"{path}: not a SUMO network (root element <{elem.tag}>, expected <net>)"
-                )
-            return
+        with open_xml(path) as f:
+            root = None
+            for event, elem in ET.iterparse(f, events=("start", "end")):
+                if root is None:
+                    if elem.tag != "net":
+                        raise InputError(f"{path}: not a SUMO network (root element "
+                                         f"<{elem.tag}>, expected <net>)")
+                    root = elem
+                elif event == "end" and elem.tag == "location":
+                    return dict(elem.attrib)
+                elif event == "start" and elem.tag in ("edge", "junction"):
+                    return {}
+            if root is not None:
+                return {}
     except ET.ParseError as exc:
         raise InputError(f"{path}: not a SUMO network (XML error: {exc})") from None
+    except (OSError, EOFError) as exc:  # a truncated or corrupt gzip stream
+        raise InputError(f"{path}: not a SUMO network (unreadable gzip data: {exc})") from None
     raise InputError(f"{path}: empty file (expected a SUMO .net.xml)")
 
 
@@ -137,15 +151,117 @@ def _centre_line(lines: list[np.ndarray]) -> np.ndarray:
 
 
 
-def detect_node_rule(net: Any) -> str:
-    """The default node rule of a sumolib network: ``"decisions"`` for an OpenStreetMap import
-    (edge types ``highway.*``, ``railway.*``, ``cycleway.*`` from netconvert's OSM typemaps),
-    else ``"junctions"`` (authored maps, whose junctions are the author's nodes)."""
+def detect_node_rule(net: Any, glue_m: float = GLUE_M) -> str:
+    """The default node rule of a sumolib network (``node_rule = "auto"``).
+
+    ``"decisions"`` for an OpenStreetMap import (edge types ``highway.*``, ``railway.*``,
+    ``cycleway.*`` from netconvert's OSM typemaps) and for any map with a pedestrian lane
+    shorter than ``glue_m`` between two junctions (a lane no stationary counter counts every
+    walker on: an E1 loop with ``detectPersons`` misses walkers on lanes under 0.45 m at 0.1 s
+    steps, see :mod:`campus_scenario.counters`; the rule merges such lanes into their
+    junctions); else ``"junctions"`` (authored maps, whose junctions are the author's nodes).
+    """
     for e in net.getEdges(withInternal=False):
         t = e.getType() or ""
         if t.startswith(("highway.", "railway.", "cycleway.")):
             return "decisions"
+    for e in net.getEdges(withInternal=False):
+        if e.getFunction() not in ("", "normal"):
+            continue
+        for ln in e.getLanes():
+            if "pedestrian" in ln.getPermissions() and float(ln.getLength()) < glue_m:
+                return "decisions"
     return "junctions"
+
+
+def _normal_edges(net: Any) -> list[Any]:
+    return [e for e in net.getEdges(withInternal=False) if e.getFunction() in ("", "normal")
+            and e.getFromNode() is not e.getToNode()]
+
+
+def drivable_part_m(net: Any, vclass: str) -> tuple[float, int]:
+    """Length (m, sum of lane lengths) and edge count of the largest strongly connected set
+    of SUMO edges a vehicle of ``vclass`` can drive round (edges with a lane and connections
+    open to it); (0, n) when its n edges form no loop."""
+    edges = [e for e in _normal_edges(net)
+             if any(vclass in ln.getPermissions() for ln in e.getLanes())]
+    ids = {e.getID() for e in edges}
+    g = nx.DiGraph()
+    for e in edges:
+        g.add_node(e.getID(), length=float(e.getLength()))
+        for f, cons in e.getOutgoing().items():
+            if f.getID() in ids and any(
+                    c.allows(vclass) and vclass in c.getFromLane().getPermissions()
+                    and vclass in c.getToLane().getPermissions() for c in cons):
+                g.add_edge(e.getID(), f.getID())
+    best = 0.0
+    for comp in nx.strongly_connected_components(g):
+        if len(comp) > 1 or any(g.has_edge(x, x) for x in comp):
+            best = max(best, sum(g.nodes[x]["length"] for x in comp))
+    return best, len(edges)
+
+
+def choose_vclass(net: Any, candidates: tuple[str, ...] = SHUTTLE_VCLASSES
+                  ) -> tuple[str | None, str]:
+    """The shuttle's vehicle class on a map (``shuttle.vclass = "auto"``).
+
+    The candidate whose largest strongly connected drivable part (:func:`drivable_part_m`) is
+    longest; on equal lengths (within 1 m) the first in ``candidates``' order.
+
+    Returns
+    -------
+    vclass : str or None
+        None when no candidate can drive a loop.
+    note : str
+        Why none works (empty otherwise): the classes the map's lanes allow, and for each
+        candidate whether no lane allows it or its lanes form no loop.
+    """
+    best: tuple[float, int] | None = None
+    chosen: str | None = None
+    reasons: list[str] = []
+    for k, c in enumerate(candidates):
+        length, n = drivable_part_m(net, c)
+        if length > 0 and (best is None or length > best[0] + 1.0):
+            best, chosen = (length, k), c
+        if length <= 0:
+            reasons.append(f"{c}: no lane allows it" if n == 0 else
+                           f"{c}: {n} edge(s), no loop it can drive round")
+    if chosen is not None:
+        return chosen, ""
+    allowed = sorted({v for e in _normal_edges(net) for ln in e.getLanes()
+                      for v in ln.getPermissions()})
+    return None, (f"the map's lanes allow {', '.join(allowed) or 'nothing'}; "
+                  + "; ".join(reasons))
+
+
+def resolve_vclass(net_path: str | Path, vclass: str = "auto") -> str:
+    """``vclass``, or for ``"auto"`` the class :func:`choose_vclass` picks on the network file
+    (:data:`SHUTTLE_VCLASS` when none drives a loop)."""
+    if vclass != "auto":
+        return vclass
+    import sumolib  # local: keeps `import sumo_net` light
+
+    net_path = Path(net_path)
+    _check_is_net(net_path)
+    try:
+        net = sumolib.net.readNet(str(net_path), withInternal=True,
+                                  withPedestrianConnections=True)
+    except Exception as exc:  # sumolib raises assorted SAX/attribute errors on bad nets
+        raise InputError(f"{net_path}: not a readable SUMO network ({exc})") from None
+    return choose_vclass(net)[0] or SHUTTLE_VCLASS
+
+
+def drive_note(net: Any, vclass: str) -> str:
+    """Why a fixed ``vclass`` drives nowhere on ``net`` (empty when it can drive a loop)."""
+    length, n = drivable_part_m(net, vclass)
+    if length > 0:
+        return ""
+    allowed = sorted({v for e in _normal_edges(net) for ln in e.getLanes()
+                      for v in ln.getPermissions()})
+    why = "no lane allows it" if n == 0 else f"its {n} edge(s) form no loop it can drive round"
+    return (f"vehicle class {vclass!r}: {why} (the map's lanes allow "
+            f"{', '.join(allowed) or 'nothing'}; shuttle.vclass = \"auto\" tries "
+            f"{', '.join(SHUTTLE_VCLASSES)})")
 
 
 @dataclass
@@ -644,14 +760,18 @@ def load_network(
     Parameters
     ----------
     net_path : str or Path
-        The ``.net.xml``.
+        The ``.net.xml`` (or ``.net.xml.gz``).
     poly_path : str or Path, optional
-        Buildings. Default: ``X.poly.xml`` beside ``X.net.xml`` if it exists, else none.
+        Buildings. Default: ``X.poly.xml`` (else ``X.poly.xml.gz``) beside the network if it
+        exists, else none.
     vclass : str
         SUMO vehicle class of the shuttle; an edge is drivable when a lane allows it.
+        ``"auto"``: the class that drives the largest strongly connected part of the map
+        (:func:`choose_vclass`).
     node_rule : {"auto", "junctions", "decisions"}
         Which junctions are nodes (module notes). ``"auto"``: ``"decisions"`` for an
-        OpenStreetMap import, ``"junctions"`` otherwise (:func:`detect_node_rule`).
+        OpenStreetMap import and for a map with pedestrian lanes shorter than ``glue_m``,
+        ``"junctions"`` otherwise (:func:`detect_node_rule`).
     glue_m : float
         ``"decisions"`` only: pedestrian lanes shorter than this (m) join their junctions into
         one cluster.
@@ -668,7 +788,7 @@ def load_network(
     if node_rule not in ("auto", *NODE_RULES):
         raise InputError(f"node_rule {node_rule!r}: expected one of auto, "
                          f"{', '.join(NODE_RULES)}")
-    _check_is_net(net_path)
+    location = _check_is_net(net_path)
     try:
         net = sumolib.net.readNet(str(net_path), withInternal=True,
                                   withPedestrianConnections=True)
@@ -679,7 +799,12 @@ def load_network(
     except Exception as exc:  # sumolib raises assorted SAX/attribute errors on bad nets
         raise InputError(f"{net_path}: not a readable SUMO network ({exc})") from None
     _check_junctions(net, net_path)
-    rule = detect_node_rule(net) if node_rule == "auto" else node_rule
+    rule = detect_node_rule(net, glue_m) if node_rule == "auto" else node_rule
+    if vclass == "auto":
+        chosen, note = choose_vclass(net)
+        vclass = chosen or SHUTTLE_VCLASS
+    else:
+        note = drive_note(net, vclass)
 
     warnings: list[str] = []
     pieces, drive_edges = _pieces(net, vclass, warnings)
@@ -830,8 +955,7 @@ def load_network(
 
     buildings: list[Polygon] = []
     if poly_path is None:
-        beside = net_path.with_name(net_path.name.removesuffix(".net.xml") + ".poly.xml")
-        poly_path = beside if beside.is_file() else None
+        poly_path = poly_beside(net_path)
     if poly_path is not None:
         rep = read_building_polygons(Path(poly_path))
         buildings = rep.kept
@@ -843,7 +967,8 @@ def load_network(
         node_junctions=node_junctions, drive_lines=_drive_lines(net, kept_edges, vclass),
         glue={node_of_cluster[c]: _glue_walk_graph(glue_graphs[c], pieces)
               for c in node_set if c in glue_graphs},
-        link_end_junctions=end_junction)
+        link_end_junctions=end_junction, vclass=vclass, drive_note=note,
+        location=location)
     for n in pn.isolated_nodes():
         pn.warnings.append(f"junction {n} is isolated (no pedestrian path)")
     for lk in links:

@@ -38,6 +38,13 @@ from shapely.geometry import LineString, Polygon
 #: 30 drive links, 1,252 m, against 12 drive links, 613 m, as ``passenger``).
 SHUTTLE_VCLASS = "delivery"
 
+#: Vehicle classes a shuttle may drive as, in the order ``shuttle.vclass = "auto"`` prefers
+#: them on ties (:func:`sumo_net.net_reader.choose_vclass`): :data:`SHUTTLE_VCLASS` first, then
+#: the classes authors open their roads to (``passenger`` and the car-like classes that
+#: ``disallow`` lists usually keep), then the larger vehicles a campus road may be open to.
+SHUTTLE_VCLASSES: tuple[str, ...] = (
+    SHUTTLE_VCLASS, "passenger", "private", "taxi", "evehicle", "bus", "coach", "custom1")
+
 
 @dataclass(frozen=True)
 class LinkPiece:
@@ -226,6 +233,13 @@ class PedestrianNetwork:
         (link id, ``"from"`` | ``"to"``) -> the SUMO junction where the link starts / ends.
         With ``glue`` it lets :meth:`walk_edges` join two links that meet at different
         junctions of one cluster.
+    vclass : str
+        SUMO vehicle class of the shuttle's drive links.
+    drive_note : str
+        Why there is no drive link (empty when there are some).
+    location : mapping of str to str, optional
+        The net file's ``<location>`` element (its projection: ``projParameter``,
+        ``netOffset``).
     """
 
     def __init__(
@@ -243,6 +257,9 @@ class PedestrianNetwork:
         drive_lines: Sequence[LineString] = (),
         glue: Mapping[str, nx.Graph] | None = None,
         link_end_junctions: Mapping[tuple[str, str], str] | None = None,
+        vclass: str = SHUTTLE_VCLASS,
+        drive_note: str = "",
+        location: Mapping[str, str] | None = None,
     ) -> None:
         self.nodes: dict[str, tuple[float, float]] = {
             k: (float(v[0]), float(v[1])) for k, v in nodes.items()
@@ -259,6 +276,14 @@ class PedestrianNetwork:
         self.source = source
         self.warnings: list[str] = list(warnings)
         self.node_rule = node_rule
+        #: SUMO vehicle class the shuttle drives as (its drive links are that class's).
+        self.vclass = vclass
+        #: Why the shuttle has no drive link (empty when it has some): the classes the map's
+        #: lanes allow and what each candidate class lacks.
+        self.drive_note = drive_note
+        #: The net file's ``<location>`` attributes (``netOffset``, ``projParameter``, ...);
+        #: empty for synthetic networks.
+        self.location: dict[str, str] = dict(location or {})
         #: Node id -> SUMO junction ids it stands for.
         self.node_junctions: dict[str, tuple[str, ...]] = {
             n: tuple((node_junctions or {}).get(n, (n,))) for n in self.nodes}
@@ -299,6 +324,13 @@ class PedestrianNetwork:
         self.drive_successors: dict[str, tuple[str, ...]] = {
             lid: tuple(drive_successors.get(lid, ())) for lid in self.drive_links
         }
+
+    def projection(self):
+        """The network's own projection (:class:`sumo_net.geo.MapProjection`: map frame <->
+        lon/lat), or None when the net file carries none (then only the map frame exists)."""
+        from sumo_net.geo import map_projection  # local: pyproj only for geo input/output
+
+        return map_projection(self.location, str(self.source or "network"))
 
     # -- construction helpers -------------------------------------------------------------
     @classmethod

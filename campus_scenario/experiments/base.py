@@ -15,12 +15,13 @@ import pandas as pd
 
 from campus_scenario.accuracy import estimate_stats
 from campus_scenario.config import ScenarioConfig, load_scenario, replace
+from campus_scenario.scenario_map import scenario_network
 from campus_scenario.scenario_pipeline import estimator_config, run_pipeline
 from campus_scenario.task_batch import Task
 from observer.detection import Detection
 from observer.io import atomic_write
 from observer.rows import UNCORRECTED_COLUMNS
-from sumo_net.net_reader import load_network
+from sumo_net.net_files import net_stem, poly_beside
 from sumo_net.network import PedestrianNetwork
 
 #: The moving observer's exposure rules every rate study reports side by side: each link's own
@@ -73,16 +74,17 @@ _NETWORKS: dict[tuple[str, ...], PedestrianNetwork] = {}
 
 
 def worker_network(cfg: ScenarioConfig) -> PedestrianNetwork:
-    """The network of ``cfg``, loaded once per process (what :func:`load_network` gives,
+    """The network of ``cfg``, loaded once per process (what :func:`scenario_network` gives,
     reloaded when the file, or the buildings file beside it, changes)."""
     path = cfg.map_path().resolve()
-    key: tuple[str, ...] = (str(path),)
-    for f in (path, path.with_name(path.name.removesuffix(".net.xml") + ".poly.xml")):
+    key: tuple[str, ...] = (str(path), cfg.node_rule, cfg.shuttle.vclass, cfg.shuttle.drive,
+                            repr(cfg.shuttle.min_path_width_m))
+    for f in (path, poly_beside(path) or path.with_name(net_stem(path) + ".poly.xml")):
         st = f.stat() if f.is_file() else None
         key += (f"{st.st_size}:{st.st_mtime_ns}" if st else "-",)
     if key not in _NETWORKS:
         _NETWORKS.clear()  # one map at a time is what studies use
-        _NETWORKS[key] = load_network(path)
+        _NETWORKS[key] = scenario_network(cfg)
     return _NETWORKS[key]
 
 
