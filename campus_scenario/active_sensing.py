@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+from shapely.geometry import LineString
 
 from observer.config import ObserverConfig
 from observer.geometry import link_geometry, observed_pieces, sensor_poses
@@ -117,15 +118,17 @@ def exposure_gain(net: PedestrianNetwork, observer: ObserverConfig, walk_speed_m
     return ExposureGain(tuple(drive), gain, times)
 
 
-def _drive_line(net: PedestrianNetwork, drive_id: str):
+def _drive_line(net: PedestrianNetwork, drive_id: str) -> LineString:
     """The path the shuttle drives along a drive link: its walking link's centre line (the
-    road's centre, within a lane width of the shuttle's lane)."""
-    lid = drive_id
-    if lid in net.links:
-        return net.link(lid).geometry
-    dl = net.drive_link(drive_id)  # a drive link with no walking link: straight between nodes
-    from shapely.geometry import LineString
-
+    road's centre, within a lane width of the shuttle's lane); for a drive link with no
+    walking link, its own lanes' centre line (a network read from SUMO), else the straight
+    line between its ends (a synthetic network, whose drive links end at nodes). The ends of
+    an imported map's drive links are SUMO junctions, not necessarily walking nodes."""
+    if drive_id in net.links:
+        return net.link(drive_id).geometry
+    dl = net.drive_link(drive_id)
+    if dl.geometry is not None and dl.geometry.length > 0:
+        return dl.geometry
     return LineString([net.node_xy(dl.from_node), net.node_xy(dl.to_node)])
 
 

@@ -168,6 +168,15 @@ def build_parser() -> argparse.ArgumentParser:
                    help=_choices_help("shuttle routing", POLICIES))
     r.add_argument("--lookahead", type=_lookahead, metavar="N",
                    help="width_gain: links to plan ahead (1..8, default 3)")
+    from sumo_net.net_reader import NODE_RULES
+    from sumo_net.shared_paths import SHUTTLE_DRIVES
+
+    r.add_argument("--shuttle-drive", choices=list(SHUTTLE_DRIVES),
+                   help="roads: the lanes open to the shuttle (default); paths: also the "
+                   "walkable paths at least shuttle.min_path_width_m wide, shared with walkers")
+    r.add_argument("--node-rule", choices=["auto", *NODE_RULES],
+                   help="which junctions are nodes (default auto: decisions on OSM imports "
+                   "and maps with pedestrian lanes under 1 m)")
     r.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     from campus_scenario.writers import WRITERS
 
@@ -196,6 +205,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sensing field of view (deg)")
     e.add_argument("--confidence", type=float, default=0.9, help="confidence level (0-1)")
     e.add_argument("--poly", metavar="FILE.poly.xml", help="buildings (default: beside the net)")
+    e.add_argument("--node-rule", choices=["auto", *NODE_RULES],
+                   help="which junctions are nodes (default auto, as run)")
+    e.add_argument("--crs", metavar="EPSG:4326",
+                   help="the logs' frame: EPSG:4326 = lon/lat degrees (columns lon_deg, "
+                   "lat_deg; yaw_rad counter-clockwise from east), converted with the "
+                   "network's own projection (default: the map frame, x_m, y_m)")
     e.add_argument("--obs-rate-hz", type=_positive_float, default=2.0,
                    help="observation instants per second (default 2)")
     from observer.estimate_command import add_estimator_arguments
@@ -255,6 +270,9 @@ def build_parser() -> argparse.ArgumentParser:
     nm.add_argument("--bbox", metavar="W,S,E,N", help="crop to this box (degrees)")
     nm.add_argument("-o", "--output", required=True, metavar="DIR|FILE.net.xml")
     nm.add_argument("--node-rule", choices=["auto", "junctions", "decisions"])
+    nm.add_argument("--shuttle-drive", choices=list(SHUTTLE_DRIVES),
+                    help="paths: also open the walkable paths (>= 1.9 m wide) to the shuttle's "
+                    "vehicle class in the written network (for netedit and sumo -c)")
     nm.set_defaults(handler=_cmd_net_import)
     ni.add_argument("--node-rule", choices=["auto", "junctions", "decisions"],
                     help="which junctions are nodes (default auto: decisions for OSM imports)")

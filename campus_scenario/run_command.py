@@ -89,6 +89,10 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
     if getattr(args, "writers", None):
         names = tuple(n.strip() for n in args.writers.split(",") if n.strip())
         cfg = replace(cfg, output=replace(cfg.output, writers=names))
+    if getattr(args, "shuttle_drive", None):
+        cfg = replace(cfg, shuttle=replace(cfg.shuttle, drive=args.shuttle_drive))
+    if getattr(args, "node_rule", None):
+        cfg = replace(cfg, node_rule=args.node_rule)
     if getattr(args, "vehicles", None):
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
                                            start_links=()))

@@ -223,6 +223,9 @@ _BUILT_IN = (
      "tracks.csv, poses.csv: perception output and shuttle poses, as `estimate` reads them"),
     ("estimates", "campus_scenario.table_writers:EstimatesWriter",
      "estimates.csv: every link x {moving_observer, stationary_counter, ground_truth}"),
+    ("geojson", "campus_scenario.geojson_writer:GeoJSONWriter",
+     "estimates.geojson: every link's estimates with its geometry and SUMO edge ids (lon/lat "
+     "when the network carries a projection, else the map frame)"),
     ("truth", "campus_scenario.table_writers:TruthWriter",
      "truth.csv: every link-entry event and whether it passed the link's counter"),
     ("observations", "campus_scenario.table_writers:ObservationsWriter",

@@ -85,22 +85,30 @@ def _run(args: argparse.Namespace) -> int:
     # the estimator's modules load scipy and pandas: only once there is work to do
     from observer.estimate import estimate_from_logs
     from observer.estimate_figures import write_figures
+    from observer.geojson import write_estimates_geojson
     from observer.io import write_estimates_csv, write_observations_csv, write_profile_csv
-    from observer.logs import read_table
+    from observer.logs import check_crs, lonlat_to_map, read_table
     from sumo_net.net_reader import load_network
 
     cfg = config_from_args(args)
+    crs = check_crs(getattr(args, "crs", None))
     quiet = bool(getattr(args, "quiet", False))
     t0 = time.perf_counter()
-    net = load_network(args.net, getattr(args, "poly", None))
+    net = load_network(args.net, getattr(args, "poly", None),
+                       node_rule=getattr(args, "node_rule", None) or "auto")
     tracks = read_table(args.tracks)
     poses = read_table(args.poses)
+    if crs == "EPSG:4326":
+        proj = net.projection()
+        tracks = lonlat_to_map(tracks, proj, str(args.tracks), has_yaw=False)
+        poses = lonlat_to_map(poses, proj, str(args.poses), has_yaw=True)
     res = estimate_from_logs(net, tracks, poses, cfg, tracks_name=str(args.tracks),
                              poses_name=str(args.poses))
     for note in res.notes:
         print(f"campus-mod: note: {note}", file=sys.stderr)
     out = Path(getattr(args, "out", "out") or "out")
     write_estimates_csv(res.estimates, out / "estimates.csv")
+    write_estimates_geojson(net, res.estimates, out / "estimates.geojson")
     write_observations_csv(res.observations, out / "observations.csv")
     write_profile_csv(res.profile, out / "profile.csv")
     if not getattr(args, "no_figures", False):
@@ -113,5 +121,5 @@ def _run(args: argparse.Namespace) -> int:
               f"{res.pooled_speed_mps:.2f} m/s, in {time.perf_counter() - t0:.1f} s; "
               + (f"rates corrected for detection {cfg.detection.describe()}; "
                  if cfg.detection is not None else "") +
-              f"wrote {out}/estimates.csv, observations.csv, profile.csv")
+              f"wrote {out}/estimates.csv, estimates.geojson, observations.csv, profile.csv")
     return 0

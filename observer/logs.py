@@ -67,6 +67,67 @@ def read_table(path: str | Path) -> pd.DataFrame:
                              ".parquet)")
 
 
+#: Frames ``estimate --crs`` reads logs in: the map frame (x_m, y_m) or WGS84 lon/lat.
+LOG_CRS: tuple[str, ...] = ("map", "EPSG:4326")
+#: Columns of a lon/lat log in place of ``x_m, y_m`` (degrees).
+LONLAT_COLUMNS = ("lon_deg", "lat_deg")
+
+
+def check_crs(crs: str | None) -> str:
+    """The canonical name of a log frame (:data:`LOG_CRS`; None: the map frame)."""
+    if crs is None:
+        return "map"
+    for c in LOG_CRS:
+        if crs.strip().upper() == c.upper():
+            return c
+    raise ObserverInputError(f"--crs {crs!r}: expected one of {', '.join(LOG_CRS)} (map: x_m, "
+                             "y_m in the network's frame; EPSG:4326: lon_deg, lat_deg)")
+
+
+def lonlat_to_map(df: pd.DataFrame, projection, name: str, has_yaw: bool) -> pd.DataFrame:
+    """A log in lon/lat (:data:`LONLAT_COLUMNS`, degrees; ``yaw_rad`` and ``vx_mps, vy_mps``
+    in the local east-north frame) -> the same log in the map frame (``x_m, y_m``; yaw and
+    velocity turned by the projection's grid convergence).
+
+    Parameters
+    ----------
+    df : DataFrame
+    projection : sumo_net.geo.MapProjection or None
+        The network's own projection; None is an error (the net carries no projection).
+    name : str
+        The file, for messages.
+    has_yaw : bool
+        Whether ``yaw_rad`` is converted (poses).
+    """
+    if projection is None:
+        raise ObserverInputError(f"{name}: --crs EPSG:4326, but the network carries no "
+                                 "projection (no projParameter in its <location>); give the "
+                                 "log in the map frame (x_m, y_m)")
+    missing = [c for c in LONLAT_COLUMNS if c not in df.columns]
+    if missing:
+        raise ObserverInputError(f"{name}: missing column(s) {', '.join(missing)} (expected "
+                                 "lon_deg, lat_deg in degrees with --crs EPSG:4326)")
+    lon = pd.to_numeric(df["lon_deg"], errors="coerce").to_numpy(float)
+    lat = pd.to_numeric(df["lat_deg"], errors="coerce").to_numpy(float)
+    bad = np.isfinite(lat) & (np.abs(lat) > 90) | np.isfinite(lon) & (np.abs(lon) > 180)
+    if bad.any():
+        raise ObserverInputError(f"{name}: {int(bad.sum())} row(s) with lon_deg outside "
+                                 "[-180, 180] or lat_deg outside [-90, 90]")
+    x, y = projection.to_xy(lon, lat)
+    out = df.drop(columns=list(LONLAT_COLUMNS)).assign(x_m=x, y_m=y)
+    if has_yaw and "yaw_rad" in df.columns:
+        yaw = pd.to_numeric(df["yaw_rad"], errors="coerce").to_numpy(float)
+        out["yaw_rad"] = projection.yaw_to_map(lon, lat, yaw)
+    if "vx_mps" in df.columns and "vy_mps" in df.columns:
+        vx = pd.to_numeric(df["vx_mps"], errors="coerce").to_numpy(float)
+        vy = pd.to_numeric(df["vy_mps"], errors="coerce").to_numpy(float)
+        turn = projection.yaw_to_map(lon, lat, np.zeros_like(lon))  # east in the map frame
+        c, s = np.cos(turn), np.sin(turn)
+        out["vx_mps"] = c * vx - s * vy
+        out["vy_mps"] = s * vx + c * vy
+    return out
+
+
 def _require(df: pd.DataFrame, cols: tuple[str, ...], name: str, expected: str) -> None:
     missing = [c for c in cols if c not in df.columns]
     if missing:

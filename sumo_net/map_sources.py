@@ -220,11 +220,19 @@ def net_import_command(args: argparse.Namespace) -> int:
     """Handler of ``campus-mod net import``: convert, then print what was written and the
     network's ``net info`` summary."""
     from sumo_net.info import format_summary, network_summary
-    from sumo_net.net_reader import load_network
+    from sumo_net.net_reader import load_network, resolve_vclass
+    from sumo_net.shared_paths import open_paths
 
     result = import_map(args.map, args.output, ImportOptions(bbox=args.bbox))
     if result.report:
         print(result.report)
-    net = load_network(result.net, node_rule=args.node_rule or "auto")
+    vclass = "auto"
+    if getattr(args, "shuttle_drive", None) == "paths":
+        # the shuttle's class on the roads as imported, then the paths opened to it in place
+        vclass = resolve_vclass(result.net)
+        opened = open_paths(result.net, result.net, vclass)
+        print(f"shared paths: {len(opened.opened)} walkable edge(s) opened to {vclass!r} "
+              f"({len(opened.added)} reverse edge(s) added for one-way footways)")
+    net = load_network(result.net, node_rule=args.node_rule or "auto", vclass=vclass)
     print(format_summary(network_summary(net)))
     return 0
