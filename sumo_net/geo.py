@@ -44,18 +44,21 @@ class MapProjection:
                 np.asarray(y, dtype=float) + self.offset_m[1])
 
     def yaw_to_map(self, lon_deg: np.ndarray, lat_deg: np.ndarray,
-                   yaw_rad: np.ndarray, step_m: float = 1.0) -> np.ndarray:
+                   yaw_rad: np.ndarray, step_m: float = 0.5) -> np.ndarray:
         """A heading counter-clockwise from east (local east-north frame, rad) -> the map
-        frame's yaw (rad), through the projection of a ``step_m`` step (the grid convergence
-        of UTM is up to a few degrees)."""
+        frame's yaw (rad): a ``step_m`` geodesic step on the WGS84 ellipsoid along the heading,
+        projected (the map's north differs from true north by the grid convergence, up to a
+        few degrees in UTM)."""
+        import pyproj
+
         lon = np.asarray(lon_deg, dtype=float)
         lat = np.asarray(lat_deg, dtype=float)
-        yaw = np.asarray(yaw_rad, dtype=float)
-        m_per_deg = 111_320.0
-        dlat = step_m * np.sin(yaw) / m_per_deg
-        dlon = step_m * np.cos(yaw) / (m_per_deg * np.cos(np.radians(lat)))
+        yaw = np.broadcast_to(np.asarray(yaw_rad, dtype=float), lon.shape)
+        az = 90.0 - np.degrees(yaw)  # azimuth: degrees clockwise from north
+        lon1, lat1, _ = pyproj.Geod(ellps="WGS84").fwd(
+            lon, lat, az, np.full(lon.shape, float(step_m)))
         x0, y0 = self.to_xy(lon, lat)
-        x1, y1 = self.to_xy(lon + dlon, lat + dlat)
+        x1, y1 = self.to_xy(np.asarray(lon1), np.asarray(lat1))
         return np.arctan2(y1 - y0, x1 - x0)
 
 
