@@ -48,6 +48,7 @@ def network_summary(net: PedestrianNetwork) -> dict[str, Any]:
         "node_rule": net.node_rule,
         "junction_clusters": sum(len(js) > 1 for js in net.node_junctions.values()),
         "drive_links": len(net.drive_links),
+        "vclass": net.vclass,
         "drivable_links": len(net.links) - len(undrivable),
         "undrivable_links": undrivable,
         "walker_components": len(walker),
@@ -70,7 +71,8 @@ def _connectivity_warnings(net: PedestrianNetwork, walker: list, shuttle: list,
                    f"(nodes per part: {', '.join(map(str, sizes[:5]))}"
                    + (", ..." if len(sizes) > 5 else "") + "); routes must stay inside one")
     if not net.drive_links:
-        out.append("the shuttle can drive nowhere: no drivable cycle (a run would fail)")
+        why = net.drive_note or f"vehicle class {net.vclass!r}: no loop it can drive round"
+        out.append(f"the shuttle can drive nowhere ({why}; a run would fail)")
     elif len(shuttle) > 1:
         out.append(f"the shuttle's roads fall in {len(shuttle)} strongly connected parts; it "
                    f"drives only the largest ({len(net.drive_links)} drive links)")
@@ -96,7 +98,7 @@ def format_summary(s: dict[str, Any]) -> str:
         f"drivable links     {s['drivable_links']} of {s['links']}",
         f"walkers            {s['walker_components']} strongly connected component(s)"
         + (" - strongly connected" if s["walker_strongly_connected"] else ""),
-        f"shuttle            {s['drive_links']} drive links, "
+        f"shuttle            {s['drive_links']} drive links as {s['vclass']}, "
         f"{s['shuttle_components']} strongly connected component(s)"
         + (" - strongly connected" if s["shuttle_strongly_connected"] else ""),
         f"buildings          {s['buildings']}",
@@ -111,7 +113,7 @@ def format_summary(s: dict[str, Any]) -> str:
 
 def net_info_command(args: argparse.Namespace) -> int:
     """Handler of ``campus-mod net info``."""
-    net = load_network(args.net, poly_path=args.poly,
+    net = load_network(args.net, poly_path=args.poly, vclass="auto",
                        node_rule=getattr(args, "node_rule", None) or "auto")
     s = network_summary(net)
     print(json.dumps(s, indent=2) if args.json else format_summary(s))

@@ -724,8 +724,9 @@ def _drive_network(net: Any, drive_edges: list[Any], rule: str, links: list[Link
     keep = set().union(*(c for c in comps if len(c) == len(comps[0]))) if comps else set()
     dropped = [d.id for d in dls if d.id not in keep]
     if dls and not comps:
-        warnings.append(f"the shuttle has no cycle to drive ({len(dls)} drive link(s), none "
-                        "of them on a loop it can drive round)")
+        warnings.append(f"the shuttle has no cycle to drive: none of the {len(dls)} edge "
+                        "chain(s) open to it lies on a loop it can drive round (none is kept "
+                        "as a drive link)")
     elif dropped:
         warnings.append(
             f"{len(dropped)} of {len(dls)} drive link(s) outside the shuttle's largest strongly "

@@ -199,3 +199,18 @@ def test_bad_offset_is_one_line(tmp_path):
     p.write_bytes(re.sub(rb'netOffset="[^"]*"', b'netOffset="a,b"', gzip.decompress(text)))
     with pytest.raises(InputError, match="netOffset"):
         load_network(p).projection()
+
+
+def test_net_info_says_why_the_shuttle_has_no_drive_link(tmp_path, capsys):
+    """``net info`` used to print "0 drive links" and then warn about 4 drive links; it now
+    names the classes the lanes allow and that the allowed class's roads form no loop."""
+    text = MINI.read_text().replace('disallow="pedestrian"', 'allow="bicycle"')
+    text = re.sub(r'(<lane id="1to2_1"[^>]*?)allow="bicycle"', r'\1allow="passenger"', text)
+    p = tmp_path / "one.net.xml"
+    p.write_text(text)
+    assert main(["net", "info", str(p)]) == 0
+    out = capsys.readouterr().out
+    assert "shuttle            0 drive links" in out
+    assert "drive link(s), none" not in out
+    assert "the shuttle can drive nowhere (the map's lanes allow bicycle, passenger" in out
+    assert "passenger: 1 edge(s), no loop it can drive round" in out
