@@ -24,7 +24,11 @@ At the end of each link the policy looks ``lookahead`` drivable links ahead (eve
 without a U-turn, unless a U-turn is the only way on) and takes the first link of the path
 with the largest total width reduction per second of driving,
 ``sum_l [u(E_l) - u(E_l + G_path,l)] / t_path``, where ``E`` is the exposure expected so far
-(fleet-wide) and ``G_path`` what the path adds. Shuttles coordinate through ``E``: each
+(fleet-wide) and ``G_path`` what the path adds. Beyond that horizon it also values every
+drive link ``d`` reachable without U-turns by the width reduction of ``d``'s own traversal
+per second of driving to and along it (``t_to_d + t_d``, shortest drive time); when the best
+such link beats every lookahead path, it heads for it (on a large map every link within the
+horizon may be seen already, and the lookahead alone would circle them). Shuttles coordinate through ``E``: each
 shuttle's committed next link is counted in ``E`` when the others plan, so two shuttles do
 not chase the same links. ``T0`` (a pseudo-exposure, an assumption) keeps ``u`` finite for
 links never seen; the width's steepness at small T makes the policy favour the least-seen
@@ -194,8 +198,44 @@ class WidthGain:
             elif abs(value - best_value) <= 1e-12:
                 best.append(first)
         nxt = best[int(rng.integers(len(best)))] if len(best) > 1 else best[0]
+        far = self._frontier(link, options, base, w0)
+        if far is not None and far[1] > best_value + 1e-12:
+            nxt = far[0]
         self._planned[vehicle] = nxt
         return nxt
+
+    def _frontier(self, link: str, options: tuple[str, ...], base: np.ndarray, w0: float
+                  ) -> tuple[str, float] | None:
+        """Beyond the lookahead: the drive link whose own traversal reduces the widths most
+        per second of driving there (shortest drive time to its start, by Dijkstra over the
+        drive graph without U-turns) and its value; returns the first link towards it. On a
+        large map every link within ``lookahead`` may be seen already, and then the planner
+        alone would circle them."""
+        import heapq
+
+        start = self._options(link, options)
+        dist: dict[str, float] = {}
+        first: dict[str, str] = {}
+        heap = [(0.0, o, o) for o in sorted(start)]
+        heapq.heapify(heap)
+        while heap:
+            t, cur, hop = heapq.heappop(heap)
+            if cur in dist:
+                continue
+            dist[cur], first[cur] = t, hop
+            t_next = t + float(self.gain.drive_time_s[self._rows[cur]])
+            for nxt in self._options(cur, self.net.drive_successors[cur]):
+                if nxt not in dist:
+                    heapq.heappush(heap, (t_next, nxt, hop))
+        if not dist:
+            return None
+        ids = list(dist)
+        rows = np.array([self._rows[d] for d in ids])
+        widths = self._width(base[None, :] + self.gain.gain_s[rows]).sum(axis=1)
+        times = np.array([dist[d] for d in ids]) + self.gain.drive_time_s[rows]
+        value = (w0 - widths) / np.maximum(times, 1e-9)
+        k = int(np.argmax(value))
+        return first[ids[k]], float(value[k])
 
     def _options(self, link: str, options: tuple[str, ...]) -> list[str]:
         rev = self.net.link(link).reverse_id if link in self.net.links else None
