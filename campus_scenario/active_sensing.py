@@ -28,11 +28,11 @@ with the largest total width reduction per second of driving,
 drive link ``d`` reachable without U-turns by the width reduction of ``d``'s own traversal
 per second of driving to and along it (``t_to_d + t_d``, shortest drive time); when the best
 such link beats every lookahead path, it heads for it (on a large map every link within the
-horizon may be seen already, and the lookahead alone would circle them). Shuttles coordinate through ``E``: each
-shuttle's committed next link is counted in ``E`` when the others plan, so two shuttles do
-not chase the same links. ``T0`` (a pseudo-exposure, an assumption) keeps ``u`` finite for
-links never seen; the width's steepness at small T makes the policy favour the least-seen
-(shortest) links, which bound the largest intervals.
+horizon may be seen already, and the lookahead alone would circle them). Shuttles coordinate
+through ``E``: each shuttle's committed next link is counted in ``E`` when the others plan, so
+two shuttles do not chase the same links. ``T0`` (a pseudo-exposure, an assumption) keeps
+``u`` finite for links never seen; the width's steepness at small T makes the policy favour
+the least-seen (shortest) links, which bound the largest intervals.
 """
 
 from __future__ import annotations
