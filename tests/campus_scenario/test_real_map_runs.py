@@ -265,3 +265,41 @@ def test_shared_paths_copy_is_cached_and_named_after_the_map(tmp_path):
     b = shared_paths_net(src, "delivery", cache=tmp_path / "cache")
     assert a.net == b.net and a.net.name == "mini.paths.net.xml" and a.opened == ("2to5",)
     assert src.read_bytes() == MINI.read_bytes()
+
+
+def _seen_share(net, cfg: ScenarioConfig, seed: int, horizon_s: float, gain) -> float:
+    """Drive ``cfg``'s policy over the drive graph for ``horizon_s`` (each drive link takes
+    its drive time) and return the share of link length with any expected exposure (the
+    moving-observer windows along the path driven, from geometry alone)."""
+    from campus_scenario.cosim import start_links
+
+    rows = {d: i for i, d in enumerate(gain.drive_ids)}
+    policy = make_policy(cfg, net)
+    policy_rng, start_rng = np.random.default_rng(seed).spawn(2)
+    (link,) = start_links(cfg, net, start_rng)
+    seen = np.zeros(len(net.link_ids))
+    t = 0.0
+    while t < horizon_s:
+        policy.visited("gem0", link)
+        t += float(gain.drive_time_s[rows[link]])
+        seen += gain.gain_s[rows[link]]
+        link = policy.choose("gem0", link, net.drive_successors[link], policy_rng)
+    lengths = net.lengths_m
+    return float(lengths[seen > 0].sum() / lengths.sum())
+
+
+def test_width_gain_leaves_the_links_it_has_seen(imports):
+    """On the campus's roads every link within width_gain's 3-link lookahead is soon seen;
+    planning within the lookahead alone then circled them (a third of what least_visited
+    sees in 30 min, measured: 7-28 % of the link length against 54-60 %). Heading for the
+    best drive link beyond the horizon, it sees as much as least_visited, seed by seed."""
+    from campus_scenario.active_sensing import exposure_gain
+
+    net = load_network(imports["northwestern"])
+    base = ScenarioConfig()
+    gain = exposure_gain(net, base.observer, base.walkers.speed_mean_mps,
+                         base.shuttle.speed_mps)
+    wg = replace(base, shuttle=replace(base.shuttle, policy="width_gain"))
+    for seed in range(5):
+        lv = _seen_share(net, base, seed, 1800.0, gain)
+        assert _seen_share(net, wg, seed, 1800.0, gain) >= 0.9 * lv, seed
