@@ -303,3 +303,19 @@ def test_width_gain_leaves_the_links_it_has_seen(imports):
     for seed in range(5):
         lv = _seen_share(net, base, seed, 1800.0, gain)
         assert _seen_share(net, wg, seed, 1800.0, gain) >= 0.9 * lv, seed
+
+
+def test_lonlat_logs_need_a_projection_and_their_columns(tmp_path, fails):
+    tracks = tmp_path / "tracks.csv"
+    poses = tmp_path / "poses.csv"
+    tracks.write_text("time_s,track_id,lon_deg,lat_deg\n1,0,11.3,44.49\n")
+    poses.write_text("time_s,vehicle_id,lon_deg,lat_deg,yaw_rad\n1,g,11.3,44.49,0\n")
+    base = ["estimate", "--tracks", str(tracks), "--poses", str(poses), "--no-figures",
+            "--out", str(tmp_path / "o")]
+    fails([*base, "--net", str(MINI), "--crs", "EPSG:4326"], str(tracks),
+          "carries no projection")
+    fails([*base, "--net", str(BOLOGNA), "--crs", "EPSG:3857"], "--crs 'EPSG:3857'",
+          "expected one of map, EPSG:4326")
+    poses.write_text("time_s,vehicle_id,x_m,y_m,yaw_rad\n1,g,0,0,0\n")
+    fails([*base, "--net", str(BOLOGNA), "--crs", "epsg:4326"], str(poses),
+          "missing column(s) lon_deg, lat_deg")
