@@ -28,9 +28,9 @@ import numpy as np
 
 from campus_scenario.config import load_scenario, replace
 from campus_scenario.demand import resolve_routes
+from campus_scenario.scenario_map import scenario_network
 from campus_scenario.scenario_pipeline import run_pipeline
 from campus_scenario.sumo_files import SUMO_OPTIONS, write_sumo_files
-from sumo_net.net_reader import load_network
 from sumo_net.session import SumoSession
 
 
@@ -94,7 +94,7 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for i, (name, c) in enumerate(nets):
-            net = load_network(c.map_path(base))
+            net = scenario_network(c, base)
             print(f"{name}: {len(net.links)} links, total path length "
                   f"{net.total_path_length_m:.0f} m, {len(net.drive_links)} drive links",
                   flush=True)
