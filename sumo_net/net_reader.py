@@ -16,8 +16,10 @@ Nodes (the node rule, :data:`NODE_RULES`, a parameter of :func:`load_network`)
     ``"junctions"``: every junction the author placed is a node and every piece is a path
     (hand-drawn and netedit-authored maps; the default for them).
     ``"decisions"``: nodes are decision points, as in the paper. First, junctions joined by a
-    *glue* piece (SUMO lane shorter than ``glue_m``, i.e. squeezed between the junction shapes
-    netconvert builds around crossings and walkingareas) form one junction cluster. A cluster
+    *glue* piece (one with a pedestrian lane shorter than ``glue_m``, i.e. squeezed between the
+    junction shapes netconvert builds around crossings and walkingareas; on a road pair one
+    sidewalk can be squeezed while the other is not, and a counter cannot count the walkers of
+    the short one) form one junction cluster. A cluster
     with exactly two piece ends (degree 2 in the walking graph, glue not counted) only joins two
     pieces of one path and is merged into that path; every other cluster (a branch, a dead end)
     is a node. A path that would start and end at the same node keeps its middle junction as a
@@ -279,6 +281,7 @@ class _Piece:
     glue: bool = False
     ja: str = ""  # SUMO junctions of a and b (a, b are walk vertices: a junction, or one
     jb: str = ""  # side "J/k" of a junction whose walkingareas are not connected)
+    lane_len_min: float = 0.0  # its shortest pedestrian lane (m)
 
 
 def _same_way(e: Any, f: Any) -> bool:
@@ -366,7 +369,7 @@ def _make_piece(a: str, b: str, part: list[tuple[Any, list]], members: list[tupl
         if any(_same_way(e, f) for e, _p in part):
             drive[key] = f.getID()
     return _Piece(a, b, [e for e, _p in part], lanes, geom, halfwidth, max(lengths), drive,
-                  ja=a, jb=b)
+                  ja=a, jb=b, lane_len_min=min(lengths))
 
 
 def _walk_sides(net: Any) -> dict[tuple[str, str], str]:
@@ -824,7 +827,8 @@ def load_network(
     for p in pieces:
         uf.find(p.a)
         uf.find(p.b)
-        if rule == "decisions" and p.lane_len_max < glue_m:
+        # a piece with a lane no counter counts every walker on is inside its junctions
+        if rule == "decisions" and p.lane_len_min < glue_m:
             p.glue = True
             uf.union(p.a, p.b)
     cluster_of = {j: uf.find(j) for j in list(uf.parent)}
