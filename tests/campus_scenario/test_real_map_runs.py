@@ -24,6 +24,7 @@ from sumo_net.shared_paths import shared_paths_net
 DATA = Path(__file__).resolve().parents[1] / "data"
 BOLOGNA = DATA / "bologna" / "acosta_peds.net.xml.gz"
 NORTHWESTERN = DATA / "northwestern" / "northwestern_campus.osm.gz"
+NORTHWESTERN_800M = DATA / "northwestern" / "northwestern_campus_800m.osm.gz"
 HELSINKI = DATA / "osm" / "helsinki_centre.osm.gz"
 MINI = DATA / "mini" / "mini.net.xml"
 #: Slowest walker of the default vType (m/s): a walker who entered a link this long before
@@ -319,3 +320,21 @@ def test_lonlat_logs_need_a_projection_and_their_columns(tmp_path, fails):
     poses.write_text("time_s,vehicle_id,x_m,y_m,yaw_rad\n1,g,0,0,0\n")
     fails([*base, "--net", str(BOLOGNA), "--crs", "epsg:4326"], str(poses),
           "missing column(s) lon_deg, lat_deg")
+
+
+def test_every_link_of_every_real_map_has_a_counter(imports, tmp_path):
+    """Under the default node rule no link of a real map is left without a stationary
+    counter (one used to read zero: a road pair with one sidewalk of 0.92 m and one of 1.05 m
+    between two junctions of the 800 m campus was a link, and a loop counts every walker only
+    on a lane of at least 1 m), on the roads and on the shared paths."""
+    from campus_scenario.counters import counter_lanes
+
+    maps = {**_real_maps(imports), "northwestern_800m": import_osm(
+        NORTHWESTERN_800M, tmp_path / "nu800").net}
+    for name, path in maps.items():
+        vclass = load_network(path, vclass="auto").vclass
+        for src in (path, shared_paths_net(path, vclass).net):
+            net = load_network(src, vclass=vclass)
+            uncounted = [lk.id for lk in net.links.values()
+                         if not counter_lanes(lk, net.lane_lengths_m)]
+            assert not uncounted, (name, src.name, uncounted[:5])
