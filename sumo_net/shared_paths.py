@@ -22,12 +22,15 @@ vehicles when it builds the net, so permissions cannot be opened at run time):
 Edges of OpenStreetMap type ``highway.steps`` are never opened (stairs).
 
 What SUMO's vehicles do with persons on a shared lane (striping model, SUMO 1.28): a
-vehicle brakes for a person ahead of it on its lane and follows at the person's pace; it does
-not pass persons on a one-lane path, and persons do not step aside for it. Measured on the
-Northwestern campus extract (tests/data/northwestern, 10 min, width_gain, seed 1): on shared
-paths the shuttle averaged 2.70 m/s against 3.33 m/s on the roads (set speed 3.5 m/s), 6.4 %
-of its steps below 1 m/s (0.2 % on the roads), and no walker ahead of it in its lane came
-closer to its front bumper than 0.61 m (the test asserts > 0.3 m on every run it makes).
+vehicle brakes for a person ahead of it on its lane walking its way and follows at the
+person's pace; it does not pass persons on a one-lane path, and persons do not step aside for
+it. A person walking *towards* it on the same lane is not avoided by either: the two pass
+through each other (SUMO resolves no conflict between a vehicle and an oncoming person on a
+lane). Measured on the Northwestern campus extract (tests/data/northwestern, 10 min): on shared
+paths the shuttle averaged 2.70 m/s against 3.33 m/s on the roads (width_gain, seed 1; set
+speed 3.5 m/s), 6.4 % of its steps below 1 m/s (0.2 % on the roads); walkers ahead in its lane
+going its way stayed at least 2.9 m from its front bumper, oncoming ones came within 0.05 m
+(least_visited, seed 4). The test asserts > 0.3 m to every walker it follows.
 """
 
 from __future__ import annotations
