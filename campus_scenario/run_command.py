@@ -52,6 +52,7 @@ from campus_scenario.cosim import SimulationResult, check_scenario, configured_r
 from campus_scenario.counters import COUNTER_SOURCES
 from campus_scenario.outdir import check_target, output_folder
 from campus_scenario.progress import Progress
+from campus_scenario.scenario_map import scenario_network
 from campus_scenario.scenario_pipeline import estimator_config, measure_detection, run_pipeline
 from campus_scenario.signals import StopRequest, graceful_stop
 from campus_scenario.table_writers import LogWriter
@@ -62,8 +63,7 @@ from observer.estimate_command import EXIT_NOTHING_OBSERVED, nothing_observed
 from observer.rows import RELIABLE_EXPOSURE_S, UNCORRECTED_COLUMNS, reliable
 from sumo_net import stepper
 from sumo_net.errors import InputError
-from sumo_net.net_reader import load_network
-from sumo_net.network import SHUTTLE_VCLASS, PedestrianNetwork
+from sumo_net.network import PedestrianNetwork
 
 
 @dataclass
@@ -95,6 +95,10 @@ def apply_overrides(cfg: ScenarioConfig, args: argparse.Namespace) -> ScenarioCo
         cfg = replace(cfg, output=replace(cfg.output, writers=names))
     if getattr(args, "pedestrian_model", None):
         cfg = replace(cfg, sumo=replace(cfg.sumo, pedestrian_model=args.pedestrian_model))
+    if getattr(args, "shuttle_drive", None):
+        cfg = replace(cfg, shuttle=replace(cfg.shuttle, drive=args.shuttle_drive))
+    if getattr(args, "node_rule", None):
+        cfg = replace(cfg, node_rule=args.node_rule)
     if getattr(args, "vehicles", None):
         cfg = replace(cfg, shuttle=replace(cfg.shuttle, count=int(args.vehicles),
                                            start_links=()))
@@ -150,7 +154,7 @@ def run_scenario(cfg: ScenarioConfig, base: Path, out: Path, quiet: bool = True,
         A live view started by the caller (:func:`start_live`), which keeps its server open
         after the run; instead of ``live_port``.
     """
-    net = load_network(cfg.map_path(base)) if net is None else net
+    net = scenario_network(cfg, base) if net is None else net
     out.mkdir(parents=True, exist_ok=True)
     writers = list(make_writers(cfg.output, figures) if writers is None else writers)
     bar = Progress(f"{cfg.name}: simulating", enabled=None if not quiet else False)
@@ -401,7 +405,7 @@ def shuttle_coverage(net: PedestrianNetwork, est: pd.DataFrame, visits: dict[str
         near[hit] = True
         reach = [lid for lid, n in zip(net.link_ids, near, strict=True) if n]
     return {
-        "vclass": SHUTTLE_VCLASS,
+        "vclass": net.vclass,
         "drive_links": len(net.drive_links),
         "drive_links_driven": sum(1 for d in net.drive_links if visits.get(d, 0) > 0),
         "drive_length_m": round(sum(d.length_m for d in net.drive_links.values()), 3),
@@ -484,7 +488,7 @@ def preflight(cfg: ScenarioConfig, base: Path) -> tuple[PedestrianNetwork, list]
     (:func:`campus_scenario.cosim.check_scenario`) and the resource budget
     (:func:`campus_scenario.budget.check_budget`); the network and the walkers' routes."""
     check_shuttle_count(cfg)
-    net = load_network(cfg.map_path(base))
+    net = scenario_network(cfg, base)
     resolved, routes = check_scenario(cfg, net)
     check_budget(resolved, net, routes)
     return net, routes
