@@ -191,7 +191,9 @@ def test_a_second_writer_of_the_same_folder_refuses(tmp_path: Path) -> None:
 @pytest.mark.sumo
 def test_two_concurrent_runs_one_runs_one_refuses(tmp_path: Path) -> None:
     out = tmp_path / "o"
-    first = _start_run(out, "300")
+    # a simulated hour: it must still hold its lock when the second run (a fresh interpreter)
+    # reaches its own check, also now that quiet steps are batched
+    first = _start_run(out, "3600")
     # the lock file exists only while a run holds (or is taking) the lock; start-up on a cold
     # machine can take seconds, so wait for it rather than for a fixed time
     lock = out.parent / f".{out.name}.lock"
