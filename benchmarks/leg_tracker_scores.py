@@ -1,4 +1,4 @@
-"""Score `perceive`'s pipeline on the real laser scans of the leg_tracker bags (issue 30).
+"""Score `perceive`'s pipeline on the real laser scans of the leg_tracker bags.
 
 Tuning uses only positive_1..4 (the full sequences, scored on their extracted labelled scans)
 and the first half of negative_2; the chosen config is then reported on the held-out

@@ -1,4 +1,4 @@
-"""Real laser returns of walking people against the emulated person model (issue 30).
+"""Real laser returns of walking people against the emulated person model.
 
 Per labelled person of the leg_tracker training bags (positive_1..4, 6, 7, extracted), at its
 range from the scanner: the number of returns (scan points within RADIUS_M of one of its

@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 AssociationFactory = Callable[["AssociationConfig"], "Associator"]
 
 #: Association rule name -> factory; ``AssociationConfig.method`` chooses from these names.
-ASSOCIATIONS: Registry[AssociationFactory] = Registry("association rule")
+ASSOCIATIONS: Registry[AssociationFactory] = Registry("association rule", group="associations")
 ASSOCIATIONS.register("df", "fusion.association_factories:df",
                       summary="DF (eq. 1), width-aware edge distance, raw partial hits")
 ASSOCIATIONS.register("mlf", "fusion.association_factories:mlf",

@@ -372,7 +372,8 @@ def read_pose_arrays(paths: Sequence[str | Path], topic: str) -> list[np.ndarray
 PeopleImporter = Callable[[object], tuple[list[str], np.ndarray, np.ndarray]]
 
 #: Message type -> importer of the persons it lists (``campus-mod perceive --people-topic``).
-PEOPLE_IMPORTERS: Registry[PeopleImporter] = Registry("people message type")
+PEOPLE_IMPORTERS: Registry[PeopleImporter] = Registry("people message type",
+                                                      group="people_importers")
 
 
 def _rows(ids, xy, vxy) -> tuple[list[str], np.ndarray, np.ndarray]:

@@ -76,7 +76,8 @@ class ScanDetectorConfig:
                                doc="Widest leg segment (first to last return).")
     """Widest leg segment, first to last return (m)."""
     pair_gap_m: float = param(0.6, unit="m", range=POSITIVE,
-                              source="cited: the issue's person rule, legs within 0.6 m",
+                              source="assumption: the labelled scans' scoring rule, a "
+                                     "person is two legs within 0.6 m",
                               doc="Two leg segments whose centres are closer are one person.")
     """Two leg segments whose centres are closer than this are one person (m)."""
     require_pair: bool = param(False, unit="",
