@@ -194,13 +194,16 @@ def _cmd_net_import(args: argparse.Namespace) -> int:
     return net_import_command(args)
 
 
-def _study_runs() -> str:
-    """``network 100, visits 100, ...``: each study's default number of runs, read from its
-    module only when ``experiment --help`` is built (the studies' modules are then imported;
-    other commands do not pay for it)."""
-    from campus_scenario.experiments.core import get_experiment
+class _StudyRuns:
+    """``network 100, visits 100, ...``: each study's default number of runs. It stands in the
+    ``--runs`` action (as ``%(study_runs)s`` of its help) and is worked out only when that
+    help is formatted, since it imports every study's module: building the parser, which
+    every command does, does not pay for it."""
 
-    return ", ".join(f"{name} {get_experiment(name).default_runs}" for name in STUDIES)
+    def __str__(self) -> str:
+        from campus_scenario.experiments.core import get_experiment
+
+        return ", ".join(f"{name} {get_experiment(name).default_runs}" for name in STUDIES)
 
 
 def _choices_help(what: str, registry: Registry) -> str:
@@ -340,9 +343,10 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--scenario", metavar="SCENARIO.toml",
                    help="the world to study (default: the shipped campus scenario), e.g. "
                    "campus_scenario/scenarios/realistic.toml")
-    x.add_argument("--runs", type=_positive_int,
-                   help="Monte Carlo runs (default: the study's own: " + _study_runs()
-                   + "; with --quick at most 3)")
+    runs = x.add_argument("--runs", type=_positive_int,
+                          help="Monte Carlo runs (default: the study's own: %(study_runs)s; "
+                          "with --quick at most 3)")
+    runs.study_runs = _StudyRuns()
     x.add_argument("--workers", type=_positive_int,
                    help="local worker processes (default: one per CPU)")
     x.add_argument("--scheduler", metavar="ADDRESS",
